@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.20)
+# C is required by Debian's VTK (its MPI target probes the C compiler).
+project(SurgeryPlanner VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Only what is marked for export leaves a shared library (module entry, SDK API).
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(PLANNER_BUILD_GUI "Build the Qt/VTK desktop host" ON)
+option(PLANNER_BUILD_TESTS "Build the tests" ON)
+option(PLANNER_BUILD_BENCHMARKS "Build the benchmarks" ON)
+set(PLANNER_SANITIZE "" CACHE STRING "address|thread: build everything with that sanitizer")
+
+if(PLANNER_SANITIZE)
+  add_compile_options(-fsanitize=${PLANNER_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${PLANNER_SANITIZE})
+endif()
+
+set(PLANNER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+# Every binary into bin/, every module into bin/modules/: the host finds its modules
+# next to itself, in the build tree as in an install.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(PLANNER_MODULE_OUTPUT_DIR ${CMAKE_BINARY_DIR}/bin/modules)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+if(PLANNER_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# The module SDK's CMake helpers; installed with the SDK for out-of-tree modules.
+include(common/cmake/PlannerModule.cmake)
+
+add_subdirectory(common)
+add_subdirectory(thirdparty-wrappers)
+add_subdirectory(host)
+add_subdirectory(modules)
+add_subdirectory(resources)
+add_subdirectory(tests)

@@ -1,0 +1,31 @@
+# planner_add_module(<id> SOURCES ... [WEB_DIR dir]): a module shared library in the
+# host's modules folder, exporting nothing but the entry symbol, with its panel copied beside it.
+set(_PLANNER_MODULE_CMAKE_DIR ${CMAKE_CURRENT_LIST_DIR})
+function(planner_add_module id)
+  cmake_parse_arguments(M "" "WEB_DIR;TARGET" "SOURCES;LIBRARIES" ${ARGN})
+  if(NOT M_TARGET)
+    set(M_TARGET module_${id})
+    string(REPLACE "-" "_" M_TARGET ${M_TARGET})
+  endif()
+  add_library(${M_TARGET} MODULE ${M_SOURCES})
+  set_property(GLOBAL APPEND PROPERTY PLANNER_MODULE_TARGETS ${M_TARGET})
+  target_link_libraries(${M_TARGET} PRIVATE Planner::common ${M_LIBRARIES})
+  if(DEFINED PLANNER_MODULE_OUTPUT_DIR)
+    set(_out ${PLANNER_MODULE_OUTPUT_DIR})
+  else()
+    set(_out ${CMAKE_BINARY_DIR}/modules)
+  endif()
+  set_target_properties(${M_TARGET} PROPERTIES
+    OUTPUT_NAME ${id} PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${_out}
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_link_options(${M_TARGET} PRIVATE
+    -Wl,--version-script=${_PLANNER_MODULE_CMAKE_DIR}/module.map -Wl,--no-undefined)
+  if(PLANNER_WARNINGS)
+    target_compile_options(${M_TARGET} PRIVATE ${PLANNER_WARNINGS})
+  endif()
+  if(M_WEB_DIR)
+    add_custom_command(TARGET ${M_TARGET} POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -E copy_directory ${M_WEB_DIR} ${_out}/${id}/web
+      COMMENT "Copying the ${id} panel")
+  endif()
+endfunction()

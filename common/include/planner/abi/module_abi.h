@@ -1,0 +1,125 @@
+/*
+ * The planner module ABI, version 1: the whole contract between the host and a module.
+ *
+ * Plain C so that a module built by any compiler, at any time, against this header loads
+ * into any host of the same ABI version. A module exports exactly one symbol:
+ *
+ *     const PlannerModuleEntry* planner_module_entry(void);
+ *
+ * Everything else is reached through versioned interface ids ("planner.commands/1"):
+ * a host asks for an id it knows, a module answers NULL for an id it does not implement,
+ * so either side can grow without breaking the other.
+ *
+ * Threads. "main" is the host's main (GUI or CLI event-loop) thread. Every function says
+ * who may call it. The module may run its own worker threads; from them it may call only
+ * the host functions marked "any thread".
+ *
+ * Strings are UTF-8, NUL-terminated. JSON arguments and results are UTF-8 JSON texts.
+ * A pointer handed to a callee is valid only for the duration of that call: copy it.
+ */
+#ifndef PLANNER_MODULE_ABI_H
+#define PLANNER_MODULE_ABI_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define PLANNER_MODULE_ABI_VERSION 1u
+#define PLANNER_MODULE_ENTRY_SYMBOL "planner_module_entry"
+
+/* Interface ids: the suffix is the interface's own version. */
+#define PLANNER_IFACE_COMMANDS_V1 "planner.commands/1"       /* module -> host */
+#define PLANNER_IFACE_MAIN_THREAD_V1 "planner.main-thread/1" /* module -> host */
+#define PLANNER_IFACE_MODEL_STORE_V1 "planner.model-store/1" /* host -> module */
+
+enum PlannerLogLevel { PLANNER_LOG_DEBUG = 0, PLANNER_LOG_INFO = 1, PLANNER_LOG_WARNING = 2, PLANNER_LOG_ERROR = 3 };
+
+/* A triangle mesh as flat arrays: vertices[3*i + k] is coordinate k of vertex i;
+ * triangles[3*t + k] is the k-th 0-based vertex index of triangle t. */
+typedef struct PlannerMeshView {
+    const double* vertices;
+    uint64_t vertex_count;
+    const int32_t* triangles;
+    uint64_t triangle_count;
+} PlannerMeshView;
+
+/* Receives one reply, synchronously, before the function that was given it returns. */
+typedef void (*PlannerReplyFn)(void* reply_ctx, int ok, const char* json);
+
+/* ---------------------------------------------------------------- host side */
+
+/* The model store: every model of the session, in decimetres. main thread only. */
+typedef struct PlannerModelStoreV1 {
+    /* main thread. Replies a JSON array of {id, name, vertex_count, triangle_count, metadata}. */
+    void (*list)(void* host_ctx, void* reply_ctx, PlannerReplyFn reply);
+    /* main thread. Calls `mesh_sink` once with the model's mesh (valid during the call) and
+     * its metadata JSON, and returns 1; returns 0 if there is no such model. */
+    int (*get)(void* host_ctx, const char* model_id, void* sink_ctx,
+               void (*mesh_sink)(void* sink_ctx, const PlannerMeshView* mesh, const char* metadata_json));
+    /* main thread. Copies `mesh` into a new model; replies {"id": ...} or an error text. */
+    void (*add)(void* host_ctx, const char* name, const PlannerMeshView* mesh, const char* metadata_json,
+                void* reply_ctx, PlannerReplyFn reply);
+    /* main thread. Removes a model the module added; returns 1 if it existed. */
+    int (*remove)(void* host_ctx, const char* model_id);
+} PlannerModelStoreV1;
+
+/* What the host hands a module at creation. Lives as long as the module instance. */
+typedef struct PlannerHostV1 {
+    uint32_t abi_version; /* PLANNER_MODULE_ABI_VERSION of the host */
+    void* host_ctx;       /* first argument of every host function below */
+    /* any thread. */
+    void (*log)(void* host_ctx, int level, const char* message);
+    /* any thread. Queues an event (a JSON object with at least "type") for the host's main
+     * thread, which forwards it to the module's panel and to scripts. Never blocks. */
+    void (*post_event)(void* host_ctx, const char* event_json);
+    /* any thread. Asks the host to call the module's planner.main-thread/1 `on_main_thread`
+     * soon on the main thread. Calls may coalesce; never blocks. */
+    void (*request_main_thread)(void* host_ctx);
+    /* any thread. Returns a host interface by id, or NULL. */
+    const void* (*get_interface)(void* host_ctx, const char* interface_id);
+} PlannerHostV1;
+
+/* -------------------------------------------------------------- module side */
+
+/* JSON commands: the only way panels, the CLI and tests drive a module. */
+typedef struct PlannerCommandsV1 {
+    /* main thread. Replies a JSON array of {name, description, args?} objects. */
+    void (*list)(void* instance, void* reply_ctx, PlannerReplyFn reply);
+    /* main thread. Runs `method` with `args_json` (an object); replies once with ok = 1 and a
+     * JSON result, or ok = 0 and a JSON object {"error": "readable message"}. Long work is
+     * started here and finished on a worker thread that reports through post_event. */
+    void (*call)(void* instance, const char* method, const char* args_json, void* reply_ctx, PlannerReplyFn reply);
+} PlannerCommandsV1;
+
+typedef struct PlannerMainThreadV1 {
+    /* main thread, after the module called request_main_thread. */
+    void (*on_main_thread)(void* instance);
+} PlannerMainThreadV1;
+
+typedef struct PlannerModuleEntry {
+    uint32_t abi_version; /* must stay the first member: PLANNER_MODULE_ABI_VERSION */
+    const char* id;       /* stable, lowercase, e.g. "fat-grafting" */
+    const char* name;     /* human-readable */
+    const char* version;  /* the module's own version, "1.2.0" */
+    const char* description;
+    /* main thread. A new instance, or NULL on failure (after logging why through host->log). */
+    void* (*create)(const PlannerHostV1* host);
+    /* main thread. Stops the module's threads, then frees the instance. */
+    void (*destroy)(void* instance);
+    /* main thread. A module interface by id, or NULL. */
+    const void* (*get_interface)(void* instance, const char* interface_id);
+    /* main thread. The folder of the module's HTML/JS panel, relative to the library's own
+     * folder ("fat-grafting/web"), or NULL for a module without a panel. */
+    const char* panel_dir;
+} PlannerModuleEntry;
+
+typedef const PlannerModuleEntry* (*PlannerModuleEntryFn)(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* PLANNER_MODULE_ABI_H */

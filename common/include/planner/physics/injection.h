@@ -1,0 +1,93 @@
+#pragma once
+// The fat-grafting problem in physical terms, and the one call that solves it. This is the
+// boundary between the physics library and the module: everything here is SI (m, kg, s).
+#include <array>
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "planner/export.h"
+#include "planner/mesh.h"
+
+namespace planner::physics {
+
+// The energy that is minimised (and that region.json states explicitly):
+//   E(x) = sum_edges k/2 (|x_i - x_j| - L_ij)^2  - sum_i m_i g.x_i  - (hydrostatic work)
+//   subject to  V(x) = targetVolume,  x_i = X_i for fixed i.
+struct InjectionProblem {
+    TriMesh closed;                   // closed, outward-oriented, metres (#V x 3, #F x 3)
+    std::vector<int> fixed;           // vertex indices that never move
+    Eigen::VectorXd masses;           // #V, kg, summing to the tissue mass
+    std::vector<std::array<int, 2>> edges;  // springs; empty = every edge of `closed`
+    Eigen::VectorXd restLengths;      // per edge, m; empty = lengths in `closed`
+    double stiffness = 50.0;          // N/m for every spring (XPBD compliance = 1/stiffness)
+    Vec3 gravity = Vec3(0, -9.81, 0); // m/s^2; zero vector = no gravity
+    double density = 0.0;             // kg/m^3 of the injected fluid; 0 = no hydrostatic pressure
+    double targetVolume = 0.0;        // m^3 = V0 + dV
+    double maxStrain = 1.0;           // largest edge strain (l - L)/L a solution may need; beyond: Infeasible
+};
+
+enum class SolverKind {
+    PbdThesis,   // the source system: plain PBD, stiffness as a [0,1] factor, its stop rule
+    Xpbd,        // XPBD with compliance, residual stop
+    Equilibrium  // Newton on the quasi-static equilibrium, volume by a Lagrange multiplier
+};
+
+enum class SolveStatus { Converged, IterationLimit, TimeLimit, Cancelled, Infeasible, Diverged, InvalidInput };
+
+struct SolveProgress {
+    double fraction = 0.0;  // 0..1, an estimate
+    int iteration = 0;
+    double residual = 0.0;  // normalised
+    double volume = 0.0;    // m^3
+};
+
+struct SolveOptions {
+    double tolerance = 1e-8;          // normalised residual to stop at
+    int maxIterations = 100000;
+    double timeBudgetSeconds = 30.0;
+    const std::atomic<bool>* cancel = nullptr;             // polled at least every few ms
+    std::function<void(const SolveProgress&)> onProgress;  // called from the solving thread
+    int threads = 1;                  // accepted, unused: every solver is single-threaded (deterministic)
+    double volumeTolerance = 1e-6;    // |V - Vt| / max(|dV|, tiny) to stop at (all solvers)
+    // PBD / XPBD only:
+    double timeStep = 1.0 / 60.0;     // s, fixed
+    int iterationsPerStep = 4;        // constraint sweeps per step
+    double damping = 0.05;            // [0,1], applied in the last velocity update
+    int stabilisationPasses = 10;     // constraint-only projections before the run
+    double pbdStiffness = 1.0;        // PbdThesis: per-iteration stiffness factor of the springs, [0,1]
+    double pbdStopThreshold = 1e-6;   // PbdThesis: stop when sum_i |x_i(n) - x_i(n-1)|_1 < this (m)
+};
+
+struct SolveResult {
+    Vertices x;                    // #V x 3, metres
+    SolveStatus status = SolveStatus::InvalidInput;
+    std::string message;           // readable, for the surgeon, when status is not Converged
+    int iterations = 0;
+    double seconds = 0.0;
+    double residual = 0.0;         // normalised static residual at x
+    double volume = 0.0;           // m^3 at x
+    double pressure = 0.0;         // Pa: the volume constraint's multiplier (internal pressure)
+    double maxStrain = 0.0;        // largest edge strain (l - L)/L at x
+    // Equilibrium: the energy after every accepted Newton iteration (hydrostatic load frozen at that
+    // iteration's start), for inspection and tests; empty for the other solvers.
+    std::vector<double> energyHistory;
+};
+
+PLANNER_API const char* solverName(SolverKind kind);            // "pbd-thesis" | "xpbd" | "equilibrium"
+PLANNER_API bool parseSolverKind(const std::string& name, SolverKind& out);
+PLANNER_API const char* statusName(SolveStatus status);         // "converged", "infeasible", ...
+
+// Normalised static residual (the stopping rule of every solver), at positions x (#V x 3):
+//   r_i = grad_i E(x) - p grad_i V(x) over the free vertices, p the least-squares multiplier;
+//   residual = |r| / (|f_ext| + k * Lmean * sqrt(#free))
+// with f_ext the gravity plus hydrostatic load on the free vertices and Lmean the mean rest length:
+// dimensionless, ~1 for a force error of a spring stretched by 100 %, independent of N and units.
+// pressure (out) = p. Returns the residual; throws std::invalid_argument on a malformed problem.
+PLANNER_API double injectionResidual(const InjectionProblem& problem, const Vertices& x, double& pressure);
+
+// Solves on the calling thread. Never returns NaN: a failure is a status with a message.
+PLANNER_API SolveResult solveInjection(const InjectionProblem& problem, SolverKind kind, const SolveOptions& options);
+
+}  // namespace planner::physics

@@ -1,0 +1,236 @@
+#include "session_file.h"
+
+#include <cerrno>
+#include <csignal>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+namespace planner::session {
+
+namespace {
+
+constexpr char kMagic[16] = {'P', 'L', 'A', 'N', 'N', 'E', 'R', '-', 'S', 'E', 'S', 'S', 'I', 'O', 'N', '\0'};
+constexpr char kTrailer[16] = {'E', 'N', 'D', '-', 'O', 'F', '-', 'S', 'E', 'S', 'S', 'I', 'O', 'N', '\0', '\0'};
+
+static_assert(sizeof(double) == 8 && sizeof(int) == 4, "session blobs assume 8-byte doubles, 4-byte ints");
+
+bool hostIsLittleEndian() {
+    const uint16_t one = 1;
+    unsigned char first;
+    std::memcpy(&first, &one, 1);
+    return first == 1;
+}
+
+void appendBytes(std::string& out, const void* data, size_t n) { out.append(static_cast<const char*>(data), n); }
+void appendU32(std::string& out, uint32_t v) { appendBytes(out, &v, 4); }
+void appendU64(std::string& out, uint64_t v) { appendBytes(out, &v, 8); }
+
+std::string systemError(const std::string& what, const std::string& path) {
+    return what + " " + path + ": " + std::strerror(errno);
+}
+
+void writeRange(int fd, const char* data, size_t size, const std::string& path) {
+    size_t done = 0;
+    while (done < size) {
+        const ssize_t n = ::write(fd, data + done, std::min<size_t>(size - done, 1 << 20));
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            throw SessionError(systemError("cannot write", path));
+        }
+        done += static_cast<size_t>(n);
+    }
+}
+
+// Writes all of `bytes` to `fd`; the test hook dies half-way, as a crash would.
+void writeAll(int fd, const std::string& bytes, const std::string& path) {
+    const char* hook = std::getenv("PLANNER_TEST_KILL_DURING_SAVE");
+    const size_t half = bytes.size() / 2;
+    writeRange(fd, bytes.data(), half, path);
+    if (hook && std::string(hook) == "1") {
+        ::fsync(fd);
+        ::raise(SIGKILL);
+    }
+    writeRange(fd, bytes.data() + half, bytes.size() - half, path);
+}
+
+Json modelManifest(const SessionModel& m, uint64_t vOffset, uint64_t fOffset) {
+    return Json{{"id", m.id},
+                {"name", m.name},
+                {"metadata", m.metadata},
+                {"visible", m.visible},
+                {"color", m.color},
+                {"opacity", m.opacity},
+                {"vertex_count", m.mesh.V.rows()},
+                {"triangle_count", m.mesh.F.rows()},
+                {"vertices_offset", vOffset},
+                {"triangles_offset", fOffset}};
+}
+
+class Reader {
+public:
+    Reader(const std::string& bytes, const std::string& path) : bytes_(bytes), path_(path) {}
+    const char* take(uint64_t n, const char* what) {
+        if (n > bytes_.size() - pos_) throw SessionError(path_ + ": truncated (while reading " + what + ")");
+        const char* p = bytes_.data() + pos_;
+        pos_ += n;
+        return p;
+    }
+    template <class T>
+    T value(const char* what) {
+        T v;
+        std::memcpy(&v, take(sizeof(T), what), sizeof(T));
+        return v;
+    }
+    uint64_t pos() const { return pos_; }
+
+private:
+    const std::string& bytes_;
+    const std::string& path_;
+    uint64_t pos_ = 0;
+};
+
+}  // namespace
+
+void saveSession(const std::string& path, const Session& session) {
+    if (!hostIsLittleEndian()) throw SessionError("sessions are written on little-endian machines only");
+    // The blobs first (offsets are relative to the start of the blob section).
+    std::string blobs;
+    Json models = Json::array();
+    for (const SessionModel& m : session.models) {
+        const uint64_t vOffset = blobs.size();
+        appendBytes(blobs, m.mesh.V.data(), sizeof(double) * static_cast<size_t>(m.mesh.V.size()));
+        const uint64_t fOffset = blobs.size();
+        appendBytes(blobs, m.mesh.F.data(), sizeof(int) * static_cast<size_t>(m.mesh.F.size()));
+        models.push_back(modelManifest(m, vOffset, fOffset));
+    }
+    const Json manifest{{"format_version", kSessionFormatVersion},
+                        {"written_by", "planner"},
+                        {"models", models},
+                        {"active_module", session.activeModule},
+                        {"module_state", session.moduleState},
+                        {"view", session.view}};
+    const std::string manifestText = manifest.dump();
+
+    std::string bytes;
+    bytes.reserve(64 + manifestText.size() + blobs.size());
+    appendBytes(bytes, kMagic, sizeof kMagic);
+    appendU32(bytes, kSessionFormatVersion);
+    appendU32(bytes, 0);
+    appendU64(bytes, manifestText.size());
+    bytes += manifestText;
+    bytes += blobs;
+    const uint64_t bodyLength = bytes.size();
+    appendBytes(bytes, kTrailer, sizeof kTrailer);
+    appendU64(bytes, bodyLength);
+
+    namespace fs = std::filesystem;
+    const fs::path target(path);
+    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    const std::string tmp = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
+
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw SessionError(systemError("cannot create", tmp));
+    try {
+        writeAll(fd, bytes, tmp);
+        if (::fsync(fd) != 0) throw SessionError(systemError("cannot flush", tmp));
+    } catch (...) {
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        throw;
+    }
+    if (::close(fd) != 0) {
+        ::unlink(tmp.c_str());
+        throw SessionError(systemError("cannot close", tmp));
+    }
+    if (::rename(tmp.c_str(), path.c_str()) != 0) {
+        ::unlink(tmp.c_str());
+        throw SessionError(systemError("cannot replace", path));
+    }
+    // The rename itself must reach the disk too.
+    const int dirFd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dirFd >= 0) {
+        ::fsync(dirFd);
+        ::close(dirFd);
+    }
+}
+
+Session loadSession(const std::string& path) {
+    if (!hostIsLittleEndian()) throw SessionError("sessions are read on little-endian machines only");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SessionError("cannot open session " + path);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+
+    Reader r(bytes, path);
+    if (std::memcmp(r.take(sizeof kMagic, "the header"), kMagic, sizeof kMagic) != 0)
+        throw SessionError(path + " is not a planner session");
+    const uint32_t version = r.value<uint32_t>("the version");
+    if (version > kSessionFormatVersion)
+        throw SessionError(path + " was written by a newer planner (session format " + std::to_string(version) +
+                           "; this planner reads up to format " + std::to_string(kSessionFormatVersion) +
+                           "). Update planner to open it.");
+    if (version == 0) throw SessionError(path + ": invalid session format version 0");
+    r.value<uint32_t>("the header");
+
+    if (bytes.size() < sizeof kTrailer + 8 + r.pos())
+        throw SessionError(path + ": truncated (no end marker; the save did not complete)");
+    const size_t trailerAt = bytes.size() - 8 - sizeof kTrailer;
+    uint64_t bodyLength;
+    std::memcpy(&bodyLength, bytes.data() + bytes.size() - 8, 8);
+    if (std::memcmp(bytes.data() + trailerAt, kTrailer, sizeof kTrailer) != 0 || bodyLength != trailerAt)
+        throw SessionError(path + ": truncated or corrupt (bad end marker; the save did not complete)");
+
+    const uint64_t manifestLength = r.value<uint64_t>("the manifest length");
+    if (manifestLength > trailerAt - r.pos()) throw SessionError(path + ": manifest longer than the file");
+    const char* manifestText = r.take(manifestLength, "the manifest");
+    Json manifest;
+    try {
+        manifest = Json::parse(manifestText, manifestText + manifestLength);
+    } catch (const std::exception& e) {
+        throw SessionError(path + ": unreadable manifest: " + e.what());
+    }
+    const uint64_t blobStart = r.pos();
+    const uint64_t blobLength = trailerAt - blobStart;
+
+    Session session;
+    try {
+        session.activeModule = manifest.value("active_module", std::string());
+        session.moduleState = manifest.contains("module_state") ? manifest["module_state"] : Json();
+        session.view = manifest.value("view", Json::object());
+        for (const Json& jm : manifest.at("models")) {
+            SessionModel m;
+            m.id = jm.at("id").get<std::string>();
+            m.name = jm.at("name").get<std::string>();
+            m.metadata = jm.value("metadata", Json::object());
+            m.visible = jm.value("visible", true);
+            m.color = jm.value("color", m.color);
+            m.opacity = jm.value("opacity", 1.0);
+            const uint64_t nv = jm.at("vertex_count").get<uint64_t>();
+            const uint64_t nf = jm.at("triangle_count").get<uint64_t>();
+            const uint64_t vOff = jm.at("vertices_offset").get<uint64_t>();
+            const uint64_t fOff = jm.at("triangles_offset").get<uint64_t>();
+            const uint64_t vBytes = nv * 3 * sizeof(double), fBytes = nf * 3 * sizeof(int);
+            if (nv > blobLength || nf > blobLength || vOff > blobLength || vBytes > blobLength - vOff ||
+                fOff > blobLength || fBytes > blobLength - fOff)
+                throw SessionError(path + ": model " + m.id + " points outside the file");
+            m.mesh.V.resize(static_cast<Eigen::Index>(nv), 3);
+            m.mesh.F.resize(static_cast<Eigen::Index>(nf), 3);
+            std::memcpy(m.mesh.V.data(), bytes.data() + blobStart + vOff, vBytes);
+            std::memcpy(m.mesh.F.data(), bytes.data() + blobStart + fOff, fBytes);
+            session.models.push_back(std::move(m));
+        }
+    } catch (const SessionError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw SessionError(path + ": invalid manifest: " + e.what());
+    }
+    return session;
+}
+
+}  // namespace planner::session

@@ -1,0 +1,58 @@
+#pragma once
+// The session file: every model (vertices bitwise, as raw doubles), its name, colour, opacity,
+// visibility and metadata, the active module and what its "session.save" command returned.
+// Plain C++ (no Qt, no host core) so that it is testable alone.
+//
+// Layout (little-endian):
+//   "PLANNER-SESSION\0"   16 bytes magic
+//   u32 format version, u32 0
+//   u64 n, then n bytes of manifest JSON (models without their arrays, with blob offsets)
+//   the blobs: per model V (#V×3 double, row-major) then F (#F×3 int32, row-major)
+//   "END-OF-SESSION\0\0"  16 bytes, then u64 length of everything before this trailer
+// The trailer makes a truncated file (a crash, a full disk) detectable, not silently short.
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "planner/json.h"
+#include "planner/mesh.h"
+
+namespace planner::session {
+
+constexpr unsigned kSessionFormatVersion = 1;
+
+class SessionError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct SessionModel {
+    std::string id;
+    std::string name;
+    TriMesh mesh;  // decimetres
+    Json metadata = Json::object();
+    bool visible = true;
+    std::array<double, 3> color{0.85, 0.7, 0.6};
+    double opacity = 1.0;
+};
+
+struct Session {
+    std::vector<SessionModel> models;
+    std::string activeModule;      // module id, empty for none
+    Json moduleState = nullptr;    // the module's "session.save" result, null if it has none
+    Json view = Json::object();    // host view state (camera, ...), free-form
+};
+
+// Writes `path` atomically: a temporary file beside it, flushed to disk, then renamed over
+// `path`. Until the rename the previous session is untouched, so a crash or a full disk at
+// any moment leaves either the old or the new session, never a broken one. Throws
+// SessionError. Test hook: with PLANNER_TEST_KILL_DURING_SAVE=1 in the environment the
+// process kills itself (SIGKILL) half-way through writing the temporary file.
+void saveSession(const std::string& path, const Session& session);
+
+// Throws SessionError for a missing, truncated or corrupt file, and for a file of a newer
+// format version ("... was written by a newer planner ...").
+Session loadSession(const std::string& path);
+
+}  // namespace planner::session

@@ -1,0 +1,24 @@
+# One GoogleTest executable per tier and area; each globs its folder.
+function(planner_add_test_dir name dir)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
+  if(NOT _srcs)
+    return()
+  endif()
+  add_executable(${name} ${_srcs})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARGN})
+  target_compile_options(${name} PRIVATE ${PLANNER_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PLANNER_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(support)
+planner_add_test_dir(common_core_tests ${CMAKE_CURRENT_SOURCE_DIR}/common/core planner_common planner_test_support)
+planner_add_test_dir(common_geometry_tests ${CMAKE_CURRENT_SOURCE_DIR}/common/geometry planner_common planner_test_support)
+planner_add_test_dir(common_physics_tests ${CMAKE_CURRENT_SOURCE_DIR}/common/physics planner_common planner_test_support)
+planner_add_test_dir(wrappers_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/wrappers planner_io planner_test_support)
+add_subdirectory(host)
+if(PLANNER_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

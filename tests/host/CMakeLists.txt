@@ -1,0 +1,33 @@
+# Host-tier tests: the module ABI (validator, refused fixtures, drop-in discovery), the model
+# store, the script runner and planner-cli.
+set(PLANNER_FIXTURE_MODULE_DIR ${CMAKE_BINARY_DIR}/test-fixtures/modules)
+set(_fixtures wrong_abi:fixtures/wrong_abi.c missing_symbol:fixtures/missing_symbol.c
+  throwing_create:fixtures/throwing_create.cpp crashing_create:fixtures/crashing_create.c)
+set(_fixture_targets)
+foreach(item ${_fixtures})
+  string(REPLACE ":" ";" pair ${item})
+  list(GET pair 0 name)
+  list(GET pair 1 src)
+  add_library(fixture_${name} MODULE ${src})
+  target_include_directories(fixture_${name} PRIVATE ${PROJECT_SOURCE_DIR}/common/include)
+  set_target_properties(fixture_${name} PROPERTIES OUTPUT_NAME fixture-${name} PREFIX "lib"
+    LIBRARY_OUTPUT_DIRECTORY ${PLANNER_FIXTURE_MODULE_DIR})
+  list(APPEND _fixture_targets fixture_${name})
+endforeach()
+
+# The well-behaved fixture is a module like any other, built with the SDK's own helper.
+set(PLANNER_MODULE_OUTPUT_DIR ${PLANNER_FIXTURE_MODULE_DIR})
+planner_add_module(echo SOURCES fixtures/echo_module.cpp TARGET fixture_echo)
+list(APPEND _fixture_targets fixture_echo)
+
+planner_add_test_dir(host_core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core planner_host_core planner_test_support)
+get_property(_all_modules GLOBAL PROPERTY PLANNER_MODULE_TARGETS)
+add_dependencies(host_core_tests ${_fixture_targets} ${_all_modules} planner-cli planner-module-probe)
+target_compile_definitions(host_core_tests PRIVATE
+  PLANNER_FIXTURE_MODULE_DIR="${PLANNER_FIXTURE_MODULE_DIR}"
+  PLANNER_MODULE_DIR="${CMAKE_BINARY_DIR}/bin/modules"
+  PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+
+if(PLANNER_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+  add_subdirectory(gui)
+endif()

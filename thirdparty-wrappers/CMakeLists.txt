@@ -1,0 +1,19 @@
+# The only tier that includes assimp (mesh files) and the adapters to VTK and Qt types.
+# Modules reach third-party code only through here and through common/.
+find_package(assimp REQUIRED)
+
+file(GLOB PLANNER_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
+add_library(planner_io SHARED ${PLANNER_IO_SOURCES})
+add_library(Planner::io ALIAS planner_io)
+target_include_directories(planner_io PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(planner_io PUBLIC planner_common PRIVATE assimp::assimp)
+target_compile_options(planner_io PRIVATE ${PLANNER_WARNINGS})
+set_target_properties(planner_io PROPERTIES OUTPUT_NAME planner-io VERSION ${PROJECT_VERSION} SOVERSION 1)
+install(TARGETS planner_io EXPORT PlannerSDK LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+if(PLANNER_BUILD_GUI)
+  add_subdirectory(vtk)
+endif()

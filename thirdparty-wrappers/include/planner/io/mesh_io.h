@@ -1,0 +1,51 @@
+#pragma once
+// Mesh files in and out. The only door to assimp: everything else sees planner::TriMesh.
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "planner/export.h"
+#include "planner/mesh.h"
+#include "planner/units.h"
+
+namespace planner::io {
+
+// Thrown for every unreadable or invalid file; what() names the file and the problem,
+// e.g. "head.ply: vertex 12 has a NaN coordinate".
+class MeshFileError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct ImportOptions {
+    LengthUnit unit = LengthUnit::Decimetre;  // what one file unit is
+    double scale = 1.0;                       // extra factor applied on top of `unit`
+    // When the file states its unit (our PLY "comment unit mm", OBJ "# unit: mm", STL header
+    // "unit: mm"), use that instead of `unit`. Off by default: the caller's choice wins.
+    bool useStatedUnit = false;
+};
+
+struct ImportedMesh {
+    TriMesh mesh;           // in decimetres, the system's internal unit
+    std::string format;     // "ply", "obj", "stl", "gltf", ...
+    double toDecimetres{};  // file coordinates x toDecimetres = stored decimetres
+    std::optional<LengthUnit> statedUnit;  // the unit the file itself names, if it names one
+};
+
+enum class MeshFormat { Ply, Stl, Obj };
+
+// Reads any triangle mesh assimp reads (OBJ, STL, PLY, glTF/GLB, ...). Merges duplicate
+// vertices only where the file itself shares them; never reorders the file's vertices.
+// Throws MeshFileError.
+PLANNER_API ImportedMesh readMesh(const std::string& path, const ImportOptions& options = {});
+
+// Writes `mesh` (given in decimetres) in `unit` (so the file's 1 = one `unit`), stating the
+// unit in the file (PLY/OBJ comment; STL header). Writes to a temporary file beside `path`
+// and renames it, so `path` is either the old file or the complete new one. Throws MeshFileError.
+PLANNER_API void writeMesh(const std::string& path, const TriMesh& mesh, MeshFormat format,
+                           LengthUnit unit = LengthUnit::Decimetre, double scale = 1.0);
+
+// "ply" | "stl" | "obj" from a file name's extension; throws MeshFileError otherwise.
+PLANNER_API MeshFormat formatFromPath(const std::string& path);
+
+}  // namespace planner::io
