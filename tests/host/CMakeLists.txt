@@ -31,3 +31,8 @@ target_compile_definitions(host_core_tests PRIVATE
 if(PLANNER_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)
 endif()
+
+# A module built against the installed SDK, outside this tree, loads into this host.
+add_test(NAME SDK.OutOfTreeModuleBuildsAndLoads
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree/run.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(SDK.OutOfTreeModuleBuildsAndLoads PROPERTIES TIMEOUT 300)

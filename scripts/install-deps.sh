@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs what the project needs on Debian 12, only what is missing (fast when all is there).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+packages=(cmake ninja-build g++ ccache pkg-config
+  libeigen3-dev nlohmann-json3-dev libassimp-dev
+  qtbase5-dev qtwebengine5-dev libqt5webchannel5-dev libqt5websockets5-dev libqt5opengl5-dev
+  libvtk9-dev libvtk9-qt-dev
+  libbenchmark-dev libgtest-dev
+  xvfb xauth libgl1-mesa-dri
+  chromium nodejs npm)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "== installing: ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# The panel tests drive headless Chromium with playwright-core (no browser download).
+panel="$here/tests/host/panel"
+if [ -f "$panel/package.json" ] && [ ! -d "$panel/node_modules/playwright-core" ]; then
+  echo "== npm install (panel tests)"
+  (cd "$panel" && npm install --no-audit --no-fund --silent)
+fi

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Every test, from a fresh machine: install, build, the CTest suite (GUI tests under Xvfb),
+# the panel tests in headless Chromium, then the module's tests under AddressSanitizer and
+# ThreadSanitizer (skip those with PLANNER_SKIP_SANITIZERS=1).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$here/scripts/install-deps.sh"
+"$here/scripts/build.sh"
+[ "$(id -u)" -eq 0 ] && export QTWEBENGINE_DISABLE_SANDBOX=1
+export QT_QPA_PLATFORM="${QT_QPA_PLATFORM:-xcb}"
+
+echo "== ctest"
+xvfb-run -a -s "-screen 0 1280x800x24" \
+  ctest --test-dir "$here/build" --output-on-failure -j 2 --timeout 900
+
+if [ -x "$here/tests/host/panel/run.sh" ]; then
+  echo "== panel tests (headless Chromium)"
+  "$here/tests/host/panel/run.sh" "$here/build"
+fi
+
+if [ "${PLANNER_SKIP_SANITIZERS:-0}" != 1 ]; then
+  for s in address thread; do
+    echo "== module and host tests under -fsanitize=$s"
+    PLANNER_BUILD_DIR="$here/build-$s" PLANNER_BUILD_TYPE=RelWithDebInfo \
+      PLANNER_TARGETS="fat_grafting_tests host_core_tests" \
+      "$here/scripts/build.sh" -DPLANNER_SANITIZE=$s -DPLANNER_BUILD_GUI=OFF -DPLANNER_BUILD_BENCHMARKS=OFF
+    TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ASAN_OPTIONS="detect_leaks=1" \
+      ctest --test-dir "$here/build-$s" --output-on-failure -j 2 --timeout 900 -R '^(FatGrafting|AbiValidator|ModuleInstance|ScriptRunner|ModelStore)'
+  done
+fi
+echo "== all tests passed"

@@ -1,0 +1,18 @@
+# Benchmarks: one Google Benchmark program per bench_*.cpp (micro-costs), and the
+# run-time-versus-error harness (tables, CSV, plots) where it exists.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "Google Benchmark not found: benchmarks are not built")
+  return()
+endif()
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${_benches})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE planner_common planner_io planner_test_support benchmark::benchmark)
+  target_compile_options(${name} PRIVATE ${PLANNER_WARNINGS})
+  target_compile_definitions(${name} PRIVATE PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/harness/CMakeLists.txt)
+  add_subdirectory(harness)
+endif()
