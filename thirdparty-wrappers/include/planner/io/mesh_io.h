@@ -37,6 +37,12 @@ enum class MeshFormat { Ply, Stl, Obj };
 // Reads any triangle mesh assimp reads (OBJ, STL, PLY, glTF/GLB, ...). Merges duplicate
 // vertices only where the file itself shares them; never reorders the file's vertices.
 // Throws MeshFileError.
+// PLY and OBJ are parsed here, not by assimp: coordinates keep every bit of the file (assimp
+// stores floats), vertices keep the file's order and count, and PLY header counts are checked
+// against the file size before anything is allocated. STL (whose triangles carry their own
+// corner copies) is welded by exact position, numbered in order of first use. Other formats
+// (glTF/GLB, FBX, DAE, 3DS, OFF, ...) go through assimp in float precision; all meshes of the
+// scene are joined, each placed by its node transform.
 PLANNER_API ImportedMesh readMesh(const std::string& path, const ImportOptions& options = {});
 
 // Writes `mesh` (given in decimetres) in `unit` (so the file's 1 = one `unit`), stating the

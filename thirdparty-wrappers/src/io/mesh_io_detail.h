@@ -1,0 +1,48 @@
+#pragma once
+// Internals of planner_io shared by its readers and writers; not installed, not public.
+#include <optional>
+#include <string>
+
+#include "planner/io/mesh_io.h"
+
+namespace planner::io::detail {
+
+// What a format reader hands back, in the file's own coordinates (no unit applied yet).
+struct ParsedMesh {
+    TriMesh mesh;
+    std::string format;
+    std::optional<LengthUnit> statedUnit;
+};
+
+// `bytes` is the whole file; `name` is what error messages call it.
+ParsedMesh readPly(const std::string& name, const std::string& bytes);
+ParsedMesh readObj(const std::string& name, const std::string& bytes);
+// Everything else goes through assimp, which opens `path` itself (glTF pulls in its .bin).
+ParsedMesh readWithAssimp(const std::string& path, const std::string& extension);
+
+// Merges vertices whose coordinates are bitwise equal, numbering the survivors in order of
+// first appearance. For formats (STL) whose triangles carry their own copies of each corner.
+TriMesh weldIdenticalVertices(const TriMesh& soup);
+
+// Throws MeshFileError "<name>: vertex 12 has a non-finite coordinate (nan, 0, 1)" or
+// "<name>: triangle 7 refers to vertex 99 but there are only 40 vertices".
+void validateMesh(const std::string& name, const TriMesh& mesh);
+
+std::string encodePly(const TriMesh& fileCoordinates, LengthUnit unit, double scale);
+std::string encodeStl(const std::string& name, const TriMesh& fileCoordinates, LengthUnit unit,
+                      double scale);
+std::string encodeObj(const TriMesh& fileCoordinates, LengthUnit unit, double scale);
+
+// Writes PATH.tmp-XXXXXX beside `path`, fsyncs it, renames it over `path`, fsyncs the folder.
+void writeFileAtomically(const std::string& path, const std::string& bytes);
+
+// "comment unit mm" style lines carry a unit name; nullopt where the text is no unit we know.
+std::optional<LengthUnit> unitFromStatement(const std::string& text);
+
+// Lower-case extension without the dot ("" when there is none).
+std::string lowerExtension(const std::string& path);
+
+// Shortest text that reads back to exactly `value` (locale-independent, unlike printf).
+std::string formatExact(double value);
+
+}  // namespace planner::io::detail

@@ -1,0 +1,93 @@
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "mesh_io_detail.h"
+
+namespace planner::io {
+namespace {
+
+std::string readWholeFile(const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const auto status = fs::status(path, ec);
+    if (!fs::exists(status)) throw MeshFileError(path + ": no such file");
+    if (fs::is_directory(status)) throw MeshFileError(path + ": is a folder, not a mesh file");
+    // A device or pipe (/dev/zero) could be read forever.
+    if (!fs::is_regular_file(status)) throw MeshFileError(path + ": is not a regular file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw MeshFileError(path + ": cannot be opened (" + std::strerror(errno) + ")");
+    std::ostringstream content;
+    content << in.rdbuf();
+    if (in.bad()) throw MeshFileError(path + ": cannot be read");
+    return content.str();
+}
+
+bool startsWithPlyMagic(const std::string& bytes) {
+    return bytes.size() >= 4 && bytes.compare(0, 3, "ply") == 0 && (bytes[3] == '\n' || bytes[3] == '\r');
+}
+
+// assimp says only "Failed to determine STL storage representation" for a cut binary STL.
+void checkBinaryStlSize(const std::string& path, const std::string& bytes) {
+    if (bytes.compare(0, 5, "solid") == 0) return;  // ASCII (or a binary one assimp sorts out)
+    if (bytes.size() < 84)
+        throw MeshFileError(path + ": too short for a binary STL header (" + std::to_string(bytes.size()) +
+                            " bytes; truncated file?)");
+    std::uint32_t count = 0;
+    std::memcpy(&count, bytes.data() + 80, 4);
+    if constexpr (__BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__) count = __builtin_bswap32(count);
+    const std::uint64_t needed = 84 + 50ull * count;
+    if (bytes.size() < needed)
+        throw MeshFileError(path + ": binary STL announces " + std::to_string(count) + " triangles (" +
+                            std::to_string(needed) + " bytes) but the file has " +
+                            std::to_string(bytes.size()) + " bytes (truncated file)");
+}
+
+// Our binary STL header says "... unit: mm"; other writers' headers may say anything.
+std::optional<LengthUnit> stlHeaderUnit(const std::string& bytes) {
+    const std::string header = bytes.substr(0, std::min<std::size_t>(80, bytes.size()));
+    const auto at = header.find("unit: ");
+    if (at == std::string::npos) return std::nullopt;
+    return detail::unitFromStatement(header.substr(at + 6));
+}
+
+}  // namespace
+
+ImportedMesh readMesh(const std::string& path, const ImportOptions& options) {
+    if (!std::isfinite(options.scale) || options.scale <= 0)
+        throw MeshFileError(path + ": the import scale must be a positive number, not " +
+                            detail::formatExact(options.scale));
+    const std::string bytes = readWholeFile(path);
+    if (bytes.empty()) throw MeshFileError(path + ": the file is empty");
+
+    const std::string extension = detail::lowerExtension(path);
+    detail::ParsedMesh parsed;
+    if (startsWithPlyMagic(bytes)) {
+        parsed = detail::readPly(path, bytes);
+    } else if (extension == "ply") {
+        throw MeshFileError(path + ": not a PLY file (it does not start with 'ply')");
+    } else if (extension == "obj") {
+        parsed = detail::readObj(path, bytes);
+    } else {
+        if (extension == "stl") checkBinaryStlSize(path, bytes);
+        parsed = detail::readWithAssimp(path, extension);
+        if (parsed.format == "stl") parsed.statedUnit = stlHeaderUnit(bytes);
+    }
+    detail::validateMesh(path, parsed.mesh);
+
+    ImportedMesh imported;
+    imported.format = parsed.format;
+    imported.statedUnit = parsed.statedUnit;
+    const LengthUnit unit = options.useStatedUnit && parsed.statedUnit ? *parsed.statedUnit : options.unit;
+    imported.toDecimetres = lengthFactor(unit, LengthUnit::Decimetre) * options.scale;
+    imported.mesh = std::move(parsed.mesh);
+    // Skipping the identity keeps decimetre files bit-exact.
+    if (imported.toDecimetres != 1.0) imported.mesh.V *= imported.toDecimetres;
+    return imported;
+}
+
+}  // namespace planner::io
