@@ -52,7 +52,9 @@ struct SolveOptions {
     int threads = 1;                  // accepted, unused: every solver is single-threaded (deterministic)
     double volumeTolerance = 1e-6;    // |V - Vt| / max(|dV|, tiny) to stop at (all solvers)
     // PBD / XPBD only:
-    double timeStep = 1.0 / 60.0;     // s, fixed
+    double timeStep = 0.0;            // s, fixed; 0 = automatic: 0.5 sqrt(mean mass / k), the time scale of
+                                      // one spring. XPBD's fixed point is biased by O(dt^2) (unconverged
+                                      // inner sweeps), so a quasi-static solve wants dt near that scale
     int iterationsPerStep = 4;        // constraint sweeps per step
     double damping = 0.05;            // [0,1], applied in the last velocity update
     int stabilisationPasses = 10;     // constraint-only projections before the run

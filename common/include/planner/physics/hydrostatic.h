@@ -1,0 +1,39 @@
+#pragma once
+// Hydrostatic pressure of the fluid that fills a closed mesh (the source system's pressure model):
+//   F_i = rho * |g| * h_i * A_i   along gravity,
+// A_i = a third of the area of the triangles around i, h_i = the length of the fluid column above
+// i: the distance along -g to the first triangle of the closed mesh itself that the upward ray
+// leaves the interior through (a hit on a downward-facing triangle means the ray runs outside:
+// h = 0). The ray query uses a uniform 2D grid over the plane orthogonal to gravity, rebuilt per
+// call (O(#F) build, O(1) expected per query), not the thesis's nearest-vertex shortcut.
+#include <vector>
+
+#include "planner/export.h"
+#include "planner/mesh.h"
+
+namespace planner::physics {
+
+// Upward ray casts against the triangles of one mesh, for one gravity direction.
+class PLANNER_API UpwardRayCaster {
+public:
+    // V #V x 3, F #F x 3; up: any non-zero vector (normalised here).
+    UpwardRayCaster(const Vertices& V, const Triangles& F, const Vec3& up);
+    // Height of the fluid column above vertex `vertex` (triangles around it are skipped); 0 if the
+    // ray leaves the mesh to the outside or hits nothing.
+    double columnHeight(int vertex) const;
+
+private:
+    const Vertices& V_;
+    const Triangles& F_;
+    Vec3 up_, e1_, e2_;
+    double minU_ = 0, minV_ = 0, cell_ = 1;
+    int nu_ = 1, nv_ = 1;
+    std::vector<int> cellStart_, cellTris_;
+};
+
+// V #V x 3, F #F x 3, areas #V (vertexAreas). forces (out) #V x 3, N. density kg/m^3, gravity m/s^2.
+// Zero forces when density or gravity is zero.
+PLANNER_API void hydrostaticForces(const Vertices& V, const Triangles& F, const Eigen::VectorXd& areas,
+                                   double density, const Vec3& gravity, Vertices& forces);
+
+}  // namespace planner::physics

@@ -1,0 +1,289 @@
+#include "planner/physics/particle_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "planner/physics/collisions.h"
+#include "planner/physics/constraints.h"
+#include "planner/physics/hydrostatic.h"
+#include "planner/physics/mesh_edges.h"
+#include "planner/physics/vertex_areas.h"
+
+namespace planner::physics {
+
+const char* passName(Pass pass) {
+    switch (pass) {
+        case Pass::ExternalForces: return "external-forces";
+        case Pass::HydrostaticPressure: return "hydrostatic-pressure";
+        case Pass::Predict: return "predict";
+        case Pass::CollisionGrid: return "collision-grid";
+        case Pass::ParticleParticle: return "particle-particle";
+        case Pass::ParticleTriangle: return "particle-triangle";
+        case Pass::Planes: return "planes";
+        case Pass::Distance: return "distance";
+        case Pass::Volume: return "volume";
+        case Pass::UpdateVelocities: return "update-velocities";
+    }
+    return "?";
+}
+
+ParticleSystem::ParticleSystem(StepSettings settings) : settings_(settings) {}
+
+int ParticleSystem::addMesh(ParticleMesh m) {
+    const Eigen::Index n = m.x.rows();
+    if (m.v.rows() == 0) m.v.setZero(n, 3);
+    if (m.v.rows() != n) throw std::invalid_argument("ParticleMesh: velocities must have one row per particle");
+    if (m.invMass.size() != n) throw std::invalid_argument("ParticleMesh: invMass must have one entry per particle");
+    if (m.F.size() && (m.F.minCoeff() < 0 || m.F.maxCoeff() >= n))
+        throw std::invalid_argument("ParticleMesh: a triangle refers to a particle that does not exist");
+    if (m.edges.empty() && m.F.rows()) m.edges = uniqueEdges(m.F);
+    for (const auto& e : m.edges)
+        if (e[0] < 0 || e[1] < 0 || e[0] >= n || e[1] >= n)
+            throw std::invalid_argument("ParticleMesh: an edge refers to a particle that does not exist");
+    if (m.restLength.size() == 0) {
+        m.restLength.resize(Eigen::Index(m.edges.size()));
+        for (size_t e = 0; e < m.edges.size(); ++e)
+            m.restLength(Eigen::Index(e)) = (m.x.row(m.edges[e][0]) - m.x.row(m.edges[e][1])).norm();
+    }
+    if (m.restLength.size() != Eigen::Index(m.edges.size()))
+        throw std::invalid_argument("ParticleMesh: restLength must have one entry per edge");
+    if (!m.x.allFinite() || !m.invMass.allFinite() || (m.invMass.array() < 0).any())
+        throw std::invalid_argument("ParticleMesh: positions and inverse masses must be finite, masses >= 0");
+    meshes_.push_back(std::move(m));
+    const ParticleMesh& added = meshes_.back();
+    predicted_.push_back(added.x);
+    hydro_.emplace_back(Vertices::Zero(n, 3));
+    lambdaEdges_.emplace_back(Eigen::VectorXd::Zero(Eigen::Index(added.edges.size())));
+    areas_.push_back(vertexAreas(added.x, added.F));
+    lambdaVolume_.push_back(0.0);
+    return int(meshes_.size()) - 1;
+}
+
+void ParticleSystem::setParticles(Particles p) {
+    if (p.v.rows() == 0) p.v.setZero(p.x.rows(), 3);
+    if (p.v.rows() != p.x.rows()) throw std::invalid_argument("Particles: velocities must match positions");
+    if (!(p.radius > 0.0) || !(p.mass > 0.0)) throw std::invalid_argument("Particles: radius and mass must be > 0");
+    particles_ = std::move(p);
+}
+
+void ParticleSystem::addPlane(const Plane& plane) {
+    Plane p = plane;
+    const double n = p.normal.norm();
+    if (!(n > 0.0)) throw std::invalid_argument("Plane: the normal must be non-zero");
+    p.normal /= n;
+    p.offset /= n;
+    planes_.push_back(p);
+}
+
+std::vector<Pass> ParticleSystem::pipeline() const {
+    const bool haveParticles = particles_.x.rows() > 0;
+    bool anyHydro = false, anyClosed = false, anyEdges = false, anyMeshPlanes = false, anyMeshCollider = false;
+    for (const auto& m : meshes_) {
+        anyHydro |= m.closed && m.fluidDensity != 0.0 && settings_.gravity.squaredNorm() > 0.0;
+        anyClosed |= m.closed;
+        anyEdges |= !m.edges.empty();
+        anyMeshPlanes |= m.collidesWithPlanes;
+        anyMeshCollider |= m.collidesWithParticles && m.F.rows() > 0;
+    }
+    std::vector<Pass> passes = {Pass::ExternalForces};
+    if (anyHydro) passes.push_back(Pass::HydrostaticPressure);
+    passes.push_back(Pass::Predict);
+    if (haveParticles) passes.push_back(Pass::CollisionGrid);
+    if (haveParticles && particles_.x.rows() > 1) passes.push_back(Pass::ParticleParticle);
+    if (haveParticles && anyMeshCollider) passes.push_back(Pass::ParticleTriangle);
+    if (!planes_.empty() && (haveParticles || anyMeshPlanes)) passes.push_back(Pass::Planes);
+    if (anyEdges) passes.push_back(Pass::Distance);
+    if (anyClosed) passes.push_back(Pass::Volume);
+    passes.push_back(Pass::UpdateVelocities);
+    return passes;
+}
+
+void ParticleSystem::projectMeshConstraints(size_t mi, bool xpbd, double dt) {
+    ParticleMesh& m = meshes_[mi];
+    Vertices& p = predicted_[mi];
+    const double maxC = settings_.maxCorrection;
+    Vec3 d1, d2;
+    if (!m.edges.empty()) {
+        const double alphaTilde = m.edgeCompliance / (dt * dt);
+        Eigen::VectorXd& lam = lambdaEdges_[mi];
+        for (size_t e = 0; e < m.edges.size(); ++e) {
+            const int i = m.edges[e][0], j = m.edges[e][1];
+            const double wi = m.invMass(i), wj = m.invMass(j);
+            if (wi + wj == 0.0) continue;
+            const Vec3 pi = p.row(i), pj = p.row(j);
+            bool ok;
+            if (xpbd) {
+                double dl;
+                ok = projectDistanceXpbd(pi, pj, wi, wj, m.restLength(Eigen::Index(e)), alphaTilde, lam(Eigen::Index(e)),
+                                         d1, d2, dl);
+                if (ok) lam(Eigen::Index(e)) += dl;
+            } else {
+                ok = projectDistancePbd(pi, pj, wi, wj, m.restLength(Eigen::Index(e)), m.edgeStiffness, d1, d2);
+            }
+            if (!ok) continue;
+            clampCorrection(d1, maxC);
+            clampCorrection(d2, maxC);
+            p.row(i) += d1.transpose();
+            p.row(j) += d2.transpose();
+        }
+    }
+    if (m.closed) {
+        const Vec3 origin = m.x.row(0);
+        const double C = volumeConstraint(p, m.F, m.targetVolume, gradScratch_, origin);
+        double dl;
+        const double alphaTilde = xpbd ? m.volumeCompliance / (dt * dt) : 0.0;
+        if (volumeDeltaLambda(C, gradScratch_, m.invMass, alphaTilde, xpbd ? lambdaVolume_[mi] : 0.0,
+                              xpbd ? 1.0 : m.volumeStiffness, dl)) {
+            lambdaVolume_[mi] += dl;
+            for (Eigen::Index i = 0; i < p.rows(); ++i) {
+                if (m.invMass(i) == 0.0) continue;
+                Vec3 d = (m.invMass(i) * dl) * gradScratch_.row(i).transpose();
+                clampCorrection(d, maxC);
+                p.row(i) += d.transpose();
+            }
+        }
+    }
+}
+
+void ParticleSystem::stabilise(int passes) {
+    for (size_t m = 0; m < meshes_.size(); ++m) predicted_[m] = meshes_[m].x;
+    for (int k = 0; k < passes; ++k) {
+        for (size_t m = 0; m < meshes_.size(); ++m) {
+            std::fill(lambdaEdges_[m].data(), lambdaEdges_[m].data() + lambdaEdges_[m].size(), 0.0);
+            lambdaVolume_[m] = 0.0;
+            projectMeshConstraints(m, false, settings_.dt);
+        }
+    }
+    for (size_t m = 0; m < meshes_.size(); ++m)
+        if (predicted_[m].allFinite()) meshes_[m].x = predicted_[m];
+}
+
+StepStats ParticleSystem::step() {
+    StepStats stats;
+    const auto passes = pipeline();
+    auto has = [&](Pass p) { return std::find(passes.begin(), passes.end(), p) != passes.end(); };
+    const double dt = settings_.dt;
+    const Vec3 g = settings_.gravity;
+    const bool xpbd = settings_.model == ConstraintModel::Xpbd;
+    const bool hydro = has(Pass::HydrostaticPressure);
+    // External forces: gravity for everything that moves, hydrostatic pressure at the start positions.
+    for (size_t mi = 0; mi < meshes_.size(); ++mi) {
+        ParticleMesh& m = meshes_[mi];
+        if (hydro && m.closed && m.fluidDensity != 0.0) {
+            areas_[mi] = vertexAreas(m.x, m.F);
+            hydrostaticForces(m.x, m.F, areas_[mi], m.fluidDensity, g, hydro_[mi]);
+        }
+        for (Eigen::Index i = 0; i < m.x.rows(); ++i) {
+            const double w = m.invMass(i);
+            if (w == 0.0) continue;
+            Vec3 a = g;
+            if (hydro && m.closed && m.fluidDensity != 0.0) a += w * hydro_[mi].row(i).transpose();
+            m.v.row(i) += dt * a.transpose();
+        }
+        predicted_[mi] = m.x + dt * m.v;
+        lambdaEdges_[mi].setZero();
+        lambdaVolume_[mi] = 0.0;
+    }
+    Particles& P = particles_;
+    const Eigen::Index np = P.x.rows();
+    if (np) {
+        P.v.rowwise() += (dt * g).transpose();
+        particlePredicted_ = P.x + dt * P.v;
+    }
+    // Collision constraints, generated once per step from the predicted positions.
+    HashGrid grid;
+    particlePairs_.clear();
+    particleTriangles_.clear();
+    const double margin = 0.5 * P.radius;
+    if (has(Pass::CollisionGrid)) grid.build(particlePredicted_, 2.0 * P.radius + margin);
+    if (has(Pass::ParticleParticle)) findParticlePairs(particlePredicted_, P.radius, margin, grid, particlePairs_);
+    if (has(Pass::ParticleTriangle)) {
+        for (size_t mi = 0; mi < meshes_.size(); ++mi)
+            if (meshes_[mi].collidesWithParticles)
+                findParticleTriangles(particlePredicted_, P.radius, margin, grid, predicted_[mi], meshes_[mi].F,
+                                      int(mi), particleTriangles_);
+    }
+    stats.contacts = int(particlePairs_.size() + particleTriangles_.size());
+    const bool planes = has(Pass::Planes);
+    const double wp = 1.0 / P.mass;
+    Vec3 d1, d2, d3, d4;
+    for (int it = 0; it < settings_.iterations; ++it) {
+        // Collisions first, then the meshes' own constraints (the source system's order).
+        for (const auto& pr : particlePairs_)
+            if (projectParticleParticle(particlePredicted_.row(pr[0]), particlePredicted_.row(pr[1]), wp, wp,
+                                        2.0 * P.radius, d1, d2)) {
+                particlePredicted_.row(pr[0]) += settings_.collisionStiffness * d1.transpose();
+                particlePredicted_.row(pr[1]) += settings_.collisionStiffness * d2.transpose();
+            }
+        for (const auto& pt : particleTriangles_) {
+            ParticleMesh& m = meshes_[size_t(pt[1])];
+            Vertices& X = predicted_[size_t(pt[1])];
+            const int a = m.F(pt[2], 0), b = m.F(pt[2], 1), c = m.F(pt[2], 2);
+            if (projectParticleTriangle(particlePredicted_.row(pt[0]), X.row(a), X.row(b), X.row(c), wp,
+                                        Vec3(m.invMass(a), m.invMass(b), m.invMass(c)), P.radius, d1, d2, d3, d4)) {
+                particlePredicted_.row(pt[0]) += d1.transpose();
+                X.row(a) += d2.transpose();
+                X.row(b) += d3.transpose();
+                X.row(c) += d4.transpose();
+            }
+        }
+        if (planes) {
+            for (const Plane& pl : planes_) {
+                for (Eigen::Index i = 0; i < np; ++i)
+                    if (projectPlane(particlePredicted_.row(i), pl.normal, pl.offset, P.radius, d1))
+                        particlePredicted_.row(i) += d1.transpose();
+                for (size_t mi = 0; mi < meshes_.size(); ++mi) {
+                    if (!meshes_[mi].collidesWithPlanes) continue;
+                    Vertices& X = predicted_[mi];
+                    for (Eigen::Index i = 0; i < X.rows(); ++i)
+                        if (meshes_[mi].invMass(i) > 0.0 && projectPlane(X.row(i), pl.normal, pl.offset, 0.0, d1))
+                            X.row(i) += d1.transpose();
+                }
+            }
+        }
+        for (size_t mi = 0; mi < meshes_.size(); ++mi) projectMeshConstraints(mi, xpbd, dt);
+    }
+    // Velocity update, damping, commit; a non-finite result is discarded (the guard).
+    const double keep = 1.0 - std::clamp(settings_.damping, 0.0, 1.0);
+    bool finite = particlePredicted_.rows() == 0 || particlePredicted_.allFinite();
+    for (const auto& p : predicted_) finite = finite && p.allFinite();
+    if (!finite) {
+        stats.finite = false;
+        for (auto& m : meshes_) m.v.setZero();
+        if (np) P.v.setZero();
+        return stats;
+    }
+    for (size_t mi = 0; mi < meshes_.size(); ++mi) {
+        ParticleMesh& m = meshes_[mi];
+        for (Eigen::Index i = 0; i < m.x.rows(); ++i) {
+            if (m.invMass(i) == 0.0) continue;  // fixed particles are never written: bitwise constant
+            const Vec3 dx = predicted_[mi].row(i) - m.x.row(i);
+            stats.positionChange += dx.cwiseAbs().sum();
+            m.v.row(i) = (keep / dt) * dx.transpose();
+            m.x.row(i) = predicted_[mi].row(i);
+        }
+    }
+    if (np) {
+        stats.positionChange += (particlePredicted_ - P.x).cwiseAbs().sum();
+        P.v = (keep / dt) * (particlePredicted_ - P.x);
+        P.x = particlePredicted_;
+    }
+    return stats;
+}
+
+double ParticleSystem::mechanicalEnergy() const {
+    double e = 0.0;
+    const Vec3 g = settings_.gravity;
+    for (const auto& m : meshes_)
+        for (Eigen::Index i = 0; i < m.x.rows(); ++i) {
+            if (m.invMass(i) == 0.0) continue;
+            const double mass = 1.0 / m.invMass(i);
+            e += 0.5 * mass * m.v.row(i).squaredNorm() - mass * g.dot(m.x.row(i).transpose());
+        }
+    for (Eigen::Index i = 0; i < particles_.x.rows(); ++i)
+        e += 0.5 * particles_.mass * particles_.v.row(i).squaredNorm() - particles_.mass * g.dot(particles_.x.row(i).transpose());
+    return e;
+}
+
+}  // namespace planner::physics

@@ -1,0 +1,417 @@
+// The direct quasi-static equilibrium solver:
+//   min E(x) = sum_e k/2 (|x_i - x_j| - L_e)^2 - f_ext . x   s.t.  V(x) = Vt,  x_fixed = X_fixed
+// by Newton on the KKT system [H  -g; -g^T  0] (H = Hessian of the Lagrangian E - p (V - Vt) over
+// the free coordinates, g = grad V). The single volume row is eliminated by a Schur complement: two
+// solves with one sparse LDL^T factorisation. Every iterate is pulled back onto V = Vt along grad V
+// (a second-order correction), so the merit function is the energy itself and the line search is
+// plain backtracking on E; full steps near the solution keep the convergence quadratic.
+// When H is not usable (factorisation fails, or the step is not a descent direction on the
+// constraint) the solver falls back to the PSD-projected spring Hessian plus a growing
+// Levenberg-Marquardt shift. The hydrostatic load is re-evaluated at every iterate (lagged).
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include "injection_prepared.h"
+#include "planner/physics/volume.h"
+
+namespace planner::physics::detail {
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+using Mat3 = Eigen::Matrix3d;
+
+Mat3 skew(const Vec3& v) {
+    Mat3 m;
+    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return m;
+}
+
+// The lower triangle of a 3x3-blocked symmetric matrix over the free vertices, with the position
+// of every block entry precomputed so that assembly is a scatter with no search or sort.
+class BlockPattern {
+public:
+    void build(int nFree, const std::vector<std::array<int, 2>>& pairs) {
+        n_ = nFree;
+        std::vector<Eigen::Triplet<double>> t;
+        t.reserve(size_t(nFree) * 6 + pairs.size() * 9);
+        for (int v = 0; v < nFree; ++v)
+            for (int b = 0; b < 3; ++b)
+                for (int a = b; a < 3; ++a) t.emplace_back(3 * v + a, 3 * v + b, 0.0);
+        for (const auto& p : pairs) {  // p[0] > p[1]
+            for (int b = 0; b < 3; ++b)
+                for (int a = 0; a < 3; ++a) t.emplace_back(3 * p[0] + a, 3 * p[1] + b, 0.0);
+        }
+        M.resize(3 * nFree, 3 * nFree);
+        M.setFromTriplets(t.begin(), t.end());
+        M.makeCompressed();
+        diag_.resize(size_t(nFree));
+        for (int v = 0; v < nFree; ++v)
+            for (int b = 0; b < 3; ++b) diag_[size_t(v)][size_t(b)] = find(3 * v + b, 3 * v + b);
+        slot_.clear();
+        off_.resize(pairs.size());
+        for (size_t s = 0; s < pairs.size(); ++s) {
+            slot_[key(pairs[s][0], pairs[s][1])] = int(s);
+            for (int b = 0; b < 3; ++b) off_[s][size_t(b)] = find(3 * pairs[s][0], 3 * pairs[s][1] + b);
+        }
+    }
+    int slotOf(int I, int J) const {  // I != J
+        const auto it = slot_.find(key(std::max(I, J), std::min(I, J)));
+        return it == slot_.end() ? -1 : it->second;
+    }
+    void zero() { std::fill(M.valuePtr(), M.valuePtr() + M.nonZeros(), 0.0); }
+    void addDiag(int I, const Mat3& B) {
+        double* v = M.valuePtr();
+        for (int b = 0; b < 3; ++b)
+            for (int a = b; a < 3; ++a) v[diag_[size_t(I)][size_t(b)] + (a - b)] += B(a, b);
+    }
+    // Adds B at block (row I, col J), I != J, `slot` = slotOf(I, J).
+    void addOff(int I, int J, int slot, const Mat3& B) {
+        double* v = M.valuePtr();
+        const auto& o = off_[size_t(slot)];
+        if (I > J) {
+            for (int b = 0; b < 3; ++b)
+                for (int a = 0; a < 3; ++a) v[o[size_t(b)] + a] += B(a, b);
+        } else {
+            for (int b = 0; b < 3; ++b)
+                for (int a = 0; a < 3; ++a) v[o[size_t(b)] + a] += B(b, a);
+        }
+    }
+    void shiftDiagonal(double mu) {
+        double* v = M.valuePtr();
+        for (int I = 0; I < n_; ++I)
+            for (int b = 0; b < 3; ++b) v[diag_[size_t(I)][size_t(b)]] += mu;
+    }
+    SpMat M;
+
+private:
+    static long long key(int a, int b) { return (long long)a << 32 | (unsigned)b; }
+    int find(int row, int col) const {
+        const int* outer = M.outerIndexPtr();
+        const int* inner = M.innerIndexPtr();
+        const int* p = std::lower_bound(inner + outer[col], inner + outer[col + 1], row);
+        return int(p - inner);
+    }
+    int n_ = 0;
+    std::vector<std::array<int, 3>> diag_;
+    std::vector<std::array<int, 3>> off_;
+    std::unordered_map<long long, int> slot_;
+};
+
+struct Newton {
+    const PreparedProblem& P;
+    const InjectionProblem& pb;
+    const SolveOptions& o;
+    Watch& watch;
+    int nf;
+    BlockPattern H;
+    std::vector<int> edgeSlot;                 // per spring, -1 if not both free
+    std::vector<std::array<int, 3>> triSlot;   // per triangle: slots of (0,1), (1,2), (2,0)
+    Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt;
+    bool analysed = false;
+    int totalIterations = 0;
+    int factorisations = 0;
+    std::vector<double> energies;
+
+    Newton(const PreparedProblem& p, const SolveOptions& opt, Watch& w)
+        : P(p), pb(*p.problem), o(opt), watch(w), nf(int(p.freeVertices.size())) {
+        std::vector<std::array<int, 2>> pairs;
+        auto addPair = [&](int a, int b) {
+            const int I = P.freeIndex[size_t(a)], J = P.freeIndex[size_t(b)];
+            if (I < 0 || J < 0 || I == J) return;
+            pairs.push_back({std::max(I, J), std::min(I, J)});
+        };
+        for (const auto& e : P.edges) addPair(e[0], e[1]);
+        const Triangles& F = pb.closed.F;
+        for (Eigen::Index t = 0; t < F.rows(); ++t)
+            for (int c = 0; c < 3; ++c) addPair(F(t, c), F(t, (c + 1) % 3));
+        std::sort(pairs.begin(), pairs.end());
+        pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+        H.build(nf, pairs);
+        edgeSlot.resize(P.edges.size());
+        for (size_t e = 0; e < P.edges.size(); ++e) {
+            const int I = P.freeIndex[size_t(P.edges[e][0])], J = P.freeIndex[size_t(P.edges[e][1])];
+            edgeSlot[e] = (I >= 0 && J >= 0 && I != J) ? H.slotOf(I, J) : -1;
+        }
+        triSlot.resize(size_t(F.rows()));
+        for (Eigen::Index t = 0; t < F.rows(); ++t)
+            for (int c = 0; c < 3; ++c) {
+                const int I = P.freeIndex[size_t(F(t, c))], J = P.freeIndex[size_t(F(t, (c + 1) % 3))];
+                triSlot[size_t(t)][size_t(c)] = (I >= 0 && J >= 0 && I != J) ? H.slotOf(I, J) : -1;
+            }
+    }
+
+    // H = K(x) - p Hess V(x) (+ mu I). projected: spring blocks with their negative transverse part
+    // dropped (PSD), for compressed springs.
+    void assemble(const Vertices& x, double p, bool projected, double mu) {
+        H.zero();
+        const double k = pb.stiffness;
+        for (size_t e = 0; e < P.edges.size(); ++e) {
+            const int i = P.edges[e][0], j = P.edges[e][1];
+            const int I = P.freeIndex[size_t(i)], J = P.freeIndex[size_t(j)];
+            if (I < 0 && J < 0) continue;
+            const Vec3 d = x.row(i) - x.row(j);
+            const double l = d.norm();
+            Mat3 B;
+            if (l > 1e-14) {
+                const Vec3 n = d / l;
+                double c = 1.0 - P.rest(Eigen::Index(e)) / l;
+                if (projected) c = std::max(c, 0.0);
+                B = k * (n * n.transpose() + c * (Mat3::Identity() - n * n.transpose()));
+            } else {
+                B = k * Mat3::Identity();  // zero-length edge: isotropic stiffness, no direction to prefer
+            }
+            if (I >= 0) H.addDiag(I, B);
+            if (J >= 0) H.addDiag(J, B);
+            if (edgeSlot[e] >= 0) H.addOff(I, J, edgeSlot[e], -B);
+        }
+        if (p != 0.0) {
+            const Triangles& F = pb.closed.F;
+            for (Eigen::Index t = 0; t < F.rows(); ++t) {
+                for (int c = 0; c < 3; ++c) {
+                    const int s = triSlot[size_t(t)][size_t(c)];
+                    if (s < 0) continue;
+                    // d2V / dp_a dp_b = -[p_c]x / 6 for (a, b, c) in cyclic order.
+                    const int a = F(t, c), b = F(t, (c + 1) % 3), cc = F(t, (c + 2) % 3);
+                    const Vec3 pc = x.row(cc).transpose() - P.origin;
+                    H.addOff(P.freeIndex[size_t(a)], P.freeIndex[size_t(b)], s, (p / 6.0) * skew(pc));
+                }
+            }
+        }
+        if (mu > 0.0) H.shiftDiagonal(mu);
+    }
+
+    void toFree(const Vertices& G, Eigen::VectorXd& g) const {
+        g.resize(3 * nf);
+        for (int I = 0; I < nf; ++I) g.segment<3>(3 * I) = G.row(P.freeVertices[size_t(I)]).transpose();
+    }
+    void addFree(Vertices& x, const Eigen::VectorXd& d, double s) const {
+        for (int I = 0; I < nf; ++I) x.row(P.freeVertices[size_t(I)]) += s * d.segment<3>(3 * I).transpose();
+    }
+
+    // Pull x back onto V = target along grad V (free vertices only). False if |grad V| ~ 0.
+    bool restore(Vertices& x, double target) const {
+        Vertices gV;
+        Eigen::VectorXd g;
+        for (int it = 0; it < 8; ++it) {
+            const double V = closedVolumeGradient(x, pb.closed.F, gV, P.origin);
+            const double c = V - target;
+            if (std::abs(c) <= 1e-14 * P.volumeScale) return true;
+            toFree(gV, g);
+            const double gg = g.squaredNorm();
+            if (!(gg > 1e-30 * std::pow(P.meanRest, 4))) return false;
+            addFree(x, g, -c / gg);
+        }
+        return std::abs(closedVolume(x, pb.closed.F, P.origin) - target) <= 1e-10 * P.volumeScale;
+    }
+
+    // Membrane predictor: a k-weighted graph Laplacian pushed by grad V, scaled to reach the target.
+    void predict(Vertices& x, double target) const {
+        if (nf == 0) return;
+        std::vector<Eigen::Triplet<double>> t;
+        const double k = pb.stiffness;
+        for (size_t e = 0; e < P.edges.size(); ++e) {
+            const int I = P.freeIndex[size_t(P.edges[e][0])], J = P.freeIndex[size_t(P.edges[e][1])];
+            if (I >= 0) t.emplace_back(I, I, k);
+            if (J >= 0) t.emplace_back(J, J, k);
+            if (I >= 0 && J >= 0 && I != J) t.emplace_back(I, J, -k), t.emplace_back(J, I, -k);
+        }
+        for (int I = 0; I < nf; ++I) t.emplace_back(I, I, 1e-9 * k);  // free-floating parts stay solvable
+        SpMat L(nf, nf);
+        L.setFromTriplets(t.begin(), t.end());
+        Eigen::SimplicialLDLT<SpMat> solver(L);
+        if (solver.info() != Eigen::Success) return;
+        Vertices gV;
+        const double V = closedVolumeGradient(x, pb.closed.F, gV, P.origin);
+        Eigen::MatrixXd G(nf, 3);
+        for (int I = 0; I < nf; ++I) G.row(I) = gV.row(P.freeVertices[size_t(I)]);
+        const Eigen::MatrixXd U = solver.solve(G);
+        if (!U.allFinite()) return;
+        const double slope = (U.array() * G.array()).sum();
+        if (!(slope > 0.0)) return;
+        // V(x + s U) is a cubic in s: a few secant/Newton steps from the linear guess.
+        double s = (target - V) / slope;
+        Vertices y = x;
+        for (int it = 0; it < 20; ++it) {
+            y = x;
+            for (int I = 0; I < nf; ++I) y.row(P.freeVertices[size_t(I)]) += s * U.row(I);
+            Vertices gy;
+            const double Vy = closedVolumeGradient(y, pb.closed.F, gy, P.origin);
+            double dVds = 0.0;
+            for (int I = 0; I < nf; ++I) dVds += gy.row(P.freeVertices[size_t(I)]).dot(U.row(I));
+            const double c = Vy - target;
+            if (std::abs(c) <= 1e-12 * P.volumeScale || !(std::abs(dVds) > 0.0)) break;
+            s -= std::clamp(c / dVds, -std::abs(s) - 1.0, std::abs(s) + 1.0);
+        }
+        if (y.allFinite()) x = y;
+    }
+
+    enum class Outcome { Converged, Stalled, Infeasible, Cancelled, TimeLimit, IterationLimit };
+
+    Outcome run(Vertices& x, double target, double tol, double volTol, int maxIter, double& lastResidual) {
+        const double k = pb.stiffness;
+        const double eScale = k * P.meanRest * P.meanRest * std::max(1, nf);
+        Vertices fext, gE, gV, xTry;
+        Eigen::VectorXd r, g, a, b, dx;
+        bool haveFactor = false;
+        double prevRes = 1e300;
+        int level = 0;  // 0 exact Hessian; >= 1 projected springs + mu = k * 10^(2 level - 10)
+        double res0 = -1.0;
+        for (int iter = 0; iter < maxIter; ++iter, ++totalIterations) {
+            if (watch.cancelled()) return Outcome::Cancelled;
+            if (watch.outOfTime()) return Outcome::TimeLimit;
+            externalLoad(P, x, fext);
+            const double E = energyAndGradient(P, x, fext, gE);
+            const double V = closedVolumeGradient(x, pb.closed.F, gV, P.origin);
+            toFree(gE, r);
+            toFree(gV, g);
+            const double gg = g.squaredNorm();
+            if (!(gg > 0.0) || !std::isfinite(gg)) return Outcome::Stalled;  // |grad V| = 0: degenerate
+            const double p = g.dot(r) / gg;
+            r -= p * g;  // r = grad E - p grad V
+            double fn = 0.0;
+            for (int i : P.freeVertices) fn += fext.row(i).squaredNorm();
+            const double res = r.norm() / (std::sqrt(fn) + k * P.meanRest * std::sqrt(double(std::max(1, nf))));
+            const double c = V - target;
+            lastResidual = res;
+            if (!std::isfinite(res) || !std::isfinite(E)) return Outcome::Stalled;
+            if (res0 < 0) res0 = res;
+            energies.push_back(E);
+            watch.progress({progressFraction(res0, res, tol), totalIterations, res, V});
+            if (res <= tol && std::abs(c) <= volTol * P.volumeScale) return Outcome::Converged;
+            if (maxStrain(P, x) > 10.0 * pb.maxStrain && iter > 3) return Outcome::Infeasible;
+
+            bool accepted = false;
+            double alpha = 1.0;
+            // Chord steps: in the final, fast phase the last factorisation (of a nearby Hessian)
+            // is reused; the factorisation is ~90 % of the cost of an iteration.
+            bool reuse = haveFactor && res < 0.1 * prevRes && res < 1e-4;
+            prevRes = res;
+            for (; level <= 8 && !accepted; reuse ? (void)(reuse = false) : (void)++level) {
+                if (watch.cancelled()) return Outcome::Cancelled;
+                if (!reuse) {
+                    const double mu = level == 0 ? 0.0 : k * std::pow(10.0, 2.0 * level - 10.0);
+                    assemble(x, p, level > 0, mu);
+                    if (!analysed) {
+                        ldlt.analyzePattern(H.M);
+                        analysed = true;
+                    }
+                    ldlt.factorize(H.M);
+                    haveFactor = ldlt.info() == Eigen::Success;
+                    ++factorisations;
+                    if (!haveFactor) continue;
+                }
+                a = ldlt.solve(r);
+                b = ldlt.solve(g);
+                const double gb = g.dot(b);
+                if (!a.allFinite() || !b.allFinite() || !(std::abs(gb) > 1e-300)) continue;
+                const double dp = (g.dot(a) - c) / gb;
+                dx = -a + dp * b;  // tangent to V = target up to the linearised volume error c
+                const double D = r.dot(dx);
+                if (!(D < 0.0)) continue;  // not a descent direction on the constraint
+                // Clamp: no vertex moves by more than a quarter of the model's size in one step.
+                double maxMove = 0.0;
+                for (int I = 0; I < nf; ++I) maxMove = std::max(maxMove, dx.segment<3>(3 * I).norm());
+                const double limit = 0.25 * (pb.closed.V.colwise().maxCoeff() - pb.closed.V.colwise().minCoeff()).norm();
+                alpha = maxMove > limit ? limit / maxMove : 1.0;
+                for (int ls = 0; ls < 30; ++ls, alpha *= 0.5) {
+                    xTry = x;
+                    addFree(xTry, dx, alpha);
+                    if (!restore(xTry, target) || !xTry.allFinite()) continue;
+                    const double Et = energy(P, xTry, fext);
+                    if (Et <= E + 1e-4 * alpha * D || (alpha == 1.0 && Et - E <= 1e-13 * eScale)) {
+                        accepted = true;
+                        break;
+                    }
+                    if (Et - E <= 1e-13 * eScale && alpha * maxMove < 1e-12 * P.meanRest) break;
+                }
+                if (accepted) break;
+            }
+            if (!accepted) return Outcome::Stalled;
+            x = xTry;
+            level = std::max(0, level - 2);  // try a better model again next time
+        }
+        return Outcome::IterationLimit;
+    }
+};
+
+}  // namespace
+
+SolveResult solveEquilibrium(const InjectionProblem& pb, const SolveOptions& o) {
+    const PreparedProblem P = prepare(pb);
+    Watch watch(o);
+    SolveResult res;
+    Newton newton(P, o, watch);
+    Vertices x = pb.closed.V;
+    double lastRes = 0.0;
+    using O = Newton::Outcome;
+    O out = O::Converged;
+    if (!newton.nf) {
+        out = O::Converged;
+    } else {
+        newton.predict(x, pb.targetVolume);
+        if (!newton.restore(x, pb.targetVolume)) {
+            x = pb.closed.V;
+            out = O::Stalled;
+        } else {
+            out = newton.run(x, pb.targetVolume, o.tolerance, o.volumeTolerance, o.maxIterations, lastRes);
+        }
+        if (out == O::Stalled) {
+            // A big volume change from the rest state: ramp the target in load steps.
+            x = pb.closed.V;
+            newton.energies.clear();
+            const int steps = 4;
+            for (int j = 1; j <= steps && (out = O::Converged, true); ++j) {
+                const double t = P.V0 + P.dV * j / steps;
+                newton.predict(x, t);
+                if (!newton.restore(x, t)) {
+                    out = O::Stalled;
+                    break;
+                }
+                out = newton.run(x, t, j == steps ? o.tolerance : std::max(o.tolerance, 1e-4),
+                                 j == steps ? o.volumeTolerance : 1e-3, o.maxIterations, lastRes);
+                if (out != O::Converged) break;
+            }
+        }
+    }
+    res.x = x;
+    res.iterations = newton.totalIterations;
+    res.energyHistory = newton.energies;
+    const Residual r = staticResidual(P, x);
+    res.residual = r.value;
+    res.volume = r.volume;
+    res.pressure = r.pressure;
+    res.maxStrain = maxStrain(P, x);
+    switch (out) {
+        case O::Converged:
+            res.status = res.maxStrain > pb.maxStrain ? SolveStatus::Infeasible : SolveStatus::Converged;
+            break;
+        case O::Infeasible: res.status = SolveStatus::Infeasible; break;
+        case O::Cancelled: res.status = SolveStatus::Cancelled, res.message = "Cancelled."; break;
+        case O::TimeLimit:
+            res.status = SolveStatus::TimeLimit;
+            res.message = "The time budget ran out before the solver converged.";
+            break;
+        case O::IterationLimit:
+            res.status = SolveStatus::IterationLimit;
+            res.message = "The iteration limit was reached before the solver converged.";
+            break;
+        case O::Stalled:
+            res.status = res.maxStrain > pb.maxStrain ? SolveStatus::Infeasible : SolveStatus::Diverged;
+            res.message = "The equilibrium solver could not make progress (degenerate or inverted geometry?).";
+            break;
+    }
+    if (res.status == SolveStatus::Infeasible) res.message = infeasibleMessage(P, res.maxStrain);
+    if ((out == O::TimeLimit || out == O::IterationLimit) && res.maxStrain > pb.maxStrain) {
+        res.status = SolveStatus::Infeasible;
+        res.message = infeasibleMessage(P, res.maxStrain);
+    }
+    res.seconds = watch.seconds();
+    watch.finalProgress({1.0, res.iterations, res.residual, res.volume});
+    return res;
+}
+
+}  // namespace planner::physics::detail
