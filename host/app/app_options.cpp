@@ -7,7 +7,7 @@ namespace planner::app {
 
 const char* usageText() {
     return "usage: planner [--model FILE [--units mm|cm|dm|m] [--scale S]] [--session FILE]\n"
-           "               [--module ID] [--script SCRIPT.json] [--screenshot OUT.png]\n"
+           "               [--module ID] [--script SCRIPT.json] [--save-session FILE] [--screenshot OUT.png]\n"
            "       planner --panel-server [--port N] [--module ID] [--model FILE --units U --scale S]\n"
            "  --screenshot  render, write the whole window as PNG and exit (runs --script first)\n"
            "  --panel-server  no window: the panel bridge over ws://127.0.0.1, panels over http;\n"
@@ -46,9 +46,8 @@ AppOptions parseOptions(int argc, char** argv) {
         } else if (a == "--session") o.session = value(i, a);
         else if (a == "--script") o.script = value(i, a);
         else if (a == "--screenshot") o.screenshot = value(i, a);
-        else if (a.rfind("-", 0) == 0 && a.size() > 1 && a[1] != '-' && a.find("platform") == std::string::npos) {
-            throw std::invalid_argument("unknown option " + a);
-        } else if (a.rfind("--", 0) == 0) {
+        else if (a == "--save-session") o.saveSession = value(i, a);
+        else if (a.rfind("-", 0) == 0) {
             throw std::invalid_argument("unknown option " + a);
         } else {
             throw std::invalid_argument("unexpected argument " + a);

@@ -15,6 +15,7 @@ struct AppOptions {
     std::string session;       // --session FILE
     std::string script;        // --script SCRIPT.json
     std::string screenshot;    // --screenshot OUT.png
+    std::string saveSession;   // --save-session FILE (after the script; batch)
 };
 
 // Throws std::invalid_argument with a readable message.

@@ -5,6 +5,9 @@
 #include <QFileInfo>
 #include <QUrl>
 
+// The host scripts are compiled into a static library: its resources need an explicit init.
+static void initHostWebResources() { Q_INIT_RESOURCE(host_web); }
+
 namespace planner::app {
 
 namespace {
@@ -16,6 +19,8 @@ std::optional<QByteArray> readFile(const QString& path) {
 }
 
 }  // namespace
+
+PanelFiles::PanelFiles() { initHostWebResources(); }
 
 void PanelFiles::setModulePanel(const QString& moduleId, const QString& panelDir) {
     const QString canonical = QFileInfo(panelDir).canonicalFilePath();

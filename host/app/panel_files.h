@@ -19,6 +19,7 @@ struct ServedFile {
 
 class PanelFiles {
 public:
+    PanelFiles();
     void setModulePanel(const QString& moduleId, const QString& panelDir);
     // nullopt for anything outside those folders (no "..", no symlink escapes).
     std::optional<ServedFile> get(const QString& urlPath) const;

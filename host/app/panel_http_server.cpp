@@ -38,7 +38,9 @@ void PanelHttpServer::answer(QTcpSocket* socket, const QByteArray& request) {
         body = "GET only\n";
     } else {
         const QString path = QUrl(QString::fromUtf8(line[1])).path();
-        if (auto file = files_.get(path)) {
+        if (path == QLatin1String("/favicon.ico")) {
+            status = "204 No Content";  // panels have none; spare the browser console a 404
+        } else if (auto file = files_.get(path)) {
             body = file->body;
             type = file->mimeType;
         } else {

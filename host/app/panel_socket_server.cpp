@@ -22,7 +22,7 @@ void PanelSocketServer::onConnection() {
         const QString origin = socket->origin();
         if (!origin.isEmpty() && origin != allowedOrigin_ && origin != QLatin1String("null") &&
             !origin.startsWith(QLatin1String("file://"))) {
-            socket->close(QWebSocketProtocol::ClosePolicyViolated, QStringLiteral("origin not allowed"));
+            socket->close(QWebSocketProtocol::CloseCodePolicyViolated, QStringLiteral("origin not allowed"));
             socket->deleteLater();
             continue;
         }

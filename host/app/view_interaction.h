@@ -10,7 +10,7 @@ namespace planner::app {
 class PickingTrackballStyle : public vtkInteractorStyleTrackballCamera {
 public:
     static PickingTrackballStyle* New();
-    vtkTypeMacro(PickingTrackballStyle, vtkInteractorStyleTrackballCamera);
+    vtkTypeMacro(PickingTrackballStyle, vtkInteractorStyleTrackballCamera)
 
     // Display coordinates (VTK's: origin bottom-left). onPress returns true to take the press.
     std::function<bool(int x, int y)> onPress;

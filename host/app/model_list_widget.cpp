@@ -1,0 +1,119 @@
+#include "model_list_widget.h"
+
+#include <QColorDialog>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QMenu>
+#include <QPixmap>
+
+namespace planner::app {
+
+namespace {
+
+constexpr int kIdRole = Qt::UserRole + 1;
+
+QIcon swatch(const std::array<double, 3>& c) {
+    QPixmap pixmap(14, 14);
+    pixmap.fill(QColor::fromRgbF(c[0], c[1], c[2]));
+    return QIcon(pixmap);
+}
+
+}  // namespace
+
+ModelListWidget::ModelListWidget(host::ModelStore& store, QWidget* parent) : QTreeWidget(parent), store_(store) {
+    setColumnCount(2);
+    setHeaderLabels({tr("Model"), tr("Opacity")});
+    header()->setStretchLastSection(false);
+    header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    setRootIsDecorated(false);
+    setContextMenuPolicy(Qt::CustomContextMenu);
+    setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+    connect(this, &QTreeWidget::itemChanged, this, &ModelListWidget::onItemChanged);
+    connect(this, &QWidget::customContextMenuRequested, this, &ModelListWidget::showMenu);
+}
+
+QTreeWidgetItem* ModelListWidget::itemFor(const std::string& id) const {
+    for (int i = 0; i < topLevelItemCount(); ++i)
+        if (topLevelItem(i)->data(0, kIdRole).toString().toStdString() == id) return topLevelItem(i);
+    return nullptr;
+}
+
+std::string ModelListWidget::currentModelId() const {
+    const QTreeWidgetItem* item = currentItem();
+    if (!item && topLevelItemCount() > 0) item = topLevelItem(0);
+    return item ? item->data(0, kIdRole).toString().toStdString() : std::string();
+}
+
+void ModelListWidget::syncModel(const std::string& id) {
+    syncing_ = true;
+    const host::StoredModel* model = store_.find(id);
+    QTreeWidgetItem* item = itemFor(id);
+    if (!model) {
+        delete item;
+    } else {
+        if (!item) {
+            item = new QTreeWidgetItem(this);
+            item->setData(0, kIdRole, QString::fromStdString(id));
+            item->setFlags(item->flags() | Qt::ItemIsEditable | Qt::ItemIsUserCheckable);
+        }
+        item->setText(0, QString::fromStdString(model->name));
+        item->setToolTip(0, QString::fromStdString(model->id + ": " + std::to_string(model->mesh.V.rows()) +
+                                                   " vertices, " + std::to_string(model->mesh.F.rows()) + " triangles"));
+        item->setCheckState(0, model->visible ? Qt::Checked : Qt::Unchecked);
+        item->setIcon(0, swatch(model->color));
+        item->setText(1, QString::number(model->opacity, 'f', 2));
+    }
+    syncing_ = false;
+}
+
+void ModelListWidget::onItemChanged(QTreeWidgetItem* item, int column) {
+    if (syncing_ || column != 0) return;
+    const std::string id = item->data(0, kIdRole).toString().toStdString();
+    host::StoredModel* model = store_.findMutable(id);
+    if (!model) return;
+    const bool visible = item->checkState(0) == Qt::Checked;
+    const std::string name = item->text(0).trimmed().toStdString();
+    if (visible == model->visible && (name.empty() || name == model->name)) return;
+    model->visible = visible;
+    if (!name.empty()) model->name = name;
+    store_.notifyChanged(id);
+}
+
+void ModelListWidget::showMenu(const QPoint& at) {
+    QTreeWidgetItem* item = itemAt(at);
+    if (!item) return;
+    const std::string id = item->data(0, kIdRole).toString().toStdString();
+    QMenu menu(this);
+    QAction* colour = menu.addAction(tr("Colour…"));
+    QAction* opacity = menu.addAction(tr("Opacity…"));
+    QAction* rename = menu.addAction(tr("Rename"));
+    QAction* exportModel = menu.addAction(tr("Export…"));
+    menu.addSeparator();
+    QAction* remove = menu.addAction(tr("Delete"));
+    QAction* chosen = menu.exec(viewport()->mapToGlobal(at));
+    host::StoredModel* model = store_.findMutable(id);
+    if (!chosen || !model) return;
+    if (chosen == colour) {
+        const QColor c = QColorDialog::getColor(QColor::fromRgbF(model->color[0], model->color[1], model->color[2]), this);
+        if (!c.isValid()) return;
+        model = store_.findMutable(id);
+        if (!model) return;
+        model->color = {c.redF(), c.greenF(), c.blueF()};
+        store_.notifyChanged(id);
+    } else if (chosen == opacity) {
+        bool ok = false;
+        const double value = QInputDialog::getDouble(this, tr("Opacity"), tr("Opacity (0–1):"), model->opacity, 0.0, 1.0, 2, &ok);
+        model = store_.findMutable(id);
+        if (!ok || !model) return;
+        model->opacity = value;
+        store_.notifyChanged(id);
+    } else if (chosen == rename) {
+        editItem(item, 0);
+    } else if (chosen == exportModel) {
+        emit exportRequested(QString::fromStdString(id));
+    } else if (chosen == remove) {
+        store_.remove(id);
+    }
+}
+
+}  // namespace planner::app

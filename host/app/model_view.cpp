@@ -1,0 +1,423 @@
+#include "model_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QVBoxLayout>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGlyph3D.h>
+#include <vtkLookupTable.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkTubeFilter.h>
+
+#include "panel_bridge.h"
+#include "planner/vtk/poly_data.h"
+#include "view_interaction.h"
+
+namespace planner::app {
+
+namespace {
+
+std::vector<Vec3> pointsFrom(const Json& value) {
+    std::vector<Vec3> out;
+    if (!value.is_array()) return out;
+    for (const Json& p : value)
+        if (p.is_array() && p.size() == 3 && p[0].is_number() && p[1].is_number() && p[2].is_number())
+            out.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    return out;
+}
+
+vtkSmartPointer<vtkActor> actorFor(vtkPolyData* poly, const double rgb[3]) {
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(poly);
+    mapper->ScalarVisibilityOff();
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+    actor->PickableOff();
+    return actor;
+}
+
+Json positionJson(const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
+
+}  // namespace
+
+ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
+    : QWidget(parent),
+      store_(store),
+      widget_(new QVTKOpenGLNativeWidget(this)),
+      window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
+      camera_(vtkSmartPointer<vtkCamera>::New()),
+      scalarBar_(vtkSmartPointer<vtkScalarBarActor>::New()) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(widget_);
+    widget_->setRenderWindow(window_);
+    window_->SetMultiSamples(0);
+
+    auto style = vtkSmartPointer<PickingTrackballStyle>::New();
+    style->onPress = [this](int x, int y) { return onPress(x, y); };
+    style->onDrag = [this](int x, int y) { onDrag(x, y); };
+    style->onRelease = [this](int x, int y) { onRelease(x, y); };
+    window_->GetInteractor()->SetInteractorStyle(style);
+
+    scalarBar_->SetNumberOfLabels(5);
+    scalarBar_->SetWidth(0.08);
+    scalarBar_->SetHeight(0.5);
+    scalarBar_->SetPosition(0.9, 0.25);
+    scalarBar_->GetTitleTextProperty()->SetFontSize(12);
+    rebuildScene();
+}
+
+ModelView::~ModelView() = default;
+
+double ModelView::modelSize(const std::string& id) const {
+    const auto it = actors_.find(id);
+    if (it == actors_.end() || !it->second.poly) return 1.0;
+    const double d = it->second.poly->GetLength();
+    return d > 0 ? d : 1.0;
+}
+
+void ModelView::syncModel(const std::string& id) {
+    const host::StoredModel* model = store_.find(id);
+    if (!model) {
+        actors_.erase(id);
+        overlays_.erase(id);
+        scalars_.erase(id);
+        if (pickModel_ == id) pickCommand_.clear();
+    } else {
+        rebuildModel(id);
+    }
+    rebuildScene();
+    if (!cameraInitialised_ && !actors_.empty()) {
+        resetCamera();
+        cameraInitialised_ = true;
+    }
+    render();
+}
+
+void ModelView::rebuildModel(const std::string& id) {
+    const host::StoredModel* model = store_.find(id);
+    ModelActors& a = actors_[id];
+    try {
+        a.poly = vtk::toPolyData(model->mesh);
+    } catch (const std::exception& e) {
+        emit statusMessage(QString::fromStdString(e.what()));
+        actors_.erase(id);
+        return;
+    }
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(a.poly);
+    mapper->ScalarVisibilityOff();
+    const auto sc = scalars_.find(id);
+    if (sc != scalars_.end()) {
+        try {
+            vtk::setPointScalars(a.poly, sc->second.name, sc->second.values);
+            const auto [lo, hi] = std::minmax_element(sc->second.values.begin(), sc->second.values.end());
+            auto lut = vtkSmartPointer<vtkLookupTable>::New();
+            lut->SetHueRange(0.667, 0.0);  // blue (none) to red (most)
+            const double low = sc->second.values.empty() ? 0.0 : *lo;
+            const double high = sc->second.values.empty() ? 1.0 : std::max(*hi, low + 1e-12);
+            lut->SetTableRange(low, high);
+            lut->Build();
+            mapper->SetLookupTable(lut);
+            mapper->SetScalarRange(low, high);
+            mapper->SetScalarModeToUsePointData();
+            mapper->ScalarVisibilityOn();
+            scalarBar_->SetLookupTable(lut);
+            scalarBar_->SetTitle(sc->second.name.c_str());
+        } catch (const std::exception& e) {
+            emit statusMessage(QString::fromStdString(e.what()));
+            scalars_.erase(id);
+        }
+    }
+    a.surface = vtkSmartPointer<vtkActor>::New();
+    a.surface->SetMapper(mapper);
+    a.surface->GetProperty()->SetColor(model->color[0], model->color[1], model->color[2]);
+    a.surface->GetProperty()->SetOpacity(model->opacity);
+    a.surface->GetProperty()->SetSpecular(0.15);
+    a.surface->GetProperty()->SetSpecularPower(20);
+    rebuildOverlay(id);
+}
+
+void ModelView::rebuildOverlay(const std::string& id) {
+    auto a = actors_.find(id);
+    if (a == actors_.end()) return;
+    a->second.overlay.clear();
+    const auto it = overlays_.find(id);
+    if (it == overlays_.end()) return;
+    const Overlay& o = it->second;
+    const double size = modelSize(id);
+    const host::StoredModel* model = store_.find(id);
+
+    if (!o.triangles.empty() && model) {
+        static const double regionColour[3] = {0.95, 0.8, 0.2};
+        auto region = vtk::trianglesSubset(model->mesh, o.triangles);
+        auto actor = actorFor(region, regionColour);
+        actor->GetProperty()->SetOpacity(0.75);
+        // Drawn just in front of the surface it lies on.
+        actor->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
+        actor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2);
+        a->second.overlay.push_back(actor);
+    }
+    if (o.polyline.size() >= 2) {
+        static const double outlineColour[3] = {0.1, 0.9, 0.3};
+        auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+        tube->SetInputData(vtk::closedPolylinePolyData(o.polyline));
+        tube->SetRadius(0.0025 * size);
+        tube->SetNumberOfSides(8);
+        tube->Update();
+        vtkSmartPointer<vtkPolyData> tubes = tube->GetOutput();
+        a->second.overlay.push_back(actorFor(tubes, outlineColour));
+    }
+    if (!o.points.empty()) {
+        static const double markerColour[3] = {0.15, 0.45, 1.0};
+        auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+        sphere->SetRadius(0.012 * size);
+        sphere->SetThetaResolution(16);
+        sphere->SetPhiResolution(12);
+        auto glyphs = vtkSmartPointer<vtkGlyph3D>::New();
+        glyphs->SetInputData(vtk::pointsPolyData(o.points));
+        glyphs->SetSourceConnection(sphere->GetOutputPort());
+        glyphs->ScalingOff();
+        glyphs->Update();
+        vtkSmartPointer<vtkPolyData> balls = glyphs->GetOutput();
+        a->second.overlay.push_back(actorFor(balls, markerColour));
+    }
+}
+
+vtkRenderer* ModelView::rendererOf(const std::string& id) const {
+    if (compare_) {
+        const auto it = std::find(shownIds_.begin(), shownIds_.end(), id);
+        if (it == shownIds_.end()) return nullptr;
+        return renderers_[static_cast<size_t>(it - shownIds_.begin())];
+    }
+    if (!shownIds_.empty() && std::find(shownIds_.begin(), shownIds_.end(), id) == shownIds_.end()) return nullptr;
+    const host::StoredModel* m = store_.find(id);
+    if (!m || !m->visible) return nullptr;
+    return renderers_.front();
+}
+
+void ModelView::rebuildScene() {
+    for (auto& r : renderers_) window_->RemoveRenderer(r);
+    renderers_.clear();
+    labels_.clear();
+    const size_t count = compare_ ? std::max<size_t>(1, shownIds_.size()) : 1;
+    for (size_t i = 0; i < count; ++i) {
+        auto r = vtkSmartPointer<vtkRenderer>::New();
+        r->SetViewport(double(i) / double(count), 0.0, double(i + 1) / double(count), 1.0);
+        r->GradientBackgroundOn();
+        r->SetBackground(0.08, 0.09, 0.12);
+        r->SetBackground2(0.25, 0.28, 0.34);
+        r->SetActiveCamera(camera_);  // linked views: one camera for all
+        window_->AddRenderer(r);
+        renderers_.push_back(r);
+    }
+    std::string scalarModel;
+    for (const std::string& id : store_.ids()) {
+        const auto a = actors_.find(id);
+        if (a == actors_.end()) continue;
+        vtkRenderer* r = rendererOf(id);
+        a->second.surface->SetPickable(r != nullptr);
+        if (!r) continue;
+        r->AddActor(a->second.surface);
+        for (auto& o : a->second.overlay) r->AddActor(o);
+        if (scalars_.count(id)) scalarModel = id;
+    }
+    if (!scalarModel.empty())
+        if (vtkRenderer* r = rendererOf(scalarModel)) r->AddActor2D(scalarBar_);
+    if (compare_) {
+        for (size_t i = 0; i < shownIds_.size() && i < renderers_.size(); ++i) {
+            const host::StoredModel* m = store_.find(shownIds_[i]);
+            auto label = vtkSmartPointer<vtkTextActor>::New();
+            label->SetInput(m ? m->name.c_str() : shownIds_[i].c_str());
+            label->GetTextProperty()->SetFontSize(16);
+            label->SetDisplayPosition(10, 10);
+            renderers_[i]->AddActor2D(label);
+            labels_.push_back(label);
+        }
+    }
+}
+
+void ModelView::resetCamera() {
+    if (renderers_.empty()) return;
+    // Face the model: the scans look along +z with +y up.
+    camera_->SetPosition(0, 0, 1);
+    camera_->SetFocalPoint(0, 0, 0);
+    camera_->SetViewUp(0, 1, 0);
+    double bounds[6];
+    bool any = false;
+    for (const auto& [id, a] : actors_) {
+        if (!a.surface->GetPickable()) continue;
+        double b[6];
+        a.surface->GetBounds(b);
+        if (!any) std::copy(b, b + 6, bounds);
+        for (int k = 0; k < 3; ++k) {
+            bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
+            bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
+        }
+        any = true;
+    }
+    if (any) renderers_.front()->ResetCamera(bounds);
+    else renderers_.front()->ResetCamera();
+    for (auto& r : renderers_) r->ResetCameraClippingRange();
+}
+
+void ModelView::render() {
+    for (auto& r : renderers_) r->ResetCameraClippingRange();
+    window_->Render();
+    widget_->update();
+}
+
+void ModelView::resetViewState() {
+    overlays_.clear();
+    scalars_.clear();
+    shownIds_.clear();
+    compare_ = false;
+    pickCommand_.clear();
+    for (const std::string& id : store_.ids()) rebuildModel(id);
+    rebuildScene();
+    render();
+}
+
+void ModelView::handleViewEvent(const Json& event) {
+    const std::string type = event.value("type", "");
+    if (type == "view.pick") {
+        const Json command = event.value("command", Json());
+        if (!command.is_string()) {
+            pickCommand_.clear();
+            dragCommand_.clear();
+            emit statusMessage(tr("Pick mode ended"));
+            return;
+        }
+        pickCommand_ = command.get<std::string>();
+        pickModel_ = event.value("model_id", Json()).is_string() ? event["model_id"].get<std::string>() : std::string();
+        dragCommand_ = event.value("drag_command", Json()).is_string() ? event["drag_command"].get<std::string>() : std::string();
+        emit statusMessage(tr("Click on the model to place a point"));
+        return;
+    }
+    if (type == "view.overlay") {
+        const Json model = event.value("model_id", Json());
+        if (!model.is_string()) {
+            const auto ids = overlays_;
+            overlays_.clear();
+            for (const auto& [id, o] : ids) rebuildOverlay(id);
+        } else {
+            const std::string id = model.get<std::string>();
+            Overlay o;
+            o.points = pointsFrom(event.value("points", Json()));
+            o.polyline = pointsFrom(event.value("polyline", Json()));
+            const Json tris = event.value("highlight_triangles", Json());
+            if (tris.is_array())
+                for (const Json& t : tris)
+                    if (t.is_number_integer()) o.triangles.push_back(t.get<int>());
+            overlays_[id] = std::move(o);
+            rebuildOverlay(id);
+        }
+        rebuildScene();
+        render();
+        return;
+    }
+    if (type == "view.show") {
+        shownIds_.clear();
+        const Json ids = event.value("model_ids", Json());
+        if (ids.is_array())
+            for (const Json& id : ids)
+                if (id.is_string() && store_.find(id.get<std::string>())) shownIds_.push_back(id.get<std::string>());
+        compare_ = event.value("compare", false) && shownIds_.size() > 1;
+        const auto previous = scalars_;
+        scalars_.clear();
+        const Json sc = event.value("scalars", Json());
+        if (sc.is_object() && sc.value("model_id", Json()).is_string() && sc.value("values", Json()).is_array()) {
+            Scalars s;
+            s.name = sc.value("name", std::string("value"));
+            for (const Json& v : sc["values"]) s.values.push_back(v.is_number() ? v.get<double>() : 0.0);
+            scalars_[sc["model_id"].get<std::string>()] = std::move(s);
+        }
+        for (const auto& [id, s] : previous) if (store_.find(id)) rebuildModel(id);
+        for (const auto& [id, s] : scalars_) if (store_.find(id)) rebuildModel(id);
+        rebuildScene();
+        resetCamera();
+        render();
+    }
+}
+
+int ModelView::markerNear(const std::string& id, int x, int y) const {
+    const auto it = overlays_.find(id);
+    vtkRenderer* r = rendererOf(id);
+    if (it == overlays_.end() || !r) return -1;
+    int best = -1;
+    double bestDistance = 12.0;  // pixels
+    for (size_t i = 0; i < it->second.points.size(); ++i) {
+        const Vec3& p = it->second.points[i];
+        r->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+        r->WorldToDisplay();
+        double d[3];
+        r->GetDisplayPoint(d);
+        const double distance = std::hypot(d[0] - x, d[1] - y);
+        if (distance < bestDistance) {
+            bestDistance = distance;
+            best = static_cast<int>(i);
+        }
+    }
+    return best;
+}
+
+bool ModelView::onPress(int x, int y) {
+    if (pickCommand_.empty()) return false;
+    const auto a = actors_.find(pickModel_);
+    vtkRenderer* r = rendererOf(pickModel_);
+    if (a == actors_.end() || !r) return false;
+    if (!dragCommand_.empty()) {
+        const int index = markerNear(pickModel_, x, y);
+        if (index >= 0) {
+            dragIndex_ = index;
+            dragPosition_ = overlays_[pickModel_].points[static_cast<size_t>(index)];
+            dragTriangle_ = -1;
+            return true;
+        }
+    }
+    const auto hit = picker_.pick(r, x, y, {a->second.surface.GetPointer()});
+    if (!hit) return false;  // a miss rotates as usual
+    const Json args{{"model_id", pickModel_}, {"position", positionJson(hit->position)}, {"triangle", hit->triangle}};
+    emit commandRequested(QString::fromStdString(pickCommand_), toQString(args));
+    dragIndex_ = -1;
+    return true;
+}
+
+void ModelView::onDrag(int x, int y) {
+    if (dragIndex_ < 0) return;
+    const auto a = actors_.find(pickModel_);
+    vtkRenderer* r = rendererOf(pickModel_);
+    if (a == actors_.end() || !r) return;
+    const auto hit = picker_.pick(r, x, y, {a->second.surface.GetPointer()});
+    if (!hit) return;
+    dragPosition_ = hit->position;
+    dragTriangle_ = hit->triangle;
+    auto& points = overlays_[pickModel_].points;
+    if (static_cast<size_t>(dragIndex_) < points.size()) points[static_cast<size_t>(dragIndex_)] = hit->position;
+    rebuildOverlay(pickModel_);
+    rebuildScene();
+    render();
+}
+
+void ModelView::onRelease(int, int) {
+    if (dragIndex_ < 0) return;
+    Json args{{"model_id", pickModel_}, {"index", dragIndex_}, {"position", positionJson(dragPosition_)}};
+    if (dragTriangle_ >= 0) args["triangle"] = dragTriangle_;
+    dragIndex_ = -1;
+    if (dragTriangle_ >= 0) emit commandRequested(QString::fromStdString(dragCommand_), toQString(args));
+}
+
+}  // namespace planner::app

@@ -1,0 +1,43 @@
+# Desktop-host tests: the session file, the panel bridge over a WebSocket, and batch screenshots
+# of the real `planner` (run under xvfb-run; they skip without a DISPLAY).
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Network WebSockets)
+
+# A module that drives the view through the generic view.* events, with a tiny panel.
+set(PLANNER_GUI_FIXTURE_MODULE_DIR ${CMAKE_BINARY_DIR}/test-fixtures/gui-modules)
+set(PLANNER_MODULE_OUTPUT_DIR ${PLANNER_GUI_FIXTURE_MODULE_DIR})
+planner_add_module(view-demo SOURCES fixtures/view_demo_module.cpp TARGET fixture_view_demo
+  WEB_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/view-demo-web)
+
+add_executable(host_session_tests session_file_test.cpp)
+target_link_libraries(host_session_tests PRIVATE planner_session planner_test_support GTest::gtest GTest::gtest_main)
+target_compile_options(host_session_tests PRIVATE ${PLANNER_WARNINGS})
+gtest_discover_tests(host_session_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_executable(host_bridge_tests bridge_test.cpp)
+set_target_properties(host_bridge_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(host_bridge_tests PRIVATE planner_test_support Qt5::WebSockets Qt5::Network GTest::gtest)
+target_compile_options(host_bridge_tests PRIVATE ${PLANNER_WARNINGS})
+target_compile_definitions(host_bridge_tests PRIVATE
+  PLANNER_FIXTURE_MODULE_DIR="${CMAKE_BINARY_DIR}/test-fixtures/modules"
+  PLANNER_GUI_FIXTURE_MODULE_DIR="${PLANNER_GUI_FIXTURE_MODULE_DIR}"
+  PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+add_dependencies(host_bridge_tests fixture_echo fixture_view_demo planner planner-module-probe)
+gtest_discover_tests(host_bridge_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_executable(host_screenshot_tests screenshot_test.cpp)
+target_link_libraries(host_screenshot_tests PRIVATE planner_session planner_test_support Qt5::Gui GTest::gtest GTest::gtest_main)
+target_compile_options(host_screenshot_tests PRIVATE ${PLANNER_WARNINGS})
+target_compile_definitions(host_screenshot_tests PRIVATE
+  PLANNER_GUI_FIXTURE_MODULE_DIR="${PLANNER_GUI_FIXTURE_MODULE_DIR}"
+  PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+  PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(host_screenshot_tests fixture_view_demo planner planner-module-probe)
+gtest_discover_tests(host_screenshot_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Module panels in headless Chromium over the WebSocket bridge (needs node + Debian's chromium;
+# installs playwright-core into tests/host/panel on first run).
+find_program(PLANNER_NODE_EXECUTABLE node)
+if(PLANNER_NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
+  add_test(NAME Panel.HeadlessChromium COMMAND ${PROJECT_SOURCE_DIR}/tests/host/panel/run.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(Panel.HeadlessChromium PROPERTIES TIMEOUT 600)
+endif()
