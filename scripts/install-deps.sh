@@ -9,12 +9,14 @@ packages=(cmake ninja-build g++ ccache pkg-config
   libvtk9-dev libvtk9-qt-dev
   libbenchmark-dev libgtest-dev
   xvfb xauth libgl1-mesa-dri
-  chromium nodejs npm)
+  chromium)
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node.js may come from elsewhere than Debian (with its own npm): ask for the command.
+command -v npm >/dev/null 2>&1 || missing+=(nodejs npm)
 if ((${#missing[@]})); then
   echo "== installing: ${missing[*]}"
   sudo_cmd=""

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Every test, from a fresh machine: install, build, the CTest suite (GUI tests under Xvfb),
-# the panel tests in headless Chromium, then the module's tests under AddressSanitizer and
+# Every test, from a fresh machine: install, build, the CTest suite (GUI tests under Xvfb,
+# panel tests in headless Chromium), then the module's tests under AddressSanitizer and
 # ThreadSanitizer (skip those with PLANNER_SKIP_SANITIZERS=1).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -12,11 +12,6 @@ export QT_QPA_PLATFORM="${QT_QPA_PLATFORM:-xcb}"
 echo "== ctest"
 xvfb-run -a -s "-screen 0 1280x800x24" \
   ctest --test-dir "$here/build" --output-on-failure -j 2 --timeout 900
-
-if [ -x "$here/tests/host/panel/run.sh" ]; then
-  echo "== panel tests (headless Chromium)"
-  "$here/tests/host/panel/run.sh" "$here/build"
-fi
 
 if [ "${PLANNER_SKIP_SANITIZERS:-0}" != 1 ]; then
   for s in address thread; do
