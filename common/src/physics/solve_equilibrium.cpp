@@ -11,9 +11,13 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <cstdio>
+#include <cstdlib>
+#include <chrono>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <unsupported/Eigen/SparseExtra>
 
 #include "injection_prepared.h"
 #include "planner/physics/volume.h"
@@ -299,10 +303,25 @@ struct Newton {
                         ldlt.analyzePattern(H.M);
                         analysed = true;
                     }
+                    auto t0 = std::chrono::steady_clock::now();
                     ldlt.factorize(H.M);
+                    if (std::getenv("EQ_TRACE")) std::fprintf(stderr, "  factor level %d %.1f ms minD %g negD %ld nnzL %ld\n", level, 1e3*std::chrono::duration<double>(std::chrono::steady_clock::now()-t0).count(), ldlt.vectorD().minCoeff(), long((ldlt.vectorD().array()<0).count()), long(ldlt.matrixL().nestedExpression().nonZeros()));
                     haveFactor = ldlt.info() == Eigen::Success;
                     ++factorisations;
                     if (!haveFactor) continue;
+                }
+                if (std::getenv("EQ_DUMP") && iter == 4 && !reuse) { Eigen::saveMarket(H.M, std::string("/tmp/eq-base/H") + std::to_string(nf) + ".mtx", Eigen::Symmetric); }
+                if (std::getenv("EQ_HCHECK") && !reuse && level == 0) {
+                    Eigen::VectorXd v = Eigen::VectorXd::Random(3 * nf), gp, gm, gvp, gvm;
+                    const double eps = 1e-7 * P.meanRest;
+                    Vertices xp = x, xm = x, Gp, Gm, Vp, Vm;
+                    addFree(xp, v, eps); addFree(xm, v, -eps);
+                    energyAndGradient(P, xp, fext, Gp); energyAndGradient(P, xm, fext, Gm);
+                    closedVolumeGradient(xp, pb.closed.F, Vp, P.origin); closedVolumeGradient(xm, pb.closed.F, Vm, P.origin);
+                    toFree(Gp, gp); toFree(Gm, gm); toFree(Vp, gvp); toFree(Vm, gvm);
+                    Eigen::VectorXd fd = ((gp - gm) - p * (gvp - gvm)) / (2 * eps);
+                    Eigen::VectorXd hv = H.M.selfadjointView<Eigen::Lower>() * v;
+                    std::fprintf(stderr, "  hcheck rel err %.3e\n", (fd - hv).norm() / fd.norm());
                 }
                 a = ldlt.solve(r);
                 b = ldlt.solve(g);
@@ -328,8 +347,23 @@ struct Newton {
                     }
                     if (Et - E <= 1e-13 * eScale && alpha * maxMove < 1e-12 * P.meanRest) break;
                 }
+                if (accepted && alpha == 1.0 && std::getenv("EQ_EXTRAP")) {
+                    double EBest = energy(P, xTry, fext);
+                    Vertices xBest = xTry;
+                    const double fac = std::atof(std::getenv("EQ_EXTRAP"));
+                    for (double at = fac; at <= 16.0 && at * maxMove <= limit; at *= fac) {
+                        Vertices xe = x;
+                        addFree(xe, dx, at);
+                        if (!restore(xe, target) || !xe.allFinite()) break;
+                        const double Ee = energy(P, xe, fext);
+                        if (!(Ee < EBest)) break;
+                        EBest = Ee; xBest = xe; alpha = at;
+                    }
+                    xTry = xBest;
+                }
                 if (accepted) break;
             }
+            if (std::getenv("EQ_TRACE")) std::fprintf(stderr, "iter %d res %.3e c %.2e E %.6e alpha %g reuse %d\n", iter, res, c/P.volumeScale, E, alpha, int(haveFactor && accepted));
             if (!accepted) return Outcome::Stalled;
             x = xTry;
             level = std::max(0, level - 2);  // try a better model again next time

@@ -9,8 +9,12 @@
 namespace planner::geometry {
 
 enum class Closing {
-    Fan,         // one new vertex at the boundary's centre of mass, a triangle to every boundary edge
-    DoubleLayer  // the region plus a copy with flipped triangles; volume 0 at the start
+    Fan,         // one new vertex at the boundary's centre of mass (of the boundary curve, edges
+                 // weighted by length), a triangle to every boundary edge
+    DoubleLayer  // the region plus a copy with flipped triangles sharing the boundary vertices;
+                 // volume 0 at the start. Where an interior edge joins two boundary vertices, the
+                 // copy splits it at its midpoint (and fans its triangles around their centroid:
+                 // both added, fixed vertices) so that the closed mesh stays manifold.
 };
 
 struct ClosedRegion {

@@ -25,8 +25,31 @@ struct Region {
     std::vector<int> boundaryLoop;  // ordered closed loop (first not repeated), oriented with the region's triangles
     std::vector<int> fixed;         // the vertices that must not move (= the boundary), sorted
     double area = 0.0;              // in the surface's unit squared
+    int edgePathSegments = 0;       // marker-to-marker paths that fell back to mesh edges (see below)
 };
 
+// How the outline is drawn, and why:
+// - Markers become vertices first (an existing vertex when a marker is within 5% (barycentric)
+//   of one, an edge split when within 3% of an edge, else a 1->3 split of its triangle).
+// - Consecutive markers A, B are joined by the section of the surface with the plane through
+//   A and B that contains the mean of their triangles' normals: on a smooth patch that is the
+//   "straight line on the skin" a surgeon draws, whereas the shortest path along mesh edges
+//   (Dijkstra) zig-zags with the triangulation and its area error does not vanish as the mesh
+//   is refined. The section is walked triangle to triangle from A towards B, and every crossed
+//   edge is split at the crossing, so the cut is conforming (no hanging vertex) and the surface
+//   is unchanged as a set of points. Vertices within 5% of the mean edge length of the plane
+//   count as on it (the path goes through them instead of leaving slivers).
+// - Where the section cannot be walked to B (an open boundary, a non-manifold edge, a branch
+//   that misses B on a very irregular surface) that one segment falls back to the Dijkstra edge
+//   path; edgePathSegments counts them.
+// - Inside: on a closed surface the smaller side by area (a region is a patch of a face, never
+//   most of the head); on an open surface the side that does not touch the surface's open
+//   boundary (a scan's cut-off neck or back), and the smaller side if both or neither do.
+//   The order of the markers (clockwise or not) therefore never matters.
+// Errors (RegionError): fewer than 3 markers, two consecutive markers at the same place (or on
+// the same vertex), markers on different connected parts, an outline that crosses or touches
+// itself, an outline that does not separate the surface (around a handle or tube).
+//
 // Joins consecutive markers (and the last to the first) by paths on the surface and returns
 // the part of the surface inside the loop. On a closed surface the inside is the smaller side
 // by area. Throws RegionError.

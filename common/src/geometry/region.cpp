@@ -1,0 +1,285 @@
+#include "planner/geometry/region.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "editable_mesh.h"
+#include "planner/geometry/connected_components.h"
+#include "surface_paths.h"
+
+namespace planner::geometry {
+
+namespace {
+using detail::EditableMesh;
+using detail::PathPoint;
+
+std::string markerName(size_t i) { return "marker " + std::to_string(i + 1); }
+
+double meanEdgeLength(const TriMesh& m) {
+    double sum = 0;
+    for (Eigen::Index t = 0; t < m.F.rows(); ++t)
+        for (int k = 0; k < 3; ++k) sum += (m.V.row(m.F(t, k)) - m.V.row(m.F(t, (k + 1) % 3))).norm();
+    return m.F.rows() > 0 ? sum / (3.0 * static_cast<double>(m.F.rows())) : 0.0;
+}
+
+Vec3 barycentricIn(const EditableMesh& mesh, int t, const Vec3& p) {
+    const auto& f = mesh.F[static_cast<size_t>(t)];
+    const Vec3 a = mesh.V[static_cast<size_t>(f[0])], b = mesh.V[static_cast<size_t>(f[1])],
+               c = mesh.V[static_cast<size_t>(f[2])];
+    const Vec3 v0 = b - a, v1 = c - a, v2 = p - a;
+    const double d00 = v0.dot(v0), d01 = v0.dot(v1), d11 = v1.dot(v1), d20 = v2.dot(v0), d21 = v2.dot(v1);
+    const double denom = d00 * d11 - d01 * d01;
+    if (!(std::abs(denom) > 0)) return Vec3(1, 0, 0);
+    const double v = (d11 * d20 - d01 * d21) / denom, w = (d00 * d21 - d01 * d20) / denom;
+    return {1 - v - w, v, w};
+}
+
+// Makes the marker a vertex of the mesh: an existing vertex when it is (nearly) on one, a new
+// vertex on an edge when it is (nearly) on an edge, else a new vertex splitting its triangle.
+int insertMarker(EditableMesh& mesh, const SurfacePoint& marker, std::map<int, std::vector<int>>& children) {
+    auto& pieces = children[marker.triangle];
+    if (pieces.empty()) pieces.push_back(marker.triangle);
+    int best = pieces.front();
+    Vec3 w = barycentricIn(mesh, best, marker.position);
+    for (int t : pieces) {
+        const Vec3 wt = barycentricIn(mesh, t, marker.position);
+        if (wt.minCoeff() > w.minCoeff()) {
+            best = t;
+            w = wt;
+        }
+    }
+    const auto f = mesh.F[static_cast<size_t>(best)];
+    constexpr double kVertexSnap = 0.05, kEdgeSnap = 0.03;  // barycentric: avoids sliver triangles
+    int top = 0;
+    w.maxCoeff(&top);
+    if (w(top) > 1.0 - kVertexSnap) return f[top];
+    const int before = mesh.triangleCount();
+    int low = 0;
+    w.minCoeff(&low);
+    int x;
+    if (w(low) < kEdgeSnap) {
+        const int u = f[(low + 1) % 3], v = f[(low + 2) % 3];
+        const double s = w((low + 2) % 3) / (w((low + 1) % 3) + w((low + 2) % 3));
+        x = mesh.splitEdge(u, v, (1 - s) * mesh.V[static_cast<size_t>(u)] + s * mesh.V[static_cast<size_t>(v)]);
+    } else {
+        x = mesh.splitTriangle(best, marker.position);
+    }
+    for (int t = before; t < mesh.triangleCount(); ++t) {
+        const int origin = mesh.parent[static_cast<size_t>(t)];
+        auto& list = children[origin];
+        if (list.empty()) list.push_back(origin);  // the row of the input triangle holds a piece too
+        list.push_back(t);
+    }
+    return x;
+}
+
+std::pair<int, int> edgeKey(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+// The ordered vertex paths of the outline, segment by segment, kept valid while later
+// segments split edges the earlier ones run along.
+struct Outline {
+    std::vector<std::vector<int>> segments;
+    std::set<std::pair<int, int>> edges;
+
+    void add(std::vector<int> segment) {
+        for (size_t i = 0; i + 1 < segment.size(); ++i) edges.insert(edgeKey(segment[i], segment[i + 1]));
+        segments.push_back(std::move(segment));
+    }
+    // Edge u-v got vertex x: insert it into the segment that runs along u-v.
+    void edgeSplit(int u, int v, int x) {
+        if (!edges.erase(edgeKey(u, v))) return;
+        edges.insert(edgeKey(u, x));
+        edges.insert(edgeKey(x, v));
+        for (auto& seg : segments)
+            for (size_t i = 0; i + 1 < seg.size(); ++i)
+                if (edgeKey(seg[i], seg[i + 1]) == edgeKey(u, v)) {
+                    seg.insert(seg.begin() + static_cast<std::ptrdiff_t>(i) + 1, x);
+                    return;
+                }
+    }
+};
+
+struct Side {
+    std::vector<int> triangles;
+    double area = 0.0;
+    bool touchesOpenBoundary = false;
+};
+
+// Flood fill over triangles, never crossing an outline edge.
+Side floodFill(const EditableMesh& mesh, const std::vector<int>& seeds, const std::set<std::pair<int, int>>& cut,
+               std::vector<int>& label, int id) {
+    Side side;
+    std::vector<int> stack;
+    for (int s : seeds)
+        if (label[static_cast<size_t>(s)] == 0) {
+            label[static_cast<size_t>(s)] = id;
+            stack.push_back(s);
+        }
+    while (!stack.empty()) {
+        const int t = stack.back();
+        stack.pop_back();
+        side.triangles.push_back(t);
+        side.area += mesh.area(t);
+        const auto& f = mesh.F[static_cast<size_t>(t)];
+        for (int k = 0; k < 3; ++k) {
+            const int a = f[k], b = f[(k + 1) % 3];
+            if (cut.count(edgeKey(a, b))) continue;  // (an outline edge on the open boundary does not count)
+            const auto across = mesh.trianglesWithEdge(a, b);
+            if (across.size() == 1) side.touchesOpenBoundary = true;
+            for (int n : across)
+                if (label[static_cast<size_t>(n)] == 0) {
+                    label[static_cast<size_t>(n)] = id;
+                    stack.push_back(n);
+                }
+        }
+    }
+    std::sort(side.triangles.begin(), side.triangles.end());
+    return side;
+}
+
+Vec3 triangleNormal(const TriMesh& m, int t) {
+    const Vec3 a = m.V.row(m.F(t, 0)), b = m.V.row(m.F(t, 1)), c = m.V.row(m.F(t, 2));
+    const Vec3 n = (b - a).cross(c - a);
+    return n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
+}
+}  // namespace
+
+Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
+    const size_t count = markers.size();
+    if (count < 3)
+        throw RegionError("An outline needs at least 3 markers; " + std::to_string(count) + " given.");
+    if (surface.empty()) throw RegionError("The model has no surface to outline a region on.");
+    for (size_t i = 0; i < count; ++i)
+        if (markers[i].triangle < 0 || markers[i].triangle >= surface.F.rows() || !markers[i].position.allFinite())
+            throw RegionError(markerName(i) + " is not on the model (place it on the surface again).");
+    const double h = meanEdgeLength(surface);
+    for (size_t i = 0; i < count; ++i) {
+        const size_t j = (i + 1) % count;
+        if ((markers[i].position - markers[j].position).norm() <= 1e-9 * std::max(h, 1e-300))
+            throw RegionError(markerName(i) + " and " + markerName(j) +
+                              " are at the same place; remove one of them.");
+    }
+    const Eigen::VectorXi component = connectedComponents(surface);
+    for (size_t i = 1; i < count; ++i)
+        if (component(surface.F(markers[i].triangle, 0)) != component(surface.F(markers[0].triangle, 0)))
+            throw RegionError(markerName(0) + " and " + markerName(i) +
+                              " are on different parts of the model; an outline must stay on one connected surface.");
+
+    EditableMesh mesh(surface);
+    std::map<int, std::vector<int>> children;
+    std::vector<int> markerVertex(count);
+    for (size_t i = 0; i < count; ++i) markerVertex[i] = insertMarker(mesh, markers[i], children);
+    for (size_t i = 0; i < count; ++i) {
+        const size_t j = (i + 1) % count;
+        if (markerVertex[i] == markerVertex[j])
+            throw RegionError(markerName(i) + " and " + markerName(j) +
+                              " are too close together (on the same mesh vertex); remove one of them.");
+    }
+
+    // Join each marker to the next by the plane section (see region.h), cutting the crossed
+    // triangles; fall back to the edge path where the section cannot be walked.
+    Outline outline;
+    int edgePathSegments = 0;
+    const double onPlane = 0.05 * h;
+    for (size_t i = 0; i < count; ++i) {
+        const size_t j = (i + 1) % count;
+        const int a = markerVertex[i], b = markerVertex[j];
+        const Vec3 normal = triangleNormal(surface, markers[i].triangle) + triangleNormal(surface, markers[j].triangle);
+        std::vector<PathPoint> walk;
+        std::vector<int> segment;
+        if (detail::planePath(mesh, a, b, normal, onPlane, walk)) {
+            for (const auto& p : walk) {
+                if (p.vertex >= 0) {
+                    segment.push_back(p.vertex);
+                    continue;
+                }
+                const int x = mesh.splitEdge(p.u, p.v, p.position);
+                outline.edgeSplit(p.u, p.v, x);
+                segment.push_back(x);
+            }
+        } else {
+            ++edgePathSegments;
+            segment = detail::edgePath(mesh, a, b);
+            if (segment.empty())
+                throw RegionError("No path on the surface joins " + markerName(i) + " to " + markerName(j) + ".");
+        }
+        outline.add(std::move(segment));
+    }
+
+    std::vector<int> loop;
+    std::vector<size_t> segmentOf;
+    for (size_t i = 0; i < outline.segments.size(); ++i) {
+        const auto& seg = outline.segments[i];
+        for (size_t k = 0; k + 1 < seg.size(); ++k) {
+            loop.push_back(seg[k]);
+            segmentOf.push_back(i);
+        }
+    }
+    {
+        std::map<int, size_t> seen;
+        for (size_t k = 0; k < loop.size(); ++k) {
+            const auto [it, fresh] = seen.emplace(loop[k], segmentOf[k]);
+            if (!fresh) {
+                const size_t s = segmentOf[k];
+                throw RegionError("The outline crosses or touches itself: the path from " + markerName(s) + " to " +
+                                  markerName((s + 1) % count) + " meets the path from " + markerName(it->second) +
+                                  " to " + markerName((it->second + 1) % count) +
+                                  ". Place the markers in order around the region.");
+            }
+        }
+    }
+
+    // The two sides of the outline: triangles holding an outline edge forwards (left) or
+    // backwards (right), grown over every edge that is not on the outline.
+    std::set<std::pair<int, int>> cut;
+    std::vector<int> leftSeeds, rightSeeds;
+    for (size_t k = 0; k < loop.size(); ++k) {
+        const int a = loop[k], b = loop[(k + 1) % loop.size()];
+        cut.insert(edgeKey(a, b));
+        for (int t : mesh.trianglesWithEdge(a, b)) {
+            const auto& f = mesh.F[static_cast<size_t>(t)];
+            bool forwards = false;
+            for (int e = 0; e < 3; ++e) forwards |= f[e] == a && f[(e + 1) % 3] == b;
+            (forwards ? leftSeeds : rightSeeds).push_back(t);
+        }
+    }
+    std::vector<int> label(mesh.F.size(), 0);
+    const Side left = floodFill(mesh, leftSeeds, cut, label, 1);
+    for (int t : rightSeeds)
+        if (label[static_cast<size_t>(t)] == 1)
+            throw RegionError(
+                "The outline does not divide the surface into an inside and an outside (it runs around a "
+                "handle or tube of the model); outline a patch that can be cut out.");
+    const Side right = floodFill(mesh, rightSeeds, cut, label, 2);
+
+    bool chooseLeft;
+    if (left.triangles.empty() || right.triangles.empty()) chooseLeft = !left.triangles.empty();
+    else if (left.touchesOpenBoundary != right.touchesOpenBoundary) chooseLeft = !left.touchesOpenBoundary;
+    else chooseLeft = left.area <= right.area;
+    if (left.triangles.empty() && right.triangles.empty())
+        throw RegionError("The outline encloses no part of the surface.");
+    const Side& inside = chooseLeft ? left : right;
+
+    Region region;
+    region.surface = mesh.toTriMesh();
+    region.edgePathSegments = edgePathSegments;
+    region.triangles = inside.triangles;
+    region.area = inside.area;
+    std::vector<int> vertices;
+    for (int t : inside.triangles)
+        for (int v : mesh.F[static_cast<size_t>(t)]) vertices.push_back(v);
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    region.vertices = std::move(vertices);
+    if (!chooseLeft) std::reverse(loop.begin(), loop.end());
+    region.boundaryLoop = loop;
+    region.fixed = loop;
+    std::sort(region.fixed.begin(), region.fixed.end());
+    return region;
+}
+
+}  // namespace planner::geometry
