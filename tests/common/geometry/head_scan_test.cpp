@@ -39,13 +39,13 @@ TEST_F(HeadScan, CheekRegionFromMarkers) {
     const auto markers = snapToSurface(head, positions, 1.0 / kMmPerUnit, labels);
     const Region region = buildRegion(head, markers);
     testing::expectRegionInvariants(head, region);
-    // A cheek-sized patch (a few cm²; 1 unit² = 25 cm²) near the markers, not the rest of the head.
-    EXPECT_GT(region.area, 0.15);
-    EXPECT_LT(region.area, 0.5);
+    // A cheek-sized patch (about 15 cm²; 1 unit² = 25 cm²) near the markers, not the rest of the head.
+    EXPECT_GT(region.area, 0.4);
+    EXPECT_LT(region.area, 0.9);
     Vec3 centre = Vec3::Zero();
     for (const auto& p : positions) centre += p;
     centre /= static_cast<double>(positions.size());
-    for (int v : region.vertices) EXPECT_LT((region.surface.V.row(v).transpose() - centre).norm(), 0.45);
+    for (int v : region.vertices) EXPECT_LT((region.surface.V.row(v).transpose() - centre).norm(), 0.7);
     EXPECT_EQ(region.fixed.size(), region.boundaryLoop.size());
     EXPECT_EQ(region.edgePathSegments, 0);  // every side is a plane section
 
@@ -81,7 +81,7 @@ TEST_F(HeadScan, MarkerOneMetreAwayIsNamed) {
         snapToSurface(head, positions, 1.0 / kMmPerUnit, labels);
         FAIL();
     } catch (const MarkerError& e) {
-        EXPECT_NE(std::string(e.what()).find("\"C-3\""), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("\"cheek-3\""), std::string::npos) << e.what();
     }
 }
 

@@ -77,8 +77,8 @@ TEST(Markups, WriteThenReadRoundTrips) {
 TEST(Markups, TheCheekFixtureReads) {
     const Markups m = readMarkups(test::sourceDir() + "/tests/fixtures/head-left-cheek.mrk.json");
     EXPECT_EQ(m.type, "ClosedCurve");
-    ASSERT_EQ(m.points.size(), 8u);
-    EXPECT_EQ(m.points[2].label, "C-3");
+    ASSERT_EQ(m.points.size(), 10u);
+    EXPECT_EQ(m.points[2].label, "cheek-3");
 }
 
 }  // namespace
