@@ -1,0 +1,2 @@
+add_subdirectory(fat-grafting)
+add_subdirectory(physics-scenarios)

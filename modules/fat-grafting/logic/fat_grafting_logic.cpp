@@ -1,0 +1,568 @@
+#include "logic/fat_grafting_logic.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "logic/cli_plan.h"
+#include "logic/export_writer.h"
+#include "logic/injection_setup.h"
+#include "logic/unit_conversion.h"
+#include "planner/geometry/markups.h"
+#include "planner/physics/injection.h"
+
+namespace planner::fat_grafting {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Vec3 positionArg(const Json& args, const char* key = "position") {
+    if (!args.contains(key) || !args[key].is_array() || args[key].size() != 3)
+        throw UserError(std::string("\"") + key + "\" must be [x, y, z] in decimetres");
+    Vec3 p;
+    for (int k = 0; k < 3; ++k) {
+        if (!args[key][k].is_number()) throw UserError(std::string("\"") + key + "\" must be three numbers");
+        p[k] = args[key][k].get<double>();
+    }
+    if (!p.allFinite()) throw UserError(std::string("\"") + key + "\" must be three finite numbers");
+    return p;
+}
+
+std::size_t indexArg(const Json& args) {
+    if (!args.contains("index") || !args["index"].is_number_integer() || args["index"].get<long long>() < 0)
+        throw UserError("\"index\" must be a marker index (0-based)");
+    return static_cast<std::size_t>(args["index"].get<long long>());
+}
+
+std::string stringArg(const Json& args, const char* key) {
+    if (!args.contains(key) || !args[key].is_string() || args[key].get<std::string>().empty())
+        throw UserError(std::string("\"") + key + "\" is required (a string)");
+    return args[key].get<std::string>();
+}
+
+Json markersJson(const std::vector<Marker>& markers) {
+    Json out = Json::array();
+    for (const auto& m : markers)
+        out.push_back({{"label", m.label}, {"position", {m.position.x(), m.position.y(), m.position.z()}}});
+    return out;
+}
+
+Json cmd(const char* name, const char* description, Json args = Json::object()) {
+    return Json{{"name", name}, {"description", description}, {"args", std::move(args)}};
+}
+
+}  // namespace
+
+FatGraftingLogic::FatGraftingLogic(LogicHost& host) : host_(host) {}
+
+FatGraftingLogic::~FatGraftingLogic() {
+    // Join first: the worker copies alive_ when it hands its end over. Tasks it queued run on
+    // the main thread, so none can run between the join and the reset that voids them.
+    worker_.stopAndJoin();
+    alive_.reset();
+}
+
+// ------------------------------------------------------------------ commands
+
+Json FatGraftingLogic::commands() const {
+    return Json::array({
+        cmd("state", "everything the panel needs to redraw: {state, step, steps_enabled, model, markers, region, "
+                     "parameters, progress, result, error}"),
+        cmd("cli.plan", "the script planner-cli runs for `planner-cli run fat-grafting --flags`",
+            {{"flags", "{model, units, scale, markers, volume-cm3, closing, solver, gravity, density, stiffness, "
+                       "damping, tolerance, time-budget-s, target-edge-mm, out} as strings"}}),
+        cmd("models.list", "step 1: the models of the store [{id, name, vertex_count, triangle_count}]"),
+        cmd("select_model", "step 1: choose the patient's model; a different model clears the markers",
+            {{"model_id", "string"}}),
+        cmd("markers.add", "step 2: add a marker (a pick on the model)",
+            {{"position", "[x,y,z] dm"}, {"label", "optional"}, {"model_id", "optional"}, {"triangle", "optional"}}),
+        cmd("markers.move", "step 2: move a marker", {{"index", "0-based"}, {"position", "[x,y,z] dm"}}),
+        cmd("markers.delete", "step 2: delete a marker", {{"index", "0-based"}}),
+        cmd("markers.undo", "step 2: undo the last marker edit"),
+        cmd("markers.redo", "step 2: redo"),
+        cmd("markers.clear", "step 2: delete every marker"),
+        cmd("markers.load", "step 2: replace the markers by a 3D Slicer .mrk.json file (model-file frame, "
+                            "its coordinateUnits)",
+            {{"path", "file"}}),
+        cmd("markers.save", "step 2: save the markers as .mrk.json (mm)", {{"path", "file"}}),
+        cmd("region.confirm", "leave step 2: the worker snaps the markers, builds, refines and closes the region; "
+                              "events progress, region.ready or error",
+            {{"target_edge_mm", "optional, default 1.5"}}),
+        cmd("params.get", "step 3: the parameters"),
+        cmd("params.set", "step 3: set parameters (any subset)", parameterSchema()),
+        cmd("simulate.start", "leave step 3: the worker solves; events progress (~every 50 ms), completed or error",
+            {{"...", "optional parameters, as params.set"}}),
+        cmd("simulate.cancel", "interrupt (RESET): back to READY, nothing saved; returns at once"),
+        cmd("discard", "cancel and forget the region data (DELETE): back to NULL, nothing saved; returns at once"),
+        cmd("step.go", "show another step (one that is enabled)", {{"step", "1..4"}}),
+        cmd("result", "step 4: the report of the last run (area_cm2, volume_before_cm3, volume_after_cm3, "
+                      "injected_cm3, seconds, iterations, residual, pressure_pa, status, ...)"),
+        cmd("export", "step 4: write result.ply (input's unit), report.json, region-before.ply, region-after.ply "
+                      "(m), region.json (the energy) and markers.mrk.json into a new folder",
+            {{"out", "folder (empty, absent, or a previous export)"}}),
+    });
+}
+
+Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
+    const Json args = argsIn.is_object() ? argsIn : Json::object();
+    try {
+        if (method == "state") return stateJson();
+        if (method == "cli.plan") return cliPlan(args.contains("flags") ? args["flags"] : Json::object());
+        if (method == "models.list") {
+            Json out = Json::array();
+            for (const auto& m : host_.listModels())
+                out.push_back({{"id", m.id}, {"name", m.name}, {"vertex_count", m.vertexCount},
+                               {"triangle_count", m.triangleCount}});
+            return out;
+        }
+        if (method == "select_model") return selectModel(args);
+        if (method.rfind("markers.", 0) == 0) return markersCommand(method, args);
+        if (method == "region.confirm") return confirmRegion(args);
+        if (method == "params.get") return toJson(params_);
+        if (method == "params.set") return setParameters(args);
+        if (method == "simulate.start") return startSimulation(args);
+        if (method == "simulate.cancel") return cancel(CancelRequest::Reset);
+        if (method == "discard") return cancel(CancelRequest::Delete);
+        if (method == "step.go") return goToStep(args);
+        if (method == "result") {
+            if (result_) return Json{{"report", result_->report}, {"result_model_id", resultModelId_}};
+            if (!lastFailure_.is_null()) return Json{{"report", lastFailure_}, {"result_model_id", nullptr}};
+            throw UserError("there is no result yet: run the simulation (step 3) first");
+        }
+        if (method == "export") return exportResult(args);
+    } catch (const UserError&) {
+        throw;
+    } catch (const IllegalTransition& e) {
+        throw UserError(std::string("not possible now: ") + e.what());
+    } catch (const std::exception& e) {
+        throw UserError(e.what());
+    }
+    throw UserError("unknown command \"" + method + "\" (see the module's commands)");
+}
+
+// ------------------------------------------------------------------ state
+
+int FatGraftingLogic::maxStep() const {
+    if (modelId_.empty()) return 1;
+    if (!prepared_) return 2;
+    if (!result_) return 3;
+    return 4;
+}
+
+Json FatGraftingLogic::stateJson() const {
+    const State s = machine_.state();
+    const bool idle = s == State::Null || s == State::Ready;
+    Json enabled = Json::array();
+    for (int k = 1; k <= 4; ++k) enabled.push_back(idle && k <= maxStep());
+    Json out{{"state", stateName(s)},
+             {"step", step_},
+             {"steps_enabled", enabled},
+             {"busy", !idle},
+             {"job", job_ == Job::Region ? Json("region") : job_ == Job::Simulate ? Json("simulate") : Json(nullptr)},
+             {"model", modelId_.empty() ? Json(nullptr) : Json{{"id", modelId_}, {"name", modelName_}}},
+             {"markers", markersJson(markers_.markers())},
+             {"can_undo", markers_.canUndo()},
+             {"can_redo", markers_.canRedo()},
+             {"region", prepared_ ? regionStats(*prepared_) : Json(nullptr)},
+             {"parameters", toJson(params_)},
+             {"result", result_ ? result_->report : Json(nullptr)},
+             {"result_model_id", resultModelId_.empty() ? Json(nullptr) : Json(resultModelId_)},
+             {"failure", lastFailure_},
+             {"error", lastError_.empty() ? Json(nullptr) : Json(lastError_)}};
+    {
+        std::lock_guard<std::mutex> lock(jobMutex_);
+        out["progress"] = idle ? Json(nullptr) : progress_;
+    }
+    return out;
+}
+
+void FatGraftingLogic::postState() {
+    Json event = stateJson();
+    event["type"] = "state";
+    host_.postEvent(event);
+}
+
+void FatGraftingLogic::postOverlay() {
+    if (modelId_.empty()) return;
+    Json points = Json::array();
+    for (const auto& m : markers_.markers()) points.push_back({m.position.x(), m.position.y(), m.position.z()});
+    Json event{{"type", "view.overlay"}, {"model_id", modelId_}, {"points", points}, {"polyline", points}};
+    if (prepared_ && prepared_->modelId == modelId_) event["highlight_triangles"] = prepared_->region.triangles;
+    host_.postEvent(event);
+}
+
+void FatGraftingLogic::postProgress(const Json& progress) {
+    {
+        std::lock_guard<std::mutex> lock(jobMutex_);
+        progress_ = progress;
+    }
+    Json event = progress;
+    event["type"] = "progress";
+    host_.postEvent(event);
+}
+
+void FatGraftingLogic::requireIdle(const char* what) const {
+    const State s = machine_.state();
+    if (s != State::Null && s != State::Ready)
+        throw UserError(std::string("cannot ") + what + " while a computation is running (" + stateName(s) +
+                        "): cancel it first");
+}
+
+void FatGraftingLogic::requireModel() const {
+    if (modelId_.empty()) throw UserError("choose a model first (step 1)");
+}
+
+void FatGraftingLogic::dropData() {
+    if (machine_.state() == State::Ready) machine_.transition(State::Null);
+    prepared_.reset();
+    result_.reset();
+    resultModelId_.clear();
+    lastFailure_ = nullptr;
+}
+
+// ------------------------------------------------------------------ step 1
+
+Json FatGraftingLogic::selectModel(const Json& args) {
+    requireIdle("choose a model");
+    const std::string id = stringArg(args, "model_id");
+    std::string name;
+    long long vertices = 0, triangles = 0;
+    Json metadata = Json::object();
+    bool found = false;
+    for (const auto& m : host_.listModels())
+        if (m.id == id) {
+            found = true;
+            name = m.name;
+            vertices = m.vertexCount;
+            triangles = m.triangleCount;
+            metadata = m.metadata;
+        }
+    if (!found) throw UserError("there is no model \"" + id + "\"");
+    if (triangles == 0) throw UserError("the model \"" + name + "\" has no triangles");
+    if (id != modelId_) {
+        dropData();
+        markers_.reset();
+    }
+    modelId_ = id;
+    modelName_ = name;
+    modelMetadata_ = metadata.is_object() ? metadata : Json::object();
+    lastError_.clear();
+    step_ = 2;
+    host_.postEvent({{"type", "view.pick"}, {"model_id", id}, {"command", "markers.add"}, {"drag_command", "markers.move"}});
+    postOverlay();
+    postState();
+    return Json{{"model_id", id}, {"name", name}, {"vertex_count", vertices}, {"triangle_count", triangles}};
+}
+
+// ------------------------------------------------------------------ step 2
+
+void FatGraftingLogic::markersChanged() {
+    // The prepared region belongs to the old markers.
+    if (prepared_) dropData();
+    if (step_ > 2) step_ = 2;
+    postOverlay();
+    postState();
+}
+
+Json FatGraftingLogic::markersCommand(const std::string& method, const Json& args) {
+    requireIdle("edit markers");
+    requireModel();
+    try {
+        if (method == "markers.add") {
+            if (args.contains("model_id") && args["model_id"].is_string() && args["model_id"].get<std::string>() != modelId_)
+                throw UserError("the marker is on another model than the chosen one");
+            markers_.add(positionArg(args), args.value("label", std::string()));
+        } else if (method == "markers.move") {
+            markers_.move(indexArg(args), positionArg(args));
+        } else if (method == "markers.delete") {
+            markers_.remove(indexArg(args));
+        } else if (method == "markers.undo") {
+            if (!markers_.undo()) throw UserError("nothing to undo");
+        } else if (method == "markers.redo") {
+            if (!markers_.redo()) throw UserError("nothing to redo");
+        } else if (method == "markers.clear") {
+            markers_.clear();
+        } else if (method == "markers.load") {
+            const geometry::Markups markups = geometry::readMarkups(stringArg(args, "path"));
+            std::vector<Marker> loaded;
+            for (const auto& p : markups.points)
+                loaded.push_back(Marker{p.label.empty() ? "M" + std::to_string(loaded.size() + 1) : p.label,
+                                        Vec3(p.positionMm * units::kDmPerMm)});
+            markers_.replaceAll(std::move(loaded));
+        } else if (method == "markers.save") {
+            geometry::Markups markups;
+            for (const auto& m : markers_.markers())
+                markups.points.push_back({m.label, Vec3(m.position / units::kDmPerMm)});
+            geometry::writeMarkups(stringArg(args, "path"), markups);
+            return Json{{"saved", args["path"]}, {"markers", markersJson(markers_.markers())}};
+        } else {
+            throw UserError("unknown command \"" + method + "\"");
+        }
+    } catch (const UserError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw UserError(e.what());
+    }
+    markersChanged();
+    return Json{{"markers", markersJson(markers_.markers())}, {"can_undo", markers_.canUndo()},
+                {"can_redo", markers_.canRedo()}};
+}
+
+Json FatGraftingLogic::confirmRegion(const Json& args) {
+    requireIdle("confirm the region");
+    requireModel();
+    if (args.contains("target_edge_mm")) params_ = applyParameters(params_, {{"target_edge_mm", args["target_edge_mm"]}});
+    if (markers_.size() < 3)
+        throw UserError("a region needs at least 3 markers (there are " + std::to_string(markers_.size()) + ")");
+    std::optional<sdk::Model> model = host_.getModel(modelId_);
+    if (!model) throw UserError("the model \"" + modelId_ + "\" is no longer in the store");
+    dropData();  // a new region replaces the old one
+    lastError_.clear();
+    auto mesh = std::make_shared<TriMesh>(std::move(model->mesh));
+    const std::vector<Marker> markers = markers_.markers();
+    const std::string id = modelId_;
+    const double edge = params_.targetEdgeMm, tolerance = params_.snapToleranceMm;
+    startJob(Job::Region, [this, mesh, markers, id, edge, tolerance](const std::atomic<bool>& cancelFlag) {
+        Outcome o;
+        o.job = Job::Region;
+        try {
+            postProgress({{"job", "region"}, {"stage", "building the region"}, {"fraction", 0.1}});
+            o.region = std::make_shared<PreparedRegion>(prepareRegion(id, *mesh, markers, edge, tolerance, &cancelFlag));
+            postProgress({{"job", "region"}, {"stage", "done"}, {"fraction", 1.0}});
+        } catch (const JobCancelled&) {
+            o.cancelled = true;
+        } catch (const std::exception& e) {
+            o.error = e.what();
+        }
+        finishJob(std::move(o));
+    });
+    return stateJson();
+}
+
+// ------------------------------------------------------------------ step 3
+
+Json FatGraftingLogic::setParameters(const Json& args) {
+    requireIdle("change the parameters");
+    const Parameters next = applyParameters(params_, args);
+    const bool edgeChanged = next.targetEdgeMm != params_.targetEdgeMm;
+    params_ = next;
+    bool invalidated = false;
+    if (edgeChanged && prepared_) {
+        // The refinement depends on it: the region must be built again.
+        dropData();
+        step_ = 2;
+        invalidated = true;
+    }
+    postState();
+    return Json{{"parameters", toJson(params_)}, {"region_invalidated", invalidated}};
+}
+
+Json FatGraftingLogic::startSimulation(const Json& args) {
+    requireIdle("start a simulation");
+    if (!prepared_ || machine_.state() != State::Ready)
+        throw UserError("confirm the region first (step 2): there is no region to simulate");
+    if (!args.empty()) {
+        Json patch = args;
+        if (patch.contains("target_edge_mm") && patch["target_edge_mm"].is_number() &&
+            patch["target_edge_mm"].get<double>() != prepared_->targetEdgeMm)
+            throw UserError("target_edge_mm changes the region: set it with params.set and confirm the region again");
+        params_ = applyParameters(params_, patch);
+    }
+    lastError_.clear();
+    lastFailure_ = nullptr;
+    const std::shared_ptr<const PreparedRegion> prepared = prepared_;
+    const Parameters params = params_;
+    startJob(Job::Simulate, [this, prepared, params](const std::atomic<bool>& cancelFlag) {
+        Outcome o;
+        o.job = Job::Simulate;
+        try {
+            const InjectionSetup setup = makeInjection(*prepared, params);
+            if (params.volumeCm3 == 0.0) {
+                o.result = std::make_shared<SimulationResult>(identityResult(*prepared, setup, params));
+            } else {
+                physics::SolveOptions options;
+                options.tolerance = params.tolerance;
+                options.maxIterations = params.maxIterations;
+                options.timeBudgetSeconds = params.timeBudgetS;
+                options.cancel = &cancelFlag;
+                options.damping = params.damping;
+                auto last = Clock::now() - std::chrono::seconds(1);
+                const double v0 = setup.v0M3;
+                options.onProgress = [this, &last, v0](const physics::SolveProgress& p) {
+                    const auto now = Clock::now();
+                    if (now - last < std::chrono::milliseconds(50)) return;
+                    last = now;
+                    postProgress({{"job", "simulate"},
+                                  {"fraction", std::isfinite(p.fraction) ? p.fraction : 0.0},
+                                  {"iteration", p.iteration},
+                                  {"residual", std::isfinite(p.residual) ? p.residual : -1.0},
+                                  {"volume_cm3", std::isfinite(p.volume) ? units::m3ToCm3(p.volume - v0) : 0.0}});
+                };
+                const physics::SolveResult solve = physics::solveInjection(setup.problem, params.solver, options);
+                if (solve.status == physics::SolveStatus::Cancelled || cancelFlag.load()) {
+                    o.cancelled = true;
+                } else {
+                    o.result = std::make_shared<SimulationResult>(buildResult(*prepared, setup, solve, params));
+                    if (!o.result->ok) o.error = o.result->message;
+                }
+            }
+        } catch (const std::exception& e) {
+            o.error = e.what();
+        }
+        finishJob(std::move(o));
+    });
+    return stateJson();
+}
+
+// ------------------------------------------------------------------ the worker's way there and back
+
+void FatGraftingLogic::startJob(Job job, Worker::Job work) {
+    {
+        std::lock_guard<std::mutex> lock(jobMutex_);
+        outcome_ = Outcome{};
+        cancelRequest_ = CancelRequest::None;
+        progress_ = Json{{"job", job == Job::Region ? "region" : "simulate"}, {"fraction", 0.0}};
+    }
+    machine_.transition(State::Process);
+    job_ = job;
+    try {
+        worker_.start(std::move(work));
+    } catch (...) {
+        // Could not hand over: PROCESS ends at once, as an interruption.
+        machine_.transition(State::Reset);
+        machine_.transition(machine_.beforeProcess());
+        job_ = Job::None;
+        throw;
+    }
+    postState();
+}
+
+void FatGraftingLogic::finishJob(Outcome outcome) {  // worker thread
+    State end = State::Reset;
+    {
+        std::lock_guard<std::mutex> lock(jobMutex_);
+        const bool ok = !outcome.cancelled && outcome.error.empty();
+        if (cancelRequest_ == CancelRequest::Delete) end = State::Delete;
+        else if (cancelRequest_ == CancelRequest::Reset) end = State::Reset;
+        else end = ok ? State::Complete : State::Reset;
+        outcome_ = std::move(outcome);
+        machine_.transition(end);
+    }
+    host_.postEvent({{"type", "state"}, {"state", stateName(end)}});
+    std::weak_ptr<int> alive = alive_;
+    host_.runOnMainThread([this, alive]() {
+        if (alive.lock()) onJobFinished();
+    });
+}
+
+void FatGraftingLogic::onJobFinished() {  // main thread
+    Outcome o;
+    CancelRequest request;
+    {
+        std::lock_guard<std::mutex> lock(jobMutex_);
+        o = std::move(outcome_);
+        outcome_ = Outcome{};
+        request = cancelRequest_;
+        cancelRequest_ = CancelRequest::None;
+        progress_ = nullptr;
+    }
+    const State s = machine_.state();
+    const Job job = job_;
+    job_ = Job::None;
+    if (s == State::Complete && request == CancelRequest::None) {
+        machine_.transition(State::Ready);  // COMPLETE: save the result, go to READY
+        if (job == Job::Region) {
+            prepared_ = o.region;
+            step_ = 3;
+            postOverlay();
+            host_.postEvent({{"type", "region.ready"}, {"region", regionStats(*prepared_)}});
+        } else {
+            try {
+                const std::string name = modelName_ + " + " + std::to_string(params_.volumeCm3) + " cm3";
+                const Json meta = resultMetadata(*prepared_, *o.result, modelMetadata_);
+                const std::string id = host_.addModel(name, o.result->meshDm, meta);
+                result_ = o.result;
+                resultModelId_ = id;
+                step_ = 4;
+                Json done{{"type", "completed"}, {"result_model_id", id}, {"report", result_->report}};
+                host_.postEvent(done);
+                host_.postEvent({{"type", "view.show"}, {"model_ids", {prepared_->modelId, id}}, {"compare", true}});
+            } catch (const std::exception& e) {
+                lastError_ = std::string("the result could not be stored: ") + e.what();
+                host_.postEvent({{"type", "error"}, {"message", lastError_}});
+            }
+        }
+    } else {
+        // COMPLETE overtaken by a cancel, RESET or DELETE: nothing is saved.
+        if (s == State::Complete) machine_.transition(State::Ready);
+        else if (s == State::Reset) machine_.transition(machine_.beforeProcess());
+        else if (s == State::Delete) machine_.transition(State::Null);
+        if (request == CancelRequest::Delete) {
+            dropData();
+            step_ = modelId_.empty() ? 1 : 2;
+            host_.postEvent({{"type", "cancelled"}, {"state", "DELETE"}});
+        } else if (request == CancelRequest::Reset || o.cancelled) {
+            host_.postEvent({{"type", "cancelled"}, {"state", "RESET"}});
+        } else {
+            lastError_ = o.error.empty() ? "the computation failed" : o.error;
+            if (job == Job::Simulate && o.result) lastFailure_ = o.result->report;
+            if (job == Job::Region) step_ = 2;
+            Json event{{"type", "error"}, {"message", lastError_}, {"job", job == Job::Region ? "region" : "simulate"}};
+            if (!lastFailure_.is_null()) event["report"] = lastFailure_;
+            host_.postEvent(event);
+        }
+        if (job == Job::Region && !prepared_) step_ = modelId_.empty() ? 1 : 2;
+    }
+    postState();
+}
+
+Json FatGraftingLogic::cancel(CancelRequest kind) {
+    const State s = machine_.state();
+    {
+        std::lock_guard<std::mutex> lock(jobMutex_);
+        const State now = machine_.state();
+        if (now == State::Process || now == State::Complete || now == State::Reset || now == State::Delete) {
+            // Until the main thread has saved the result, a cancel wins; DELETE outranks RESET.
+            if (cancelRequest_ != CancelRequest::Delete) cancelRequest_ = kind;
+            worker_.requestCancel();
+            return Json{{"state", stateName(now)}, {"cancelling", true}};
+        }
+    }
+    if (kind == CancelRequest::Delete && s == State::Ready) {
+        dropData();
+        step_ = modelId_.empty() ? 1 : 2;
+        postOverlay();
+        postState();
+    }
+    return Json{{"state", stateName(machine_.state())}, {"cancelling", false}};
+}
+
+// ------------------------------------------------------------------ navigation and step 4
+
+Json FatGraftingLogic::goToStep(const Json& args) {
+    requireIdle("change the step");
+    if (!args.contains("step") || !args["step"].is_number_integer()) throw UserError("\"step\" must be 1..4");
+    const int n = args["step"].get<int>();
+    if (n < 1 || n > 4) throw UserError("\"step\" must be 1..4");
+    if (n > maxStep()) {
+        static const char* why[] = {"", "", "choose a model first", "confirm the region first", "run the simulation first"};
+        throw UserError(std::string("step ") + std::to_string(n) + " is not available yet: " + why[n]);
+    }
+    step_ = n;
+    postState();
+    return stateJson();
+}
+
+Json FatGraftingLogic::exportResult(const Json& args) {
+    if (!result_) throw UserError("there is no result to export: run the simulation first");
+    const std::string out = stringArg(args, "out");
+    Json source = nullptr;
+    for (const auto& m : host_.listModels())
+        if (prepared_ && m.id == prepared_->modelId && m.metadata.is_object() && m.metadata.contains("source"))
+            source = m.metadata["source"];
+    if (source.is_null() && modelMetadata_.contains("source")) source = modelMetadata_["source"];
+    Json written = writeExport(out, *result_, prepared_ ? prepared_->markers : markers_.markers(), source);
+    written["result_model_id"] = resultModelId_;
+    return written;
+}
+
+}  // namespace planner::fat_grafting

@@ -1,0 +1,101 @@
+#pragma once
+// The fat-grafting module's logic: the four steps, their commands, the state machine and the
+// worker. No GUI: panels, the CLI and tests all drive it through call(method, args).
+//
+// Threads: every public function is main-thread only. The worker reports back by
+// LogicHost::runOnMainThread; its progress goes out as events from the worker thread.
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "logic/logic_host.h"
+#include "logic/marker_editor.h"
+#include "logic/parameters.h"
+#include "logic/prepared_region.h"
+#include "logic/result_builder.h"
+#include "logic/state_machine.h"
+#include "logic/worker.h"
+#include "planner/json.h"
+
+namespace planner::fat_grafting {
+
+// A failure the surgeon reads; the SDK adapter turns it into sdk::CommandError.
+class UserError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class FatGraftingLogic {
+public:
+    explicit FatGraftingLogic(LogicHost& host);
+    ~FatGraftingLogic();  // cancels a running job and joins the worker
+    FatGraftingLogic(const FatGraftingLogic&) = delete;
+    FatGraftingLogic& operator=(const FatGraftingLogic&) = delete;
+
+    // [{name, description, args}]
+    Json commands() const;
+    // Throws UserError with a readable message.
+    Json call(const std::string& method, const Json& args);
+
+    State state() const { return machine_.state(); }
+    Json stateJson() const;
+
+private:
+    enum class Job { None, Region, Simulate };
+    enum class CancelRequest { None, Reset, Delete };
+    struct Outcome {
+        Job job = Job::None;
+        bool cancelled = false;
+        std::string error;
+        std::shared_ptr<PreparedRegion> region;
+        std::shared_ptr<SimulationResult> result;
+    };
+
+    // commands
+    Json selectModel(const Json& args);
+    Json markersCommand(const std::string& method, const Json& args);
+    Json confirmRegion(const Json& args);
+    Json setParameters(const Json& args);
+    Json startSimulation(const Json& args);
+    Json cancel(CancelRequest kind);
+    Json goToStep(const Json& args);
+    Json exportResult(const Json& args);
+
+    // helpers
+    void requireIdle(const char* what) const;
+    void requireModel() const;
+    void dropData();  // READY -> NULL, forgets the prepared region and result
+    void markersChanged();
+    void startJob(Job job, Worker::Job work);
+    void finishJob(Outcome outcome);  // worker thread
+    void onJobFinished();             // main thread
+    void postState();
+    void postOverlay();
+    void postProgress(const Json& progress);
+    int maxStep() const;
+
+    LogicHost& host_;
+    StateMachine machine_;
+    std::shared_ptr<int> alive_ = std::make_shared<int>(0);  // guards tasks queued for the main thread
+
+    int step_ = 1;
+    std::string modelId_, modelName_;
+    Json modelMetadata_ = Json::object();
+    MarkerEditor markers_;
+    Parameters params_;
+    std::shared_ptr<const PreparedRegion> prepared_;
+    std::shared_ptr<const SimulationResult> result_;
+    std::string resultModelId_;
+    Json lastFailure_;  // the report of a run that gave no result
+    std::string lastError_;
+
+    Job job_ = Job::None;
+    mutable std::mutex jobMutex_;  // outcome_, cancelRequest_, progress_ and the end of PROCESS
+    Outcome outcome_;
+    CancelRequest cancelRequest_ = CancelRequest::None;
+    Json progress_;
+
+    Worker worker_;  // last: nothing it touches may be destroyed before it joins
+};
+
+}  // namespace planner::fat_grafting

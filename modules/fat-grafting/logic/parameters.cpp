@@ -1,0 +1,138 @@
+#include "logic/parameters.h"
+
+#include <cmath>
+#include <string>
+
+namespace planner::fat_grafting {
+namespace {
+
+double number(const Json& patch, const char* key, double lo, double hi, const char* unit) {
+    const Json& v = patch.at(key);
+    double x = 0;
+    if (v.is_number()) {
+        x = v.get<double>();
+    } else if (v.is_string()) {  // the CLI passes every flag as a string
+        const std::string text = v.get<std::string>();
+        std::size_t used = 0;
+        try {
+            x = std::stod(text, &used);
+        } catch (...) {
+            used = 0;
+        }
+        if (used == 0 || used != text.size())
+            throw ParameterError(std::string(key) + " must be a number, not \"" + text + "\"");
+    } else {
+        throw ParameterError(std::string(key) + " must be a number");
+    }
+    if (!std::isfinite(x)) throw ParameterError(std::string(key) + " must be a finite number");
+    if (x < lo || x > hi)
+        throw ParameterError(std::string(key) + " must be between " + std::to_string(lo) + " and " +
+                             std::to_string(hi) + " " + unit + " (got " + std::to_string(x) + ")");
+    return x;
+}
+
+bool onOff(const Json& v, const char* key) {
+    if (v.is_boolean()) return v.get<bool>();
+    if (v.is_string()) {
+        const std::string s = v.get<std::string>();
+        if (s == "on" || s == "true" || s == "1" || s == "yes") return true;
+        if (s == "off" || s == "false" || s == "0" || s == "no") return false;
+    }
+    throw ParameterError(std::string(key) + " must be on or off");
+}
+
+}  // namespace
+
+Parameters applyParameters(const Parameters& base, const Json& patch) {
+    if (!patch.is_object()) throw ParameterError("the parameters must be a JSON object");
+    Parameters p = base;
+    for (auto it = patch.begin(); it != patch.end(); ++it) {
+        const std::string& key = it.key();
+        const Json& v = it.value();
+        if (key == "volume_cm3") {
+            p.volumeCm3 = number(patch, "volume_cm3", -5000, 5000, "cm³");
+        } else if (key == "closing") {
+            const std::string s = v.is_string() ? v.get<std::string>() : "";
+            if (s == "fan") p.closing = geometry::Closing::Fan;
+            else if (s == "double-layer") p.closing = geometry::Closing::DoubleLayer;
+            else throw ParameterError("closing must be \"fan\" or \"double-layer\"");
+        } else if (key == "solver") {
+            const std::string s = v.is_string() ? v.get<std::string>() : "";
+            if (!physics::parseSolverKind(s, p.solver))
+                throw ParameterError("solver must be \"pbd-thesis\", \"xpbd\" or \"equilibrium\"");
+        } else if (key == "gravity") {
+            p.gravity = onOff(v, "gravity");
+        } else if (key == "gravity_direction") {
+            if (!v.is_array() || v.size() != 3) throw ParameterError("gravity_direction must be [x, y, z]");
+            Vec3 d;
+            for (int k = 0; k < 3; ++k) {
+                if (!v[k].is_number()) throw ParameterError("gravity_direction must be three numbers");
+                d[k] = v[k].get<double>();
+            }
+            if (!d.allFinite() || d.norm() < 1e-12) throw ParameterError("gravity_direction must be a non-zero vector");
+            p.gravityDirection = d.normalized();
+        } else if (key == "density_kg_m3") {
+            p.densityKgM3 = number(patch, "density_kg_m3", 0, 5000, "kg/m³");
+        } else if (key == "stiffness_n_per_m") {
+            p.stiffnessNPerM = number(patch, "stiffness_n_per_m", 1e-6, 1e9, "N/m");
+            if (p.stiffnessNPerM <= 0) throw ParameterError("stiffness_n_per_m must be positive");
+        } else if (key == "damping") {
+            p.damping = number(patch, "damping", 0, 1, "");
+        } else if (key == "tolerance") {
+            p.tolerance = number(patch, "tolerance", 1e-14, 1e-1, "");
+        } else if (key == "time_budget_s") {
+            p.timeBudgetS = number(patch, "time_budget_s", 0.01, 3600, "s");
+        } else if (key == "max_iterations") {
+            p.maxIterations = static_cast<int>(number(patch, "max_iterations", 1, 1e8, ""));
+        } else if (key == "target_edge_mm") {
+            p.targetEdgeMm = number(patch, "target_edge_mm", 0.2, 100, "mm");
+        } else if (key == "tissue_thickness_mm") {
+            p.tissueThicknessMm = number(patch, "tissue_thickness_mm", 0.1, 100, "mm");
+        } else if (key == "max_strain") {
+            p.maxStrain = number(patch, "max_strain", 0.01, 1e6, "");
+        } else if (key == "snap_tolerance_mm") {
+            p.snapToleranceMm = number(patch, "snap_tolerance_mm", 0.001, 1000, "mm");
+        } else {
+            throw ParameterError("unknown parameter \"" + key + "\"");
+        }
+    }
+    return p;
+}
+
+Json toJson(const Parameters& p) {
+    return Json{{"volume_cm3", p.volumeCm3},
+                {"closing", p.closing == geometry::Closing::Fan ? "fan" : "double-layer"},
+                {"solver", physics::solverName(p.solver)},
+                {"gravity", p.gravity},
+                {"gravity_direction", {p.gravityDirection.x(), p.gravityDirection.y(), p.gravityDirection.z()}},
+                {"density_kg_m3", p.densityKgM3},
+                {"stiffness_n_per_m", p.stiffnessNPerM},
+                {"damping", p.damping},
+                {"tolerance", p.tolerance},
+                {"time_budget_s", p.timeBudgetS},
+                {"max_iterations", p.maxIterations},
+                {"target_edge_mm", p.targetEdgeMm},
+                {"tissue_thickness_mm", p.tissueThicknessMm},
+                {"snap_tolerance_mm", p.snapToleranceMm},
+                {"max_strain", p.maxStrain}};
+}
+
+Json parameterSchema() {
+    return Json{{"volume_cm3", "number, cm³, -5000..5000 (negative = liposuction), default 10"},
+                {"closing", "\"fan\" | \"double-layer\", default fan"},
+                {"solver", "\"pbd-thesis\" | \"xpbd\" | \"equilibrium\", default equilibrium"},
+                {"gravity", "on | off (boolean or string), default on"},
+                {"gravity_direction", "[x, y, z] in the model frame, default [0, -1, 0]"},
+                {"density_kg_m3", "number, kg/m³ of the injected fat (hydrostatic load), default 900"},
+                {"stiffness_n_per_m", "number, N/m per spring, default 50"},
+                {"damping", "number in [0, 1], PBD/XPBD velocity damping, default 0.05"},
+                {"tolerance", "normalised residual, default 1e-8"},
+                {"time_budget_s", "seconds, default 30"},
+                {"max_iterations", "default 100000"},
+                {"target_edge_mm", "mm, region refinement, default 1.5 (changing it needs region.confirm again)"},
+                {"tissue_thickness_mm", "mm, tissue mass per area = 1000 kg/m³ × thickness, default 10"},
+                {"snap_tolerance_mm", "mm, farthest a marker may be from the surface, default 5"},
+                {"max_strain", "median spring strain (l-L)/L beyond which a run is infeasible, default 1.0"}};
+}
+
+}  // namespace planner::fat_grafting

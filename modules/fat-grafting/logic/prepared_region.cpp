@@ -1,0 +1,93 @@
+#include "logic/prepared_region.h"
+
+#include <cmath>
+
+#include "logic/unit_conversion.h"
+#include "planner/geometry/refine_region.h"
+#include "planner/geometry/snap_to_surface.h"
+#include "planner/geometry/volume.h"
+
+namespace planner::fat_grafting {
+namespace {
+
+void poll(const std::atomic<bool>* cancel) {
+    if (cancel != nullptr && cancel->load()) throw JobCancelled{};
+}
+
+}  // namespace
+
+PreparedRegion prepareRegion(const std::string& modelId, const TriMesh& surfaceDm, const std::vector<Marker>& markers,
+                             double targetEdgeMm, double snapToleranceMm, const std::atomic<bool>* cancel) {
+    if (surfaceDm.empty()) throw RegionProblem("the model has no triangles");
+    if (markers.size() < 3)
+        throw RegionProblem("a region needs at least 3 markers (there are " + std::to_string(markers.size()) + ")");
+    if (!(targetEdgeMm > 0) || !std::isfinite(targetEdgeMm)) throw RegionProblem("the target edge length must be positive");
+
+    PreparedRegion out;
+    out.modelId = modelId;
+    out.inputVertexCount = surfaceDm.vertexCount();
+    out.inputTriangleCount = surfaceDm.triangleCount();
+    out.input = surfaceDm;
+    out.markers = markers;
+    out.targetEdgeMm = targetEdgeMm;
+
+    std::vector<Vec3> positions;
+    std::vector<std::string> labels;
+    for (const auto& m : markers) {
+        positions.push_back(m.position);
+        labels.push_back(m.label);
+    }
+    poll(cancel);
+    try {
+        out.snapped = geometry::snapToSurface(surfaceDm, positions, units::mmToDm(snapToleranceMm), labels);
+        poll(cancel);
+        const geometry::Region coarse = geometry::buildRegion(surfaceDm, out.snapped);
+        out.unrefinedRegionVertices = static_cast<long long>(coarse.vertices.size());
+        out.unrefinedRegionTriangles = static_cast<long long>(coarse.triangles.size());
+        if (coarse.triangles.empty()) throw RegionProblem("the markers enclose no part of the surface (empty region)");
+        poll(cancel);
+        const double edgeDm = units::mmToDm(targetEdgeMm);
+        out.region = geometry::refineRegion(coarse, edgeDm, 10.0 * edgeDm);
+        poll(cancel);
+        out.fan = geometry::closeRegion(out.region, geometry::Closing::Fan);
+        out.doubleLayer = geometry::closeRegion(out.region, geometry::Closing::DoubleLayer);
+    } catch (const JobCancelled&) {
+        throw;
+    } catch (const RegionProblem&) {
+        throw;
+    } catch (const std::exception& e) {
+        // Geometry errors (MarkerError, RegionError) are already written for the surgeon.
+        throw RegionProblem(e.what());
+    }
+    if (out.fan.movable.empty())
+        throw RegionProblem("the region has no interior vertex that could move (empty region): "
+                            "place the markers farther apart");
+    out.areaCm2 = units::dm2ToCm2(out.region.area);
+    out.fanVolumeCm3 = units::dm3ToCm3(geometry::signedVolume(out.fan.mesh));
+    out.doubleLayerVolumeCm3 = units::dm3ToCm3(geometry::signedVolume(out.doubleLayer.mesh));
+    const double refinedCm3 = units::dm3ToCm3(geometry::signedVolume(out.region.surface));
+    const double inputCm3 = units::dm3ToCm3(geometry::signedVolume(surfaceDm));
+    out.refinementVolumeCm3 = std::isfinite(refinedCm3 - inputCm3) ? refinedCm3 - inputCm3 : 0.0;
+    if (!std::isfinite(out.areaCm2) || !(out.areaCm2 > 0)) throw RegionProblem("the region has zero area");
+    return out;
+}
+
+Json regionStats(const PreparedRegion& p) {
+    return Json{{"model_id", p.modelId},
+                {"area_cm2", p.areaCm2},
+                {"vertices", p.region.vertices.size()},
+                {"triangles", p.region.triangles.size()},
+                {"boundary_vertices", p.region.boundaryLoop.size()},
+                {"interior_vertices", p.fan.movable.size()},
+                {"unrefined_vertices", p.unrefinedRegionVertices},
+                {"unrefined_triangles", p.unrefinedRegionTriangles},
+                {"model_vertices_before_refinement", p.inputVertexCount},
+                {"model_vertices_after_refinement", p.region.surface.vertexCount()},
+                {"target_edge_mm", p.targetEdgeMm},
+                {"volume_fan_cm3", p.fanVolumeCm3},
+                {"volume_double_layer_cm3", p.doubleLayerVolumeCm3},
+                {"refinement_volume_cm3", p.refinementVolumeCm3},
+                {"markers", p.markers.size()}};
+}
+
+}  // namespace planner::fat_grafting

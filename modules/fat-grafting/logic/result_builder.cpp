@@ -1,0 +1,170 @@
+#include "logic/result_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "logic/unit_conversion.h"
+#include "planner/geometry/volume.h"
+
+namespace planner::fat_grafting {
+namespace {
+
+Json markersJson(const std::vector<Marker>& markers) {
+    Json out = Json::array();
+    for (const auto& m : markers)
+        out.push_back({{"label", m.label},
+                       {"position_dm", {m.position.x(), m.position.y(), m.position.z()}},
+                       {"position_mm", {units::dmToMm(m.position.x()), units::dmToMm(m.position.y()),
+                                        units::dmToMm(m.position.z())}}});
+    return out;
+}
+
+double finiteOr(double x, double fallback) { return std::isfinite(x) ? x : fallback; }
+
+Json baseReport(const PreparedRegion& prepared, const InjectionSetup& setup, const Parameters& params) {
+    return Json{{"module", "fat-grafting"},
+                {"model_id", prepared.modelId},
+                {"area_cm2", prepared.areaCm2},
+                {"volume_before_cm3", units::m3ToCm3(setup.v0M3)},
+                {"requested_cm3", params.volumeCm3},
+                {"refinement_volume_cm3", prepared.refinementVolumeCm3},
+                {"target_volume_cm3", units::m3ToCm3(setup.problem.targetVolume)},
+                {"closing", params.closing == geometry::Closing::Fan ? "fan" : "double-layer"},
+                {"solver", physics::solverName(params.solver)},
+                {"parameters", toJson(params)},
+                {"markers", markersJson(prepared.markers)},
+                {"region", regionStats(prepared)}};
+}
+
+}  // namespace
+
+bool acceptable(const InjectionSetup& setup, const physics::SolveResult& solve) {
+    if (solve.status == physics::SolveStatus::Converged) return solve.x.allFinite();
+    if (solve.status != physics::SolveStatus::IterationLimit && solve.status != physics::SolveStatus::TimeLimit)
+        return false;
+    if (!solve.x.allFinite()) return false;
+    TriMesh after = setup.problem.closed;
+    after.V = solve.x;
+    const double reached = geometry::signedVolume(after) - setup.v0M3;
+    const double scale = std::max(std::abs(setup.solverDeltaM3), 1e-12);
+    return std::abs(reached - setup.solverDeltaM3) <= 1e-3 * scale;
+}
+
+SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetup& setup,
+                             const physics::SolveResult& solve, const Parameters& params) {
+    SimulationResult r;
+    r.closedBeforeM = setup.problem.closed;
+    r.energy = energyJson(setup, params);
+    r.report = baseReport(prepared, setup, params);
+    r.report["status"] = physics::statusName(solve.status);
+    r.report["iterations"] = solve.iterations;
+    r.report["seconds"] = finiteOr(solve.seconds, 0.0);
+    r.report["residual"] = finiteOr(solve.residual, -1.0);
+    r.report["pressure_pa"] = finiteOr(solve.pressure, 0.0);
+    r.report["message"] = solve.message;
+    const bool shapeOk = solve.x.rows() == setup.problem.closed.V.rows() && solve.x.allFinite();
+    r.ok = shapeOk && acceptable(setup, solve);
+    if (!r.ok) {
+        r.message = !solve.message.empty() ? solve.message
+                                           : std::string("the simulation did not reach the volume (") +
+                                                 physics::statusName(solve.status) + ")";
+        if (solve.status == physics::SolveStatus::Infeasible &&
+            r.message.find("nfeasible") == std::string::npos)
+            r.message = "Infeasible: " + (solve.message.empty() ? std::string("the region cannot take this volume")
+                                                                : solve.message);
+        r.report["message"] = r.message;
+        r.report["state"] = "RESET";
+        return r;
+    }
+    if (solve.status != physics::SolveStatus::Converged)
+        r.message = std::string("stopped by ") + physics::statusName(solve.status) + " with the volume reached";
+
+    r.closedAfterM = setup.problem.closed;
+    r.closedAfterM.V = solve.x;
+    const geometry::ClosedRegion& closed = prepared.closed(params.closing);
+    r.meshDm = prepared.region.surface;
+    double maxMoveMm = 0;
+    for (int local : closed.movable) {
+        const int global = closed.toSurface[static_cast<std::size_t>(local)];
+        if (global < 0) continue;
+        const Vec3 dm = solve.x.row(local).transpose() / units::kMetresPerDm;
+        maxMoveMm = std::max(maxMoveMm, units::dmToMm((dm - r.meshDm.V.row(global).transpose()).norm()));
+        r.meshDm.V.row(global) = dm.transpose();
+    }
+    const double afterM3 = geometry::signedVolume(r.closedAfterM);
+    r.report["volume_after_cm3"] = units::m3ToCm3(afterM3);
+    r.report["injected_cm3"] = units::m3ToCm3(afterM3 - setup.v0M3) + prepared.refinementVolumeCm3;
+    r.report["max_displacement_mm"] = maxMoveMm;
+    {
+        // How far the springs stretched: the median and the 90 % quantile describe the tissue,
+        // the maximum is usually one of the short edges along the boundary cut.
+        std::vector<double> strain;
+        const auto& pb = setup.problem;
+        for (std::size_t e = 0; e < pb.edges.size(); ++e) {
+            const double L = pb.restLengths[static_cast<Eigen::Index>(e)];
+            if (L > 0)
+                strain.push_back(((solve.x.row(pb.edges[e][0]) - solve.x.row(pb.edges[e][1])).norm() - L) / L);
+        }
+        std::sort(strain.begin(), strain.end());
+        auto q = [&](double f) { return strain.empty() ? 0.0 : strain[std::min(strain.size() - 1, std::size_t(f * strain.size()))]; };
+        r.report["strain"] = {{"median", q(0.5)}, {"p90", q(0.9)}, {"max", strain.empty() ? 0.0 : strain.back()}};
+        if (q(0.5) > params.maxStrain) {
+            char text[400];
+            std::snprintf(text, sizeof text,
+                          "Infeasible: %.4g cm³ cannot be injected into this region (%.3g cm²): the tissue would have "
+                          "to stretch by %.0f %% (median; limit %.0f %%). Reduce the volume or enlarge the region.",
+                          params.volumeCm3, prepared.areaCm2, 100 * q(0.5), 100 * params.maxStrain);
+            r.ok = false;
+            r.message = text;
+            r.meshDm = TriMesh{};
+            r.report["status"] = "infeasible";
+            r.report["message"] = r.message;
+            r.report["state"] = "RESET";
+            return r;
+        }
+    }
+    r.report["moved_vertices"] = closed.movable.size();
+    r.report["result_vertices"] = r.meshDm.vertexCount();
+    r.report["result_triangles"] = r.meshDm.triangleCount();
+    r.report["state"] = "COMPLETE";
+    if (!r.message.empty()) r.report["message"] = r.message;
+    return r;
+}
+
+SimulationResult identityResult(const PreparedRegion& prepared, const InjectionSetup& setup, const Parameters& params) {
+    SimulationResult r;
+    r.ok = true;
+    r.closedBeforeM = setup.problem.closed;
+    r.closedAfterM = setup.problem.closed;
+    r.energy = energyJson(setup, params);
+    r.meshDm = prepared.input;
+    r.report = baseReport(prepared, setup, params);
+    r.report["status"] = physics::statusName(physics::SolveStatus::Converged);
+    r.report["iterations"] = 0;
+    r.report["seconds"] = 0.0;
+    r.report["residual"] = 0.0;
+    r.report["pressure_pa"] = 0.0;
+    r.report["message"] = "ΔV = 0: the result is the input model";
+    r.report["volume_after_cm3"] = units::m3ToCm3(setup.v0M3);
+    r.report["injected_cm3"] = 0.0;
+    r.report["max_displacement_mm"] = 0.0;
+    r.report["moved_vertices"] = 0;
+    r.report["result_vertices"] = r.meshDm.vertexCount();
+    r.report["result_triangles"] = r.meshDm.triangleCount();
+    r.report["state"] = "COMPLETE";
+    return r;
+}
+
+Json resultMetadata(const PreparedRegion& prepared, const SimulationResult& result, const Json& inputMetadata) {
+    Json meta = Json::object();
+    meta["derived_from"] = prepared.modelId;
+    meta["fat_grafting"] = result.report;
+    // The frame and unit of the input's file, so an export goes back to it. Not as "source":
+    // this model was not loaded from that path.
+    if (inputMetadata.is_object() && inputMetadata.contains("source"))
+        meta["fat_grafting"]["input_source"] = inputMetadata["source"];
+    return meta;
+}
+
+}  // namespace planner::fat_grafting

@@ -1,0 +1,230 @@
+/* The fat-grafting panel: redraws from the module's "state" (on load and on every "state"
+ * event) and sends the same commands as planner-cli. Plain ES2017 for Chromium 87. */
+(function () {
+  'use strict';
+
+  var current = null;  // last state from the module
+
+  function $(id) { return document.getElementById(id); }
+
+  function fmt(x, digits) {
+    return typeof x === 'number' && isFinite(x) ? x.toFixed(digits === undefined ? 2 : digits) : '–';
+  }
+
+  function showError(message) {
+    var box = $('error');
+    box.textContent = message || '';
+    box.hidden = !message;
+  }
+
+  function call(method, args) {
+    showError('');
+    return window.planner.call(method, args || {}).catch(function (e) {
+      showError(e && e.message ? e.message : String(e));
+      throw e;
+    });
+  }
+
+  function refresh() {
+    return window.planner.call('state', {}).then(render, function (e) { showError(e.message); });
+  }
+
+  function refreshModels() {
+    return window.planner.call('models.list', {}).then(function (models) {
+      var list = $('models');
+      list.textContent = '';
+      $('models-empty').hidden = models.length > 0;
+      models.forEach(function (m) {
+        var li = document.createElement('li');
+        var b = document.createElement('button');
+        b.textContent = m.name + ' (' + m.vertex_count + ' vertices)';
+        b.id = 'model-' + m.id;
+        b.addEventListener('click', function () { call('select_model', { model_id: m.id }).then(refresh); });
+        li.appendChild(b);
+        if (current && current.model && current.model.id === m.id) li.className = 'selected';
+        list.appendChild(li);
+      });
+    });
+  }
+
+  function renderSteps(s) {
+    for (var k = 1; k <= 4; k++) {
+      var b = $('step-' + k);
+      b.disabled = !s.steps_enabled[k - 1];
+      b.className = s.step === k ? 'current' : '';
+      $('page-' + k).hidden = s.step !== k;
+    }
+  }
+
+  function renderMarkers(s) {
+    var list = $('markers');
+    list.textContent = '';
+    s.markers.forEach(function (m, i) {
+      var li = document.createElement('li');
+      li.textContent = m.label + '  (' + m.position.map(function (v) { return fmt(v * 100, 1); }).join(', ') + ') mm ';
+      var del = document.createElement('button');
+      del.textContent = '×';
+      del.title = 'Delete this marker';
+      del.addEventListener('click', function () { call('markers.delete', { index: i }).then(refresh); });
+      li.appendChild(del);
+      list.appendChild(li);
+    });
+    $('markers-undo').disabled = !s.can_undo;
+    $('markers-redo').disabled = !s.can_redo;
+    $('confirm-region').disabled = s.markers.length < 3 || s.busy;
+  }
+
+  function setIfIdle(id, value) {
+    var el = $(id);
+    if (document.activeElement === el) return;  // do not fight the user's typing
+    if (el.type === 'checkbox') el.checked = !!value; else el.value = value;
+  }
+
+  function renderParameters(s) {
+    var p = s.parameters;
+    setIfIdle('volume-cm3', p.volume_cm3);
+    setIfIdle('closing', p.closing);
+    setIfIdle('solver', p.solver);
+    setIfIdle('gravity', p.gravity);
+    setIfIdle('gravity-direction', p.gravity_direction.map(function (v) { return fmt(v, 2); }).join(' '));
+    setIfIdle('density-kg-m3', p.density_kg_m3);
+    setIfIdle('stiffness-n-per-m', p.stiffness_n_per_m);
+    setIfIdle('damping', p.damping);
+    setIfIdle('tolerance', p.tolerance);
+    setIfIdle('time-budget-s', p.time_budget_s);
+    setIfIdle('target-edge-mm', p.target_edge_mm);
+    var r = s.region;
+    $('region-stats').textContent = r
+      ? 'Region: ' + fmt(r.area_cm2) + ' cm², ' + r.interior_vertices + ' free vertices (refined to ' +
+        fmt(r.target_edge_mm, 1) + ' mm), closed volume ' + fmt(r.volume_fan_cm3) + ' cm³ (fan)'
+      : '';
+    $('run').disabled = s.state !== 'READY';
+  }
+
+  function renderReport(s) {
+    var r = s.result || s.failure;
+    var table = $('report');
+    table.textContent = '';
+    if (!r) return;
+    var rows = [
+      ['Status', r.status],
+      ['Region area', fmt(r.area_cm2) + ' cm²'],
+      ['Requested', fmt(r.requested_cm3) + ' cm³'],
+      ['Injected', fmt(r.injected_cm3, 3) + ' cm³'],
+      ['Closed volume before', fmt(r.volume_before_cm3, 3) + ' cm³'],
+      ['Closed volume after', fmt(r.volume_after_cm3, 3) + ' cm³'],
+      ['Largest displacement', fmt(r.max_displacement_mm, 1) + ' mm'],
+      ['Internal pressure', fmt(r.pressure_pa, 0) + ' Pa'],
+      ['Solver', r.solver + ', ' + r.iterations + ' iterations, ' + fmt(r.seconds, 3) + ' s'],
+      ['Residual', typeof r.residual === 'number' ? r.residual.toExponential(2) : '–']
+    ];
+    if (r.message) rows.push(['Note', r.message]);
+    rows.forEach(function (row) {
+      var tr = document.createElement('tr');
+      row.forEach(function (text) {
+        var td = document.createElement('td');
+        td.textContent = text;
+        tr.appendChild(td);
+      });
+      table.appendChild(tr);
+    });
+  }
+
+  function renderBusy(s) {
+    $('busy').hidden = !s.busy;
+    $('busy-label').textContent = s.job === 'region' ? 'Building the region…' : 'Simulating…';
+    if (s.progress) renderProgress(s.progress);
+    else { $('progress').value = 0; $('progress-text').textContent = ''; }
+  }
+
+  function renderProgress(p) {
+    $('progress').value = typeof p.fraction === 'number' ? p.fraction : 0;
+    var parts = [];
+    if (p.stage) parts.push(p.stage);
+    if (typeof p.iteration === 'number') parts.push('iteration ' + p.iteration);
+    if (typeof p.volume_cm3 === 'number') parts.push(fmt(p.volume_cm3, 2) + ' cm³');
+    $('progress-text').textContent = parts.join(', ');
+  }
+
+  function render(s) {
+    current = s;
+    renderSteps(s);
+    renderMarkers(s);
+    renderParameters(s);
+    renderReport(s);
+    renderBusy(s);
+    if (s.error) showError(s.error);
+    if (s.step === 1) refreshModels();
+  }
+
+  function number(id) { return parseFloat($(id).value); }
+
+  function parametersFromForm() {
+    var dir = $('gravity-direction').value.trim().split(/[\s,]+/).map(parseFloat);
+    var p = {
+      volume_cm3: number('volume-cm3'),
+      closing: $('closing').value,
+      solver: $('solver').value,
+      gravity: $('gravity').checked,
+      density_kg_m3: number('density-kg-m3'),
+      stiffness_n_per_m: number('stiffness-n-per-m'),
+      damping: number('damping'),
+      tolerance: number('tolerance'),
+      time_budget_s: number('time-budget-s')
+    };
+    if (dir.length === 3 && dir.every(isFinite)) p.gravity_direction = dir;
+    for (var k in p) {
+      if (typeof p[k] === 'number' && !isFinite(p[k])) throw new Error(k.replace(/_/g, ' ') + ' must be a number');
+    }
+    return p;
+  }
+
+  function wire() {
+    for (var k = 1; k <= 4; k++) {
+      $('step-' + k).addEventListener('click', function (e) {
+        call('step.go', { step: parseInt(e.target.getAttribute('data-step'), 10) }).then(refresh);
+      });
+    }
+    $('markers-undo').addEventListener('click', function () { call('markers.undo').then(refresh); });
+    $('markers-redo').addEventListener('click', function () { call('markers.redo').then(refresh); });
+    $('markers-clear').addEventListener('click', function () { call('markers.clear').then(refresh); });
+    $('markers-load').addEventListener('click', function () {
+      call('markers.load', { path: $('markers-path').value }).then(refresh);
+    });
+    $('markers-save').addEventListener('click', function () {
+      call('markers.save', { path: $('markers-path').value }).then(refresh);
+    });
+    $('confirm-region').addEventListener('click', function () {
+      var edge = number('target-edge-mm');
+      call('region.confirm', isFinite(edge) ? { target_edge_mm: edge } : {}).then(refresh);
+    });
+    $('run').addEventListener('click', function () {
+      var p;
+      try { p = parametersFromForm(); } catch (e) { showError(e.message); return; }
+      call('params.set', p).then(function () { return call('simulate.start'); }).then(refresh);
+    });
+    $('cancel').addEventListener('click', function () { call('simulate.cancel').then(refresh); });
+    $('discard').addEventListener('click', function () { call('discard').then(refresh); });
+    $('export').addEventListener('click', function () {
+      call('export', { out: $('export-dir').value }).then(function (r) {
+        $('export-status').textContent = 'Written to ' + r.out;
+      });
+    });
+  }
+
+  function onEvent(e) {
+    if (!e || !e.type) return;
+    if (e.type === 'state') refresh();
+    else if (e.type === 'progress') renderProgress(e);
+    else if (e.type === 'error') showError(e.message);
+    else if (e.type === 'completed' || e.type === 'region.ready' || e.type === 'cancelled') refresh();
+  }
+
+  document.addEventListener('DOMContentLoaded', function () {
+    wire();
+    window.planner.ready.then(function () {
+      window.planner.onEvent(onEvent);
+      return refresh();
+    }).catch(function (e) { showError('Cannot reach the host: ' + (e && e.message ? e.message : e)); });
+  });
+})();
