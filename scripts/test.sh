@@ -19,8 +19,10 @@ if [ "${PLANNER_SKIP_SANITIZERS:-0}" != 1 ]; then
     PLANNER_BUILD_DIR="$here/build-$s" PLANNER_BUILD_TYPE=RelWithDebInfo \
       PLANNER_TARGETS="fat_grafting_tests host_core_tests" \
       "$here/scripts/build.sh" -DPLANNER_SANITIZE=$s -DPLANNER_BUILD_GUI=OFF -DPLANNER_BUILD_BENCHMARKS=OFF
-    TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ASAN_OPTIONS="detect_leaks=1" \
-      ctest --test-dir "$here/build-$s" --output-on-failure -j 2 --timeout 900 -R '^(FatGrafting|AbiValidator|ModuleInstance|ScriptRunner|ModelStore)'
+    for t in fat_grafting_tests host_core_tests; do
+      TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ASAN_OPTIONS="detect_leaks=1" \
+        "$here/build-$s/bin/$t" --gtest_brief=1
+    done
   done
 fi
 echo "== all tests passed"
