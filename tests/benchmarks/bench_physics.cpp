@@ -60,7 +60,7 @@ void BM_Equilibrium(benchmark::State& state) {
     ref.tolerance = 1e-12;
     const SolveResult reference = solveInjection(p, SolverKind::Equilibrium, ref);
     SolveOptions o;
-    o.tolerance = 1e-4;  // measured: gives RMS error ~1e-4 (2437) / ~6e-4 (8587) of the max displacement
+    o.tolerance = 1e-4;  // measured: gives RMS error ~3e-4 (2437) / ~5e-4 (8587) of the max displacement
     o.volumeTolerance = 1e-3;
     SolveResult r;
     for (auto _ : state) r = solveInjection(p, SolverKind::Equilibrium, o);

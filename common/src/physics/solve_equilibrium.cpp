@@ -4,20 +4,21 @@
 // the free coordinates, g = grad V). The single volume row is eliminated by a Schur complement: two
 // solves with one sparse LDL^T factorisation. Every iterate is pulled back onto V = Vt along grad V
 // (a second-order correction), so the merit function is the energy itself and the line search is
-// plain backtracking on E; full steps near the solution keep the convergence quadratic.
-// When H is not usable (factorisation fails, or the step is not a descent direction on the
-// constraint) the solver falls back to the PSD-projected spring Hessian plus a growing
-// Levenberg-Marquardt shift. The hydrostatic load is re-evaluated at every iterate (lagged).
+// plain backtracking on E.
+// The factorised matrix M is the Hessian with the compressed springs' negative transverse
+// stiffness dropped (projected Newton: fewer iterations from a far start than the exact Hessian).
+// The factorisation is ~90 % of an iteration's cost, so M also serves the next iterates as the
+// preconditioner of a projected CG on the Newton system (inexact Newton, loose early); below a
+// small residual the CG runs on the exact Hessian, which restores the fast final convergence.
+// When M is not usable (factorisation fails, or the step is not a descent direction on the
+// constraint) a growing Levenberg-Marquardt shift is added. The hydrostatic load is re-evaluated
+// at every iterate (lagged).
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
-#include <cstdio>
-#include <cstdlib>
-#include <chrono>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-#include <unsupported/Eigen/SparseExtra>
 
 #include "injection_prepared.h"
 #include "planner/physics/volume.h"
@@ -255,13 +256,87 @@ struct Newton {
 
     enum class Outcome { Converged, Stalled, Infeasible, Cancelled, TimeLimit, IterationLimit };
 
+    // The constrained step from the current factorisation alone (M = the factorised matrix):
+    // dx = -Proj(r) - c/(g.bM) bM with bM = M^-1 g, Proj(v) = M^-1 v - (g.M^-1 v / g.bM) bM, so
+    // that g.dx = -c. False when the factorisation gives no usable answer.
+    bool directStep(const Eigen::VectorXd& r, const Eigen::VectorXd& g, double c, Eigen::VectorXd& dx) {
+        bM = ldlt.solve(g);
+        gbM = g.dot(bM);
+        if (!bM.allFinite() || !(std::abs(gbM) > 1e-300)) return false;
+        project(r, projR_);
+        dx = -projR_ - (c / gbM) * bM;
+        return dx.allFinite();
+    }
+    void project(const Eigen::VectorXd& v, Eigen::VectorXd& out) {
+        out = ldlt.solve(v);
+        out -= (g_dot(out) / gbM) * bM;
+    }
+    double g_dot(const Eigen::VectorXd& v) const { return gCur->dot(v); }
+
+    // Projected preconditioned CG (Gould, Hribar & Nocedal 2001) on the exact Hessian (in H.M)
+    // restricted to g.dx = -c, preconditioned by the current factorisation (of the PSD-projected
+    // Hessian, or of an earlier iterate's), started from dx (which must satisfy g.dx = -c). Stops
+    // when the preconditioned residual has dropped by eta; on negative curvature it keeps the
+    // iterate reached (Steihaug). Converged: the exact Newton step to eta; Truncated: dx is a
+    // usable descent step but not the Newton step; Failed: dx is unusable. Call right after
+    // directStep(r, ...), whose Proj(r) it reuses.
+    enum class Pcg { Converged, Truncated, Failed };
+    Pcg pcgRefine(const Eigen::VectorXd& r, double eta, int maxIts, Eigen::VectorXd& dx, int& its) {
+        its = 0;
+        const auto Hs = H.M.selfadjointView<Eigen::Lower>();
+        const double ref = r.dot(projR_);  // the preconditioned size of the Newton system at dx = 0 (directStep's)
+        rho_ = Hs * dx + r;
+        project(rho_, z_);
+        double rz = rho_.dot(z_);
+        if (!(ref > 0.0) || !std::isfinite(rz)) return Pcg::Failed;
+        d_ = -z_;
+        for (; its < maxIts; ++its) {
+            if (rz <= eta * eta * ref) return Pcg::Converged;
+            if (watch.cancelled()) return Pcg::Truncated;
+            Hd_ = Hs * d_;
+            const double dHd = d_.dot(Hd_);
+            if (!(dHd > 0.0)) return Pcg::Truncated;  // H is not positive on the tangent space here
+            const double alpha = rz / dHd;
+            dx += alpha * d_;
+            rho_ += alpha * Hd_;
+            project(rho_, z_);
+            const double rzNew = rho_.dot(z_);
+            if (!std::isfinite(rzNew) || !dx.allFinite()) return Pcg::Failed;
+            d_ = -z_ + (rzNew / rz) * d_;
+            rz = rzNew;
+        }
+        return rz <= eta * eta * ref ? Pcg::Converged : Pcg::Truncated;
+    }
+
+    // Backtracking on E along dx, each trial pulled back onto V = target. True when a step was
+    // accepted (xTry holds it).
+    bool lineSearch(const Vertices& x, const Eigen::VectorXd& r, const Eigen::VectorXd& dx, const Vertices& fext,
+                    double E, double target, Vertices& xTry) const {
+        const double D = r.dot(dx);
+        if (!(D < 0.0)) return false;  // not a descent direction on the constraint
+        const double eScale = pb.stiffness * P.meanRest * P.meanRest * std::max(1, nf);
+        // Clamp: no vertex moves by more than a quarter of the model's size in one step.
+        double maxMove = 0.0;
+        for (int I = 0; I < nf; ++I) maxMove = std::max(maxMove, dx.segment<3>(3 * I).norm());
+        const double limit = 0.25 * (pb.closed.V.colwise().maxCoeff() - pb.closed.V.colwise().minCoeff()).norm();
+        double alpha = maxMove > limit ? limit / maxMove : 1.0;
+        for (int ls = 0; ls < 30; ++ls, alpha *= 0.5) {
+            xTry = x;
+            addFree(xTry, dx, alpha);
+            if (!restore(xTry, target) || !xTry.allFinite()) continue;
+            const double Et = energy(P, xTry, fext);
+            if (Et <= E + 1e-4 * alpha * D || (alpha == 1.0 && Et - E <= 1e-13 * eScale)) return true;
+            if (Et - E <= 1e-13 * eScale && alpha * maxMove < 1e-12 * P.meanRest) return false;
+        }
+        return false;
+    }
+
     Outcome run(Vertices& x, double target, double tol, double volTol, int maxIter, double& lastResidual) {
         const double k = pb.stiffness;
-        const double eScale = k * P.meanRest * P.meanRest * std::max(1, nf);
         Vertices fext, gE, gV, xTry;
-        Eigen::VectorXd r, g, a, b, dx;
+        Eigen::VectorXd r, g, dx;
+        gCur = &g;
         bool haveFactor = false;
-        double prevRes = 1e300;
         int level = 0;  // 0 exact Hessian; >= 1 projected springs + mu = k * 10^(2 level - 10)
         double res0 = -1.0;
         for (int iter = 0; iter < maxIter; ++iter, ++totalIterations) {
@@ -289,87 +364,77 @@ struct Newton {
             if (maxStrain(P, x) > 10.0 * pb.maxStrain && iter > 3) return Outcome::Infeasible;
 
             bool accepted = false;
-            double alpha = 1.0;
-            // Chord steps: in the final, fast phase the last factorisation (of a nearby Hessian)
-            // is reused; the factorisation is ~90 % of the cost of an iteration.
-            bool reuse = haveFactor && res < 0.1 * prevRes && res < 1e-4;
-            prevRes = res;
-            for (; level <= 8 && !accepted; reuse ? (void)(reuse = false) : (void)++level) {
+            const bool endgame = res < kEndgameResidual;
+            const double endgameEta = std::min(kEndgameEta, std::sqrt(res));  // superlinear forcing
+            // 1. The step from the last factorisation, refined by a few CG iterations on this
+            // iterate's Hessian (projected early, exact in the endgame); the factorisation is
+            // ~90 % of a direct iteration's cost and a CG iteration is one solve (~1/30 of it).
+            if (haveFactor && reuseOk) {
                 if (watch.cancelled()) return Outcome::Cancelled;
-                if (!reuse) {
-                    const double mu = level == 0 ? 0.0 : k * std::pow(10.0, 2.0 * level - 10.0);
-                    assemble(x, p, level > 0, mu);
-                    if (!analysed) {
-                        ldlt.analyzePattern(H.M);
-                        analysed = true;
-                    }
-                    auto t0 = std::chrono::steady_clock::now();
-                    ldlt.factorize(H.M);
-                    if (std::getenv("EQ_TRACE")) std::fprintf(stderr, "  factor level %d %.1f ms minD %g negD %ld nnzL %ld\n", level, 1e3*std::chrono::duration<double>(std::chrono::steady_clock::now()-t0).count(), ldlt.vectorD().minCoeff(), long((ldlt.vectorD().array()<0).count()), long(ldlt.matrixL().nestedExpression().nonZeros()));
-                    haveFactor = ldlt.info() == Eigen::Success;
-                    ++factorisations;
-                    if (!haveFactor) continue;
+                Eigen::VectorXd step;
+                int its = 0;
+                Pcg st = Pcg::Failed;
+                if (directStep(r, g, c, step)) {
+                    assemble(x, p, !endgame, 0.0);
+                    st = pcgRefine(r, endgame ? endgameEta : kEarlyEta, endgame ? kEndgameMaxIts : kEarlyMaxIts, step, its);
+                    pcgIterations += its;
+                    accepted = st == Pcg::Converged && lineSearch(x, r, step, fext, E, target, xTry);
                 }
-                if (std::getenv("EQ_DUMP") && iter == 4 && !reuse) { Eigen::saveMarket(H.M, std::string("/tmp/eq-base/H") + std::to_string(nf) + ".mtx", Eigen::Symmetric); }
-                if (std::getenv("EQ_HCHECK") && !reuse && level == 0) {
-                    Eigen::VectorXd v = Eigen::VectorXd::Random(3 * nf), gp, gm, gvp, gvm;
-                    const double eps = 1e-7 * P.meanRest;
-                    Vertices xp = x, xm = x, Gp, Gm, Vp, Vm;
-                    addFree(xp, v, eps); addFree(xm, v, -eps);
-                    energyAndGradient(P, xp, fext, Gp); energyAndGradient(P, xm, fext, Gm);
-                    closedVolumeGradient(xp, pb.closed.F, Vp, P.origin); closedVolumeGradient(xm, pb.closed.F, Vm, P.origin);
-                    toFree(Gp, gp); toFree(Gm, gm); toFree(Vp, gvp); toFree(Vm, gvm);
-                    Eigen::VectorXd fd = ((gp - gm) - p * (gvp - gvm)) / (2 * eps);
-                    Eigen::VectorXd hv = H.M.selfadjointView<Eigen::Lower>() * v;
-                    std::fprintf(stderr, "  hcheck rel err %.3e\n", (fd - hv).norm() / fd.norm());
+                if (!accepted) reuseOk = false;  // refactorise, and until then factorise every time
+            }
+            // 2. A fresh factorisation at x of the Hessian with the compressed springs' negative
+            // transverse stiffness dropped (PSD): from a far start this projected Newton needs
+            // fewer iterations than the exact one (measured: 6 vs 9 at 2437 vertices, 7 vs 11 at
+            // 8587), whose steps wander through the non-convex region; in the endgame the exact
+            // Newton step is recovered by CG on the exact Hessian. If the factorisation is
+            // unusable: a growing diagonal shift.
+            for (; !accepted && level <= 8; ++level) {
+                if (watch.cancelled()) return Outcome::Cancelled;
+                const double mu = level == 0 ? 0.0 : k * std::pow(10.0, 2.0 * level - 10.0);
+                assemble(x, p, true, mu);
+                if (!analysed) {
+                    ldlt.analyzePattern(H.M);
+                    analysed = true;
                 }
-                a = ldlt.solve(r);
-                b = ldlt.solve(g);
-                const double gb = g.dot(b);
-                if (!a.allFinite() || !b.allFinite() || !(std::abs(gb) > 1e-300)) continue;
-                const double dp = (g.dot(a) - c) / gb;
-                dx = -a + dp * b;  // tangent to V = target up to the linearised volume error c
-                const double D = r.dot(dx);
-                if (!(D < 0.0)) continue;  // not a descent direction on the constraint
-                // Clamp: no vertex moves by more than a quarter of the model's size in one step.
-                double maxMove = 0.0;
-                for (int I = 0; I < nf; ++I) maxMove = std::max(maxMove, dx.segment<3>(3 * I).norm());
-                const double limit = 0.25 * (pb.closed.V.colwise().maxCoeff() - pb.closed.V.colwise().minCoeff()).norm();
-                alpha = maxMove > limit ? limit / maxMove : 1.0;
-                for (int ls = 0; ls < 30; ++ls, alpha *= 0.5) {
-                    xTry = x;
-                    addFree(xTry, dx, alpha);
-                    if (!restore(xTry, target) || !xTry.allFinite()) continue;
-                    const double Et = energy(P, xTry, fext);
-                    if (Et <= E + 1e-4 * alpha * D || (alpha == 1.0 && Et - E <= 1e-13 * eScale)) {
+                ldlt.factorize(H.M);
+                haveFactor = ldlt.info() == Eigen::Success;
+                ++factorisations;
+                reuseOk = true;
+                if (level > 0) ++shiftedFactorisations;
+                if (!haveFactor || !directStep(r, g, c, dx)) continue;
+                if (endgame && level == 0) {
+                    Eigen::VectorXd refined = dx;
+                    int its = 0;
+                    assemble(x, p, false, 0.0);
+                    const Pcg st = pcgRefine(r, endgameEta, kEndgameMaxIts, refined, its);
+                    pcgIterations += its;
+                    if (st != Pcg::Failed && lineSearch(x, r, refined, fext, E, target, xTry)) {
                         accepted = true;
                         break;
                     }
-                    if (Et - E <= 1e-13 * eScale && alpha * maxMove < 1e-12 * P.meanRest) break;
                 }
-                if (accepted && alpha == 1.0 && std::getenv("EQ_EXTRAP")) {
-                    double EBest = energy(P, xTry, fext);
-                    Vertices xBest = xTry;
-                    const double fac = std::atof(std::getenv("EQ_EXTRAP"));
-                    for (double at = fac; at <= 16.0 && at * maxMove <= limit; at *= fac) {
-                        Vertices xe = x;
-                        addFree(xe, dx, at);
-                        if (!restore(xe, target) || !xe.allFinite()) break;
-                        const double Ee = energy(P, xe, fext);
-                        if (!(Ee < EBest)) break;
-                        EBest = Ee; xBest = xe; alpha = at;
-                    }
-                    xTry = xBest;
-                }
+                accepted = lineSearch(x, r, dx, fext, E, target, xTry);
                 if (accepted) break;
             }
-            if (std::getenv("EQ_TRACE")) std::fprintf(stderr, "iter %d res %.3e c %.2e E %.6e alpha %g reuse %d\n", iter, res, c/P.volumeScale, E, alpha, int(haveFactor && accepted));
             if (!accepted) return Outcome::Stalled;
             x = xTry;
             level = std::max(0, level - 2);  // try a better model again next time
         }
         return Outcome::IterationLimit;
     }
+    // Tuning, measured on the disc fixtures (bench_physics BM_Equilibrium): below this residual the
+    // exact Newton step is recovered by CG (the projected Hessian alone converges only linearly
+    // when springs stay compressed at the solution).
+    static constexpr double kEndgameResidual = 1e-4;
+    static constexpr double kEarlyEta = 0.3, kEndgameEta = 0.01;  // CG forcing terms
+    static constexpr int kEarlyMaxIts = 5, kEndgameMaxIts = 10;   // CG iterations before refactorising
+    Eigen::VectorXd bM;     // M^-1 g for the current factorisation M and constraint gradient g
+    double gbM = 0.0;
+    const Eigen::VectorXd* gCur = nullptr;
+    Eigen::VectorXd projR_, z_, rho_, d_, Hd_;
+    bool reuseOk = false;  // the current factorisation may precondition the next iterate's step
+    int pcgIterations = 0;
+    int shiftedFactorisations = 0;  // fallbacks with a diagonal shift (level >= 1)
 };
 
 }  // namespace

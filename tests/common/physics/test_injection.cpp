@@ -69,6 +69,29 @@ TEST(Equilibrium, ConvergesQuadraticallyAtTheEnd) {
     EXPECT_LE(b.iterations - a.iterations, 3);
 }
 
+TEST(Equilibrium, LooseToleranceMeetsTheAccuracyTarget) {
+    // The benchmark's setting (tolerance 1e-4) against a solve to round-off: the accuracy
+    // (RMS position error <= 1e-3 of the max displacement, volume error <= 1e-3 of dV). Exercises
+    // the factorisation reuse (CG on the next iterates) and the exact-Hessian endgame.
+    DiscProblemOptions d;
+    d.rings = 13;
+    const InjectionProblem p = makeDiscProblem(d);
+    SolveOptions loose, tight;
+    loose.tolerance = 1e-4;
+    loose.volumeTolerance = 1e-3;
+    tight.tolerance = 1e-12;
+    const auto a = solveInjection(p, SolverKind::Equilibrium, loose);
+    const auto b = solveInjection(p, SolverKind::Equilibrium, tight);
+    ASSERT_EQ(a.status, SolveStatus::Converged) << a.message;
+    ASSERT_EQ(b.status, SolveStatus::Converged) << b.message;
+    EXPECT_LE(b.residual, 1e-12);
+    const double rms = std::sqrt((a.x - b.x).rowwise().squaredNorm().mean());
+    EXPECT_LE(rms, 1e-3 * maxDisplacement(p, b.x));
+    EXPECT_LE(std::abs(a.volume - p.targetVolume), 1e-3 * d.injectedVolume);
+    for (size_t i = 1; i < b.energyHistory.size(); ++i)
+        EXPECT_LE(b.energyHistory[i], b.energyHistory[i - 1] + 1e-12 * std::abs(b.energyHistory.front())) << i;
+}
+
 TEST(Equilibrium, FixedParticlesNeverMove) {
     DiscProblemOptions d;
     d.rings = 10;
