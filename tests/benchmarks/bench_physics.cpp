@@ -62,6 +62,7 @@ void BM_Equilibrium(benchmark::State& state) {
     SolveOptions o;
     o.tolerance = 1e-4;  // measured: gives RMS error ~3e-4 (2437) / ~5e-4 (8587) of the max displacement
     o.volumeTolerance = 1e-3;
+    o.supernodal = state.range(1) != 0;
     SolveResult r;
     for (auto _ : state) r = solveInjection(p, SolverKind::Equilibrium, o);
     const double maxDisp = (reference.x - p.closed.V).rowwise().norm().maxCoeff();
@@ -71,7 +72,7 @@ void BM_Equilibrium(benchmark::State& state) {
     state.counters["volume_error_rel"] = std::abs(r.volume - p.targetVolume) / 2e-6;
     state.counters["converged"] = r.status == SolveStatus::Converged;
 }
-BENCHMARK(BM_Equilibrium)->Arg(28)->Arg(53)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Equilibrium)->ArgsProduct({{28, 53}, {0, 1}})->ArgNames({"rings", "supernodal"})->Unit(benchmark::kMillisecond);
 
 void BM_XpbdToTolerance(benchmark::State& state) {
     const InjectionProblem p = disc(int(state.range(0)));

@@ -13,6 +13,7 @@ public:
     void writeCsv(const std::string& path) const;  // atomic: temp file, then rename
     std::string markdown() const;               // for docs/BENCHMARKS.md
     const std::vector<std::vector<std::string>>& rows() const { return rows_; }
+    const std::string& title() const { return title_; }
 
 private:
     std::string title_;
