@@ -24,8 +24,15 @@ function(planner_add_module id)
     target_compile_options(${M_TARGET} PRIVATE ${PLANNER_WARNINGS})
   endif()
   if(M_WEB_DIR)
-    add_custom_command(TARGET ${M_TARGET} POST_BUILD
+    # Copied whenever a panel file changes (not only when the library relinks).
+    file(GLOB_RECURSE _web_files CONFIGURE_DEPENDS ${M_WEB_DIR}/*)
+    set(_stamp ${CMAKE_CURRENT_BINARY_DIR}/${M_TARGET}-web.stamp)
+    add_custom_command(OUTPUT ${_stamp}
       COMMAND ${CMAKE_COMMAND} -E copy_directory ${M_WEB_DIR} ${_out}/${id}/web
+      COMMAND ${CMAKE_COMMAND} -E touch ${_stamp}
+      DEPENDS ${_web_files}
       COMMENT "Copying the ${id} panel")
+    add_custom_target(${M_TARGET}_web DEPENDS ${_stamp})
+    add_dependencies(${M_TARGET} ${M_TARGET}_web)
   endif()
 endfunction()

@@ -7,6 +7,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCoordinate.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGlyph3D.h>
 #include <vtkLookupTable.h>
@@ -51,6 +52,16 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* poly, const double rgb[3]) {
 
 Json positionJson(const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
 
+// "displacement_mm" -> "displacement (mm)": a short last word after '_' is read as the unit.
+std::string scalarTitle(const std::string& name) {
+    std::string title = name;
+    const size_t cut = title.rfind('_');
+    if (cut != std::string::npos && cut > 0 && title.size() - cut - 1 <= 4 && title.size() - cut - 1 > 0)
+        title = title.substr(0, cut) + " (" + title.substr(cut + 1) + ")";
+    std::replace(title.begin(), title.end(), '_', ' ');
+    return title;
+}
+
 }  // namespace
 
 ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
@@ -72,11 +83,17 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
     style->onRelease = [this](int x, int y) { onRelease(x, y); };
     window_->GetInteractor()->SetInteractorStyle(style);
 
+    // Horizontal along the bottom: a narrow side-by-side viewport has room across, not beside.
+    scalarBar_->SetOrientationToHorizontal();
     scalarBar_->SetNumberOfLabels(5);
-    scalarBar_->SetWidth(0.08);
-    scalarBar_->SetHeight(0.5);
-    scalarBar_->SetPosition(0.9, 0.25);
-    scalarBar_->GetTitleTextProperty()->SetFontSize(12);
+    scalarBar_->SetWidth(0.8);
+    scalarBar_->SetHeight(0.13);
+    scalarBar_->SetPosition(0.1, 0.08);
+    scalarBar_->SetBarRatio(0.35);
+    scalarBar_->SetLabelFormat("%.1f");
+    scalarBar_->UnconstrainedFontSizeOn();  // readable in a narrow side-by-side viewport
+    scalarBar_->GetTitleTextProperty()->SetFontSize(14);
+    scalarBar_->GetLabelTextProperty()->SetFontSize(13);
     rebuildScene();
 }
 
@@ -136,7 +153,7 @@ void ModelView::rebuildModel(const std::string& id) {
             mapper->SetScalarModeToUsePointData();
             mapper->ScalarVisibilityOn();
             scalarBar_->SetLookupTable(lut);
-            scalarBar_->SetTitle(sc->second.name.c_str());
+            scalarBar_->SetTitle(scalarTitle(sc->second.name).c_str());
         } catch (const std::exception& e) {
             emit statusMessage(QString::fromStdString(e.what()));
             scalars_.erase(id);
@@ -243,7 +260,9 @@ void ModelView::rebuildScene() {
             auto label = vtkSmartPointer<vtkTextActor>::New();
             label->SetInput(m ? m->name.c_str() : shownIds_[i].c_str());
             label->GetTextProperty()->SetFontSize(16);
-            label->SetDisplayPosition(10, 10);
+            // Per viewport: display coordinates would put every label in the first one.
+            label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+            label->GetPositionCoordinate()->SetValue(0.03, 0.03);
             renderers_[i]->AddActor2D(label);
             labels_.push_back(label);
         }
@@ -271,6 +290,9 @@ void ModelView::resetCamera() {
     }
     if (any) renderers_.front()->ResetCamera(bounds);
     else renderers_.front()->ResetCamera();
+    // ResetCamera fits the bounding sphere into the narrower side: in tall side-by-side
+    // viewports that leaves the models small.
+    if (compare_ && renderers_.size() > 1) camera_->Zoom(1.25);
     for (auto& r : renderers_) r->ResetCameraClippingRange();
 }
 

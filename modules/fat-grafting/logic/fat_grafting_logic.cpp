@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "logic/cli_plan.h"
 #include "logic/export_writer.h"
@@ -44,6 +45,14 @@ Json markersJson(const std::vector<Marker>& markers) {
     for (const auto& m : markers)
         out.push_back({{"label", m.label}, {"position", {m.position.x(), m.position.y(), m.position.z()}}});
     return out;
+}
+
+// Before and after side by side, the result coloured by how far each vertex moved.
+Json resultViewEvent(const std::string& beforeId, const std::string& resultId, const SimulationResult& result) {
+    return Json{{"type", "view.show"},
+                {"model_ids", {beforeId, resultId}},
+                {"compare", true},
+                {"scalars", {{"model_id", resultId}, {"name", "displacement_mm"}, {"values", result.displacementMm}}}};
 }
 
 Json cmd(const char* name, const char* description, Json args = Json::object()) {
@@ -176,9 +185,24 @@ Json FatGraftingLogic::stateJson() const {
 }
 
 void FatGraftingLogic::postState() {
+    postPickMode();
     Json event = stateJson();
     event["type"] = "state";
     host_.postEvent(event);
+}
+
+void FatGraftingLogic::postPickMode() {
+    // Clicks on the model place markers only on step 2 while idle; elsewhere a left drag on
+    // the surface must rotate the view, not add a marker that throws the region away.
+    const State s = machine_.state();
+    const bool idle = s == State::Null || s == State::Ready;
+    const std::string want = (idle && step_ == 2) ? modelId_ : std::string();
+    if (want == pickModelId_) return;
+    pickModelId_ = want;
+    if (want.empty())
+        host_.postEvent({{"type", "view.pick"}, {"command", nullptr}});
+    else
+        host_.postEvent({{"type", "view.pick"}, {"model_id", want}, {"command", "markers.add"}, {"drag_command", "markers.move"}});
 }
 
 void FatGraftingLogic::postOverlay() {
@@ -247,7 +271,6 @@ Json FatGraftingLogic::selectModel(const Json& args) {
     modelMetadata_ = metadata.is_object() ? metadata : Json::object();
     lastError_.clear();
     step_ = 2;
-    host_.postEvent({{"type", "view.pick"}, {"model_id", id}, {"command", "markers.add"}, {"drag_command", "markers.move"}});
     postOverlay();
     postState();
     return Json{{"model_id", id}, {"name", name}, {"vertex_count", vertices}, {"triangle_count", triangles}};
@@ -477,7 +500,9 @@ void FatGraftingLogic::onJobFinished() {  // main thread
             host_.postEvent({{"type", "region.ready"}, {"region", regionStats(*prepared_)}});
         } else {
             try {
-                const std::string name = modelName_ + " + " + std::to_string(params_.volumeCm3) + " cm3";
+                char volume[32];
+                std::snprintf(volume, sizeof volume, "%g", params_.volumeCm3);
+                const std::string name = modelName_ + " + " + volume + " cm³";
                 const Json meta = resultMetadata(*prepared_, *o.result, modelMetadata_);
                 const std::string id = host_.addModel(name, o.result->meshDm, meta);
                 result_ = o.result;
@@ -485,7 +510,7 @@ void FatGraftingLogic::onJobFinished() {  // main thread
                 step_ = 4;
                 Json done{{"type", "completed"}, {"result_model_id", id}, {"report", result_->report}};
                 host_.postEvent(done);
-                host_.postEvent({{"type", "view.show"}, {"model_ids", {prepared_->modelId, id}}, {"compare", true}});
+                host_.postEvent(resultViewEvent(prepared_->modelId, id, *result_));
             } catch (const std::exception& e) {
                 lastError_ = std::string("the result could not be stored: ") + e.what();
                 host_.postEvent({{"type", "error"}, {"message", lastError_}});

@@ -71,6 +71,7 @@ private:
     void onJobFinished();             // main thread
     void postState();
     void postOverlay();
+    void postPickMode();  // view.pick on or off, when that changed
     void postProgress(const Json& progress);
     int maxStep() const;
 
@@ -86,6 +87,7 @@ private:
     std::shared_ptr<const PreparedRegion> prepared_;
     std::shared_ptr<const SimulationResult> result_;
     std::string resultModelId_;
+    std::string pickModelId_;  // the model clicks place markers on now (empty: pick mode off)
     Json lastFailure_;  // the report of a run that gave no result
     std::string lastError_;
 

@@ -1,6 +1,7 @@
 #include "logic/parameters.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace planner::fat_grafting {
@@ -25,9 +26,11 @@ double number(const Json& patch, const char* key, double lo, double hi, const ch
         throw ParameterError(std::string(key) + " must be a number");
     }
     if (!std::isfinite(x)) throw ParameterError(std::string(key) + " must be a finite number");
-    if (x < lo || x > hi)
-        throw ParameterError(std::string(key) + " must be between " + std::to_string(lo) + " and " +
-                             std::to_string(hi) + " " + unit + " (got " + std::to_string(x) + ")");
+    if (x < lo || x > hi) {
+        char text[200];
+        std::snprintf(text, sizeof text, " must be between %g and %g%s%s (got %g)", lo, hi, *unit ? " " : "", unit, x);
+        throw ParameterError(std::string(key) + text);
+    }
     return x;
 }
 

@@ -84,12 +84,15 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
     r.closedAfterM.V = solve.x;
     const geometry::ClosedRegion& closed = prepared.closed(params.closing);
     r.meshDm = prepared.region.surface;
+    r.displacementMm.assign(static_cast<std::size_t>(r.meshDm.vertexCount()), 0.0);
     double maxMoveMm = 0;
     for (int local : closed.movable) {
         const int global = closed.toSurface[static_cast<std::size_t>(local)];
         if (global < 0) continue;
         const Vec3 dm = solve.x.row(local).transpose() / units::kMetresPerDm;
-        maxMoveMm = std::max(maxMoveMm, units::dmToMm((dm - r.meshDm.V.row(global).transpose()).norm()));
+        const double moveMm = units::dmToMm((dm - r.meshDm.V.row(global).transpose()).norm());
+        r.displacementMm[static_cast<std::size_t>(global)] = moveMm;
+        maxMoveMm = std::max(maxMoveMm, moveMm);
         r.meshDm.V.row(global) = dm.transpose();
     }
     const double afterM3 = geometry::signedVolume(r.closedAfterM);
@@ -118,6 +121,7 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
             r.ok = false;
             r.message = text;
             r.meshDm = TriMesh{};
+            r.displacementMm.clear();
             r.report["status"] = "infeasible";
             r.report["message"] = r.message;
             r.report["state"] = "RESET";
@@ -139,6 +143,7 @@ SimulationResult identityResult(const PreparedRegion& prepared, const InjectionS
     r.closedAfterM = setup.problem.closed;
     r.energy = energyJson(setup, params);
     r.meshDm = prepared.input;
+    r.displacementMm.assign(static_cast<std::size_t>(r.meshDm.vertexCount()), 0.0);
     r.report = baseReport(prepared, setup, params);
     r.report["status"] = physics::statusName(physics::SolveStatus::Converged);
     r.report["iterations"] = 0;

@@ -3,6 +3,7 @@
 // the numbers stored with it. Only the solver's free vertices are written back, converted
 // m -> dm; every other vertex is copied, so it is bitwise the input's.
 #include <string>
+#include <vector>
 
 #include "logic/injection_setup.h"
 #include "logic/parameters.h"
@@ -17,6 +18,8 @@ struct SimulationResult {
     bool ok = false;             // a result the surgeon can keep
     std::string message;         // why not, or a warning
     TriMesh meshDm;              // the new model (empty unless ok)
+    // Per vertex of meshDm: how far it moved (mm), 0 outside the region; what the view colours.
+    std::vector<double> displacementMm;
     TriMesh closedBeforeM;       // the closed region as simulated, before and after (metres)
     TriMesh closedAfterM;
     Json report;                 // every number of step 4 (see buildResult)

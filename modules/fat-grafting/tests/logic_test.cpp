@@ -252,6 +252,74 @@ TEST_F(Fixture, Step3And4InjectTenCm3) {
     EXPECT_EQ(call("result")["report"]["injected_cm3"], report["injected_cm3"]);
 }
 
+// The view shows before and after side by side, the result coloured by displacement (mm):
+// one value per result vertex, exactly 0 wherever the vertex did not move, the largest equal
+// to the report's max_displacement_mm.
+TEST_F(Fixture, ResultViewCarriesDisplacementScalars) {
+    prepareRegion();
+    std::size_t from = host.events.size();
+    const Json done = simulate(10.0);
+    ASSERT_EQ(done.value("type", ""), "completed") << done.dump();
+    const Json show = host.waitFor("view.show", 10.0, &from);
+    ASSERT_TRUE(show.is_object()) << "no view.show after the run";
+    const std::string resultId = done["result_model_id"];
+    EXPECT_EQ(show["model_ids"], Json::array({modelId, resultId}));
+    EXPECT_EQ(show["compare"], true);
+    const Json& sc = show["scalars"];
+    EXPECT_EQ(sc["model_id"], resultId);
+    EXPECT_EQ(sc["name"], "displacement_mm");
+    const TriMesh& result = host.model(resultId).mesh;
+    ASSERT_EQ(sc["values"].size(), static_cast<std::size_t>(result.vertexCount()));
+
+    // Where the result equals the input (every original vertex outside the region), 0; inside, > 0.
+    double maxMm = 0;
+    int outside = 0, inside = 0;
+    for (Eigen::Index i = 0; i < result.vertexCount(); ++i) {
+        const double v = sc["values"][static_cast<std::size_t>(i)].get<double>();
+        ASSERT_TRUE(std::isfinite(v) && v >= 0) << i;
+        maxMm = std::max(maxMm, v);
+        if (i < input.vertexCount()) {
+            const double moved = units::dmToMm((result.V.row(i) - input.V.row(i)).norm());
+            EXPECT_NEAR(v, moved, 1e-9) << i;
+            if (moved == 0.0) {
+                EXPECT_EQ(v, 0.0) << i;
+                ++outside;
+            } else {
+                ++inside;
+            }
+        }
+    }
+    EXPECT_GT(outside, 0);
+    EXPECT_GT(inside, 0);
+    EXPECT_NEAR(maxMm, done["report"]["max_displacement_mm"].get<double>(), 1e-9);
+    EXPECT_GT(maxMm, 0.5);
+}
+
+// Clicks place markers on step 2 only: on step 3 and 4 a drag on the model must rotate the view.
+TEST_F(Fixture, PickModeIsOnOnlyOnStep2) {
+    auto lastPick = [&]() {
+        for (auto it = host.events.rbegin(); it != host.events.rend(); ++it)
+            if (it->value("type", "") == "view.pick") return *it;
+        return Json();
+    };
+    call("select_model", {{"model_id", modelId}});
+    host.pump();
+    EXPECT_EQ(lastPick()["command"], "markers.add");
+    EXPECT_EQ(lastPick()["model_id"], modelId);
+    EXPECT_EQ(lastPick()["drag_command"], "markers.move");
+    for (const auto& p : capRing()) call("markers.add", {{"position", positionJson(p)}});
+    fastParams();
+    call("region.confirm");
+    host.pump();
+    EXPECT_TRUE(lastPick()["command"].is_null()) << "pick mode while the region is built";
+    ASSERT_TRUE(host.waitFor("region.ready").is_object()) << lastError();
+    host.pump();
+    EXPECT_TRUE(lastPick()["command"].is_null()) << "pick mode on step 3";
+    call("step.go", {{"step", 2}});
+    host.pump();
+    EXPECT_EQ(lastPick()["command"], "markers.add");
+}
+
 TEST_F(Fixture, ZeroVolumeGivesTheInputBack) {
     prepareRegion();
     const Json done = simulate(0.0);

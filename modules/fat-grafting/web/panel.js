@@ -11,9 +11,22 @@
     return typeof x === 'number' && isFinite(x) ? x.toFixed(digits === undefined ? 2 : digits) : '–';
   }
 
+  // The module names parameters by their command keys; the surgeon reads the form's labels.
+  var FIELD_NAMES = {
+    volume_cm3: 'Volume to inject', density_kg_m3: 'Fat density', stiffness_n_per_m: 'Stiffness',
+    damping: 'Damping', tolerance: 'Tolerance', time_budget_s: 'Time budget', target_edge_mm: 'Refinement edge',
+    gravity_direction: 'Gravity direction', max_iterations: 'Maximum iterations'
+  };
+
+  function humanise(message) {
+    return String(message).replace(/cm\^3/g, 'cm³').replace(/cm\^2/g, 'cm²').replace(/\b([a-z]+(?:_[a-z0-9]+)+)\b/g, function (key) {
+      return FIELD_NAMES.hasOwnProperty(key) ? FIELD_NAMES[key] : key;
+    });
+  }
+
   function showError(message) {
     var box = $('error');
-    box.textContent = message || '';
+    box.textContent = message ? humanise(message) : '';
     box.hidden = !message;
   }
 
@@ -24,6 +37,9 @@
       throw e;
     });
   }
+
+  // The end of a click's promise chain: call() has already shown the message.
+  function shown() {}
 
   function refresh() {
     return window.planner.call('state', {}).then(render, function (e) { showError(e.message); });
@@ -39,7 +55,7 @@
         var b = document.createElement('button');
         b.textContent = m.name + ' (' + m.vertex_count + ' vertices)';
         b.id = 'model-' + m.id;
-        b.addEventListener('click', function () { call('select_model', { model_id: m.id }).then(refresh); });
+        b.addEventListener('click', function () { call('select_model', { model_id: m.id }).then(refresh, shown); });
         li.appendChild(b);
         if (current && current.model && current.model.id === m.id) li.className = 'selected';
         list.appendChild(li);
@@ -65,7 +81,7 @@
       var del = document.createElement('button');
       del.textContent = '×';
       del.title = 'Delete this marker';
-      del.addEventListener('click', function () { call('markers.delete', { index: i }).then(refresh); });
+      del.addEventListener('click', function () { call('markers.delete', { index: i }).then(refresh, shown); });
       li.appendChild(del);
       list.appendChild(li);
     });
@@ -140,6 +156,7 @@
   function renderProgress(p) {
     $('progress').value = typeof p.fraction === 'number' ? p.fraction : 0;
     var parts = [];
+    if (typeof p.fraction === 'number') parts.push(Math.round(100 * p.fraction) + ' %');
     if (p.stage) parts.push(p.stage);
     if (typeof p.iteration === 'number') parts.push('iteration ' + p.iteration);
     if (typeof p.volume_cm3 === 'number') parts.push(fmt(p.volume_cm3, 2) + ' cm³');
@@ -173,8 +190,9 @@
       time_budget_s: number('time-budget-s')
     };
     if (dir.length === 3 && dir.every(isFinite)) p.gravity_direction = dir;
+    var units = { volume_cm3: ' (cm³)', density_kg_m3: ' (kg/m³)', stiffness_n_per_m: ' (N/m)', time_budget_s: ' (s)' };
     for (var k in p) {
-      if (typeof p[k] === 'number' && !isFinite(p[k])) throw new Error(k.replace(/_/g, ' ') + ' must be a number');
+      if (typeof p[k] === 'number' && !isFinite(p[k])) throw new Error(k + ' must be a number' + (units[k] || ''));
     }
     return p;
   }
@@ -182,33 +200,33 @@
   function wire() {
     for (var k = 1; k <= 4; k++) {
       $('step-' + k).addEventListener('click', function (e) {
-        call('step.go', { step: parseInt(e.target.getAttribute('data-step'), 10) }).then(refresh);
+        call('step.go', { step: parseInt(e.target.getAttribute('data-step'), 10) }).then(refresh, shown);
       });
     }
-    $('markers-undo').addEventListener('click', function () { call('markers.undo').then(refresh); });
-    $('markers-redo').addEventListener('click', function () { call('markers.redo').then(refresh); });
-    $('markers-clear').addEventListener('click', function () { call('markers.clear').then(refresh); });
+    $('markers-undo').addEventListener('click', function () { call('markers.undo').then(refresh, shown); });
+    $('markers-redo').addEventListener('click', function () { call('markers.redo').then(refresh, shown); });
+    $('markers-clear').addEventListener('click', function () { call('markers.clear').then(refresh, shown); });
     $('markers-load').addEventListener('click', function () {
-      call('markers.load', { path: $('markers-path').value }).then(refresh);
+      call('markers.load', { path: $('markers-path').value }).then(refresh, shown);
     });
     $('markers-save').addEventListener('click', function () {
-      call('markers.save', { path: $('markers-path').value }).then(refresh);
+      call('markers.save', { path: $('markers-path').value }).then(refresh, shown);
     });
     $('confirm-region').addEventListener('click', function () {
       var edge = number('target-edge-mm');
-      call('region.confirm', isFinite(edge) ? { target_edge_mm: edge } : {}).then(refresh);
+      call('region.confirm', isFinite(edge) ? { target_edge_mm: edge } : {}).then(refresh, shown);
     });
     $('run').addEventListener('click', function () {
       var p;
       try { p = parametersFromForm(); } catch (e) { showError(e.message); return; }
-      call('params.set', p).then(function () { return call('simulate.start'); }).then(refresh);
+      call('params.set', p).then(function () { return call('simulate.start'); }).then(refresh, shown);
     });
-    $('cancel').addEventListener('click', function () { call('simulate.cancel').then(refresh); });
-    $('discard').addEventListener('click', function () { call('discard').then(refresh); });
+    $('cancel').addEventListener('click', function () { call('simulate.cancel').then(refresh, shown); });
+    $('discard').addEventListener('click', function () { call('discard').then(refresh, shown); });
     $('export').addEventListener('click', function () {
       call('export', { out: $('export-dir').value }).then(function (r) {
         $('export-status').textContent = 'Written to ' + r.out;
-      });
+      }, shown);
     });
   }
 

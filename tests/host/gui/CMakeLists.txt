@@ -41,3 +41,22 @@ if(PLANNER_NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
   add_test(NAME Panel.HeadlessChromium COMMAND ${PROJECT_SOURCE_DIR}/tests/host/panel/run.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(Panel.HeadlessChromium PROPERTIES TIMEOUT 600)
 endif()
+
+# Picking in the real view: QTest clicks on the VTK widget reach the real fat-grafting module.
+find_package(Qt5 5.15 QUIET COMPONENTS Test Widgets)
+find_package(VTK QUIET COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle RenderingAnnotation
+  RenderingFreeType FiltersSources FiltersCore FiltersModeling)
+if(TARGET Qt5::Test AND TARGET module_fat_grafting AND TARGET VTK::GUISupportQt)
+  add_executable(host_pick_tests pick_test.cpp
+    ${PROJECT_SOURCE_DIR}/host/app/model_view.cpp ${PROJECT_SOURCE_DIR}/host/app/view_interaction.cpp)
+  set_target_properties(host_pick_tests PROPERTIES AUTOMOC ON)
+  target_link_libraries(host_pick_tests PRIVATE planner_app_bridge planner_vtk planner_test_support
+    Qt5::Widgets Qt5::Test GTest::gtest
+    VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingAnnotation
+    VTK::RenderingFreeType VTK::FiltersSources VTK::FiltersCore VTK::FiltersModeling)
+  target_compile_options(host_pick_tests PRIVATE ${PLANNER_WARNINGS})
+  target_compile_definitions(host_pick_tests PRIVATE PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  vtk_module_autoinit(TARGETS host_pick_tests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+  add_dependencies(host_pick_tests module_fat_grafting planner-module-probe)
+  gtest_discover_tests(host_pick_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()

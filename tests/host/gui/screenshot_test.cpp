@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <string>
 
 #include <unistd.h>
@@ -123,4 +124,77 @@ TEST_F(Screenshot, SessionSaveQuitLoadGivesTheSameModelsAndMarkers) {
     const QImage image(QString::fromStdString(shot));
     EXPECT_GT(count(image, 0.2, 0.72, 0.05, 0.95, blue), 200) << "the restored markers are not drawn in " << shot;
     EXPECT_GT(count(image, 0.2, 0.72, 0.05, 0.95, skin), 5000) << "the restored model is not drawn in " << shot;
+}
+
+// The fat-grafting module in the real window: the four steps by a script of module commands
+// through the real bridge (select the model, load the cheek markers, confirm the region,
+// inject 10 cm³). The PNG must show the model with its markers (left viewport), the result
+// coloured by displacement (right viewport) and the panel on step 4 with the report.
+static void checkFatGraftingScreenshot(const std::string& model, const std::string& load, const std::string& markers,
+                                       const std::string& tag) {
+    const auto script = (outDir() / ("fat-grafting-" + tag + ".json")).string();
+    std::ofstream(script) << R"({"module": "fat-grafting", "steps": [
+        {"call": "select_model", "args": {"model_id": "m1"}},
+        {"call": "markers.load", "args": {"path": ")" << markers << R"("}},
+        {"call": "region.confirm", "args": {}},
+        {"wait_for": "region.ready", "timeout_s": 120, "fail_on": ["error"]},
+        {"call": "params.set", "args": {"volume_cm3": 10}},
+        {"call": "simulate.start", "args": {}},
+        {"wait_for": "completed", "timeout_s": 300, "fail_on": ["error"]}]})";
+    const auto shot = (outDir() / ("fat-grafting-" + tag + ".png")).string();
+    ASSERT_EQ(0, runPlanner("--model " + model + load + " --script " + script + " --screenshot " + shot))
+        << "see " << (outDir() / "planner.log").string();
+    const QImage image(QString::fromStdString(shot));
+    ASSERT_FALSE(image.isNull());
+
+    // The window is 1280 wide: model list to ~0.2, the view to ~0.7 (two side-by-side
+    // viewports, the split at ~0.45), the panel dock from ~0.7. The scalar bar is at the
+    // bottom of the right viewport (y > 0.8), so the colour checks stop above it.
+    const double viewLeft = 0.21, split = 0.455, viewRight = 0.695, panelLeft = 0.71;
+    // Markers: the host's marker blue (0.15, 0.45, 1.0) — green well above red, unlike the
+    // colour map's deep blue.
+    auto marker = [](QColor c) { return c.blue() > 170 && c.red() < 90 && c.green() > 60 && c.green() < 180; };
+    auto mapRed = [](QColor c) { return c.red() > 190 && c.green() < 90 && c.blue() < 70; };
+    auto mapYellowGreen = [](QColor c) { return c.green() > 150 && c.blue() < 90; };
+    auto mapBlue = [](QColor c) { return c.blue() > 150 && c.red() < 40 && c.green() < 40; };
+    EXPECT_GT(count(image, viewLeft, split, 0.1, 0.8, skin), 8000) << "the model is not visible in " << shot;
+    EXPECT_GT(count(image, viewLeft, split, 0.1, 0.8, marker), 150) << "no markers in " << shot;
+    EXPECT_LT(count(image, split, viewRight, 0.1, 0.8, skin), 2000) << "the result is not coloured in " << shot;
+    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapBlue), 8000) << "no 0-displacement blue in " << shot;
+    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapRed), 10) << "no large-displacement red in " << shot;
+    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapYellowGreen), 50) << "no mid-displacement hues in " << shot;
+    // The scalar bar shows the whole map, red to blue.
+    EXPECT_GT(count(image, split, viewRight, 0.8, 0.95, mapRed), 100) << "no scalar bar in " << shot;
+    EXPECT_GT(count(image, split, viewRight, 0.8, 0.95, mapBlue), 100) << "no scalar bar in " << shot;
+
+    // The panel: not blank (text and table), and on step 4 — its current-step button is the
+    // panel's #3a6ea5 blue, drawn only from a "state" that came back through the bridge.
+    auto ink = [](QColor c) { return c.red() < 120 && c.green() < 120 && c.blue() < 120; };
+    auto stepBlue = [](QColor c) { return std::abs(c.red() - 58) < 12 && std::abs(c.green() - 110) < 12 && std::abs(c.blue() - 165) < 12; };
+    EXPECT_GT(count(image, panelLeft, 1.0, 0.1, 0.6, ink), 1500) << "the panel is blank in " << shot;
+    const int stepButton = count(image, panelLeft, 1.0, 0.0, 0.15, stepBlue);
+    std::cout << "pixels in " << shot << ": model " << count(image, viewLeft, split, 0.1, 0.8, skin) << ", markers "
+              << count(image, viewLeft, split, 0.1, 0.8, marker) << ", map blue/red/yellow-green "
+              << count(image, split, viewRight, 0.1, 0.8, mapBlue) << "/" << count(image, split, viewRight, 0.1, 0.8, mapRed)
+              << "/" << count(image, split, viewRight, 0.1, 0.8, mapYellowGreen) << ", panel ink "
+              << count(image, panelLeft, 1.0, 0.1, 0.6, ink) << ", step button " << stepButton << std::endl;
+    EXPECT_GT(stepButton, 2000) << "no current-step button in the panel in " << shot;
+    EXPECT_GT(count(image, 0.92, 1.0, 0.0, 0.15, stepBlue), stepButton / 2)
+        << "the current step is not step 4 (the rightmost button) in " << shot;
+}
+
+static bool fatGraftingBuilt() { return std::filesystem::exists(std::string(PLANNER_BIN_DIR) + "/modules/libfat-grafting.so"); }
+
+TEST_F(Screenshot, FatGraftingOnThePhantom) {
+    if (!fatGraftingBuilt()) GTEST_SKIP() << "the fat-grafting module is not built";
+    checkFatGraftingScreenshot(planner::test::phantomHead(), " --units mm",
+                               std::string(PLANNER_SOURCE_DIR) + "/resources/models/phantom-left-cheek.mrk.json", "phantom");
+}
+
+TEST_F(Screenshot, FatGraftingOnTheHeadScan) {
+    const auto scan = planner::test::sharedHeadScan();
+    if (!scan) GTEST_SKIP() << "the shared head scan is absent (the phantom test covers the window)";
+    if (!fatGraftingBuilt()) GTEST_SKIP() << "the fat-grafting module is not built";
+    checkFatGraftingScreenshot(*scan, " --units dm --scale 0.5",
+                               std::string(PLANNER_SOURCE_DIR) + "/tests/fixtures/head-left-cheek.mrk.json", "head");
 }

@@ -10,6 +10,8 @@ const sourceDir = path.resolve(__dirname, '../../..');
 const phantom = path.join(sourceDir, 'resources/models/phantom-head.ply');
 const sharedHead = path.resolve(sourceDir, '../shared/models/lee-perry-smith-head.ply');
 const headScan = fs.existsSync(sharedHead) ? sharedHead : phantom;
+// How each file is loaded: the phantom is in mm; one unit of the shared scan is about 0.5 dm.
+const headScanLoad = headScan === sharedHead ? { units: 'dm', scale: 0.5 } : { units: 'mm' };
 
 const tests = [];
 function test(name, fn) { tests.push({ name, fn }); }
@@ -44,7 +46,7 @@ test('fat-grafting: the real panel loads and reaches its module', async () => {
   const lib = path.join(buildDir, 'bin/modules/libfat-grafting.so');
   const index = path.join(buildDir, 'bin/modules/fat-grafting/web/index.html');
   if (!fs.existsSync(lib) || !fs.existsSync(index)) throw new Skip('fat-grafting module or panel not built');
-  const server = await startPanelServer(buildDir, { module: 'fat-grafting', model: headScan, units: 'dm' });
+  const server = await startPanelServer(buildDir, Object.assign({ module: 'fat-grafting', model: headScan }, headScanLoad));
   const panel = await openPanel(server.url);
   try {
     const state = await panel.call('state', {});

@@ -1,0 +1,149 @@
+// The fat-grafting panel in headless Chromium against the real module (planner --panel-server,
+// the WebSocket bridge): a surgeon's walk through the four steps by clicking and typing in the
+// real panel, a bad volume shown as a readable error, a run cancelled, and the report's numbers
+// with their units. Loaded by tests/host/panel/run-panel-tests.js:
+//   module.exports = async ({ panel, server, check, headScan }) => { ... }
+'use strict';
+const path = require('path');
+
+const sourceDir = path.resolve(__dirname, '../../../..');
+
+module.exports = async ({ panel, server, check, headScan }) => {
+  const page = panel.page;
+  const onPhantom = /phantom-head\.ply$/.test(headScan);
+  const markerFile = onPhantom
+    ? path.join(sourceDir, 'resources/models/phantom-left-cheek.mrk.json')
+    : path.join(sourceDir, 'tests/fixtures/head-left-cheek.mrk.json');
+  const markerCount = onPhantom ? 8 : 10;
+
+  const text = (selector) => page.textContent(selector);
+  const visible = (selector) => page.isVisible(selector);
+  const waitFor = (fn, arg, timeout) => page.waitForFunction(fn, arg, { timeout: timeout || 30000 });
+  const pageShown = (n) => waitFor((k) => !document.getElementById('page-' + k).hidden &&
+    document.getElementById('step-' + k).className === 'current', n);
+  const errorText = async () => ((await visible('#error')) ? (await text('#error')).trim() : '');
+  const modelCount = async () => {
+    const r = await panel.call('models.list', {});
+    check(r.ok, 'models.list: ' + JSON.stringify(r));
+    return r.result.length;
+  };
+  const idle = () => waitFor(() => document.getElementById('busy').hidden, null, 60000);
+
+  // ---- step 1: the store's model is listed by name; a click chooses it.
+  await pageShown(1);
+  check(!(await visible('#busy')), 'the progress bar is hidden while nothing runs');
+  const modelButton = '#model-' + server.modelId;
+  await page.waitForSelector(modelButton, { timeout: 20000 });
+  check(/\(\d+ vertices\)/.test(await text(modelButton)), 'the model button names its size: ' + await text(modelButton));
+  await page.click(modelButton);
+
+  // ---- step 2: markers from the marker file through the panel's own path field and Load.
+  await pageShown(2);
+  check(await page.isDisabled('#confirm-region'), 'Confirm region is disabled without markers');
+  await page.fill('#markers-path', markerFile);
+  await page.click('#markers-load');
+  await waitFor((n) => document.querySelectorAll('#markers li').length === n, markerCount);
+  const firstMarker = await text('#markers li');
+  check(/\(-?\d+\.\d, -?\d+\.\d, -?\d+\.\d\) mm/.test(firstMarker), 'a marker shows its position in mm: ' + firstMarker);
+  // Undo and redo of the load, by the buttons.
+  await page.click('#markers-undo');
+  await waitFor(() => document.querySelectorAll('#markers li').length === 0);
+  await page.click('#markers-redo');
+  await waitFor((n) => document.querySelectorAll('#markers li').length === n, markerCount);
+  check(await errorText() === '', 'no error after loading markers: ' + await errorText());
+  check((await text('label:has(#target-edge-mm)')).indexOf('mm') >= 0, 'the refinement edge is labelled in mm');
+  await page.click('#confirm-region');
+
+  // ---- step 3: the region's numbers with units.
+  await pageShown(3);
+  await idle();
+  const stats = await text('#region-stats');
+  check(/Region: \d+\.\d\d cm², \d+ free vertices \(refined to 1\.5 mm\), closed volume \d+\.\d\d cm³/.test(stats),
+    'region stats with units: ' + stats);
+  check((await text('label:has(#volume-cm3)')).indexOf('cm³') >= 0, 'the volume is labelled in cm³');
+  check(await page.inputValue('#volume-cm3') === '10', 'the default volume is 10 cm³: ' + await page.inputValue('#volume-cm3'));
+
+  // A bad volume, three ways: absurdly negative (refused by the module), empty (refused by the
+  // panel), and 1000 cm³ into a cheek (solved, and reported infeasible). Never a result model.
+  const modelsBefore = await modelCount();
+  await page.fill('#volume-cm3', '-1e9');
+  await page.click('#run');
+  await waitFor(() => !document.getElementById('error').hidden);
+  let error = await errorText();
+  check(/^Volume to inject must be between -5000 and 5000 cm³ \(got -1e\+09\)$/.test(error),
+    'a readable error for -1e9 cm³: ' + error);
+  check(!(await visible('#busy')), 'nothing runs after a refused volume');
+  await page.fill('#volume-cm3', '');
+  await page.click('#run');
+  await waitFor(() => /must be a number/.test(document.getElementById('error').textContent));
+  error = await errorText();
+  check(error === 'Volume to inject must be a number (cm³)', 'a readable error for an empty volume: ' + error);
+  await page.fill('#volume-cm3', '1000');
+  await page.click('#run');
+  await waitFor(() => /nfeasible/.test(document.getElementById('error').textContent) &&
+    document.getElementById('busy').hidden, null, 180000);
+  error = await errorText();
+  check(/Infeasible/.test(error) && /cm³/.test(error) && !/NaN/.test(error), 'infeasible 1000 cm³: ' + error);
+  check(!/NaN/.test(await page.textContent('body')), 'no NaN anywhere in the panel');
+  check(await modelCount() === modelsBefore, 'no result model for an infeasible volume');
+  await pageShown(3);
+
+  // Cancel: a slow setting (XPBD to a tolerance it never reaches), the progress bar moves, Cancel
+  // stops it at once, back to step 3 with nothing saved.
+  await page.fill('#volume-cm3', '10');
+  await page.selectOption('#solver', 'xpbd');
+  await page.fill('#tolerance', '1e-14');
+  await page.fill('#time-budget-s', '120');
+  await page.click('#run');
+  await waitFor(() => !document.getElementById('busy').hidden);
+  check(/Simulating/.test(await text('#busy-label')), 'the busy bar says what runs: ' + await text('#busy-label'));
+  await waitFor(() => /iteration \d+/.test(document.getElementById('progress-text').textContent) &&
+    document.getElementById('progress').value >= 0, null, 60000);
+  const progress = await text('#progress-text');
+  check(/^\d+ %, iteration \d+, -?\d+\.\d\d cm³$/.test(progress), 'progress with units: ' + progress);
+  check(await page.isDisabled('#step-1'), 'steps are disabled while a run goes');
+  check(await page.isDisabled('#run'), 'Simulate is disabled while a run goes');
+  const cancelClicked = Date.now();
+  await page.click('#cancel');
+  await idle();
+  const cancelMs = Date.now() - cancelClicked;
+  const afterCancel = await panel.call('state', {});
+  check(afterCancel.ok && afterCancel.result.state === 'READY' && afterCancel.result.step === 3,
+    'after Cancel: READY on step 3: ' + JSON.stringify(afterCancel.result && [afterCancel.result.state, afterCancel.result.step]));
+  check(afterCancel.result.result === null, 'a cancelled run leaves no result');
+  check(await modelCount() === modelsBefore, 'a cancelled run adds no model');
+  check(await errorText() === '', 'Cancel is not an error: ' + await errorText());
+  await pageShown(3);
+  console.log('  cancel: the busy bar was gone ' + cancelMs + ' ms after the click (' + progress + ')');
+
+  // ---- step 4: the real run (the fast default solver) and its report.
+  await page.selectOption('#solver', 'equilibrium');
+  await page.fill('#tolerance', '1e-8');
+  await page.fill('#time-budget-s', '30');
+  await page.fill('#volume-cm3', '10');
+  await page.click('#run');
+  await pageShown(4);
+  await idle();
+  check(await modelCount() === modelsBefore + 1, 'the run added the result model');
+  const report = (await text('#report')).replace(/\s+/g, ' ');
+  const rows = [
+    /Status ?converged/,
+    /Region area ?\d+\.\d\d cm²/,
+    /Requested ?10\.00 cm³/,
+    /Injected ?(9\.99\d|10\.00\d) cm³/,
+    /Closed volume before ?\d+\.\d{3} cm³/,
+    /Closed volume after ?\d+\.\d{3} cm³/,
+    /Largest displacement ?\d+\.\d mm/,
+    /Internal pressure ?\d+ Pa/,
+    /Solver ?equilibrium, \d+ iterations, \d+\.\d{3} s/,
+    /Residual ?\d\.\d\de-?\d+/,
+  ];
+  for (const row of rows) check(row.test(report), 'report row ' + row + ' in: ' + report);
+  check(await errorText() === '', 'no error after the run: ' + await errorText());
+
+  // The step bar goes back and forth between the enabled steps.
+  await page.click('#step-3');
+  await pageShown(3);
+  await page.click('#step-4');
+  await pageShown(4);
+};
