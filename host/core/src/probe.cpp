@@ -168,7 +168,9 @@ ProbeResult probeOutOfProcess(const std::string& libraryPath, double timeoutSeco
         return out;
     }
     if (!result.is_object()) {
-        out.message = who + " was refused: the check ended during '" + stage + "' without a result";
+        // A sanitizer's crash handler turns the signal into an exit code.
+        const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        out.message = who + " was refused: it crashed during '" + stage + "' (exit code " + std::to_string(code) + ")";
         return out;
     }
     if (result.contains("descriptor")) {

@@ -74,7 +74,10 @@ TEST(AbiValidator, CrashingCreateIsRefusedAndTheHostSurvives) {
     const ProbeResult probe = probeOutOfProcess(fixture("crashing_create"));
     EXPECT_FALSE(probe.ok);
     EXPECT_NE(probe.message.find("crashed during 'create'"), std::string::npos) << probe.message;
-    EXPECT_NE(probe.message.find("signal 11"), std::string::npos) << probe.message;
+    // Plainly a SIGSEGV; under AddressSanitizer its handler exits with a code instead.
+    const bool signalled = probe.message.find("signal 11") != std::string::npos;
+    const bool exited = probe.message.find("exit code") != std::string::npos;
+    EXPECT_TRUE(signalled || exited) << probe.message;
 }
 
 TEST(AbiValidator, NotALibraryIsRefused) {
