@@ -11,6 +11,23 @@ target_include_directories(planner_common PUBLIC
 target_link_libraries(planner_common PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(planner_common PRIVATE ${PLANNER_WARNINGS})
 target_compile_definitions(planner_common PRIVATE PLANNER_COMMON_BUILDING)
+
+# Optional: CHOLMOD's supernodal Cholesky for the equilibrium solver (Debian: libsuitesparse-dev;
+# it pays only with an optimised BLAS behind libblas.so.3, e.g. libopenblas-dev). Private: no
+# CHOLMOD header is public, modules never see it. Without it Eigen's SimplicialLDLT is used.
+option(PLANNER_WITH_CHOLMOD "Use CHOLMOD (SuiteSparse) in the equilibrium solver when found" ON)
+if(PLANNER_WITH_CHOLMOD)
+  find_path(PLANNER_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(PLANNER_CHOLMOD_LIBRARY cholmod)
+  if(PLANNER_CHOLMOD_INCLUDE_DIR AND PLANNER_CHOLMOD_LIBRARY)
+    message(STATUS "CHOLMOD: ${PLANNER_CHOLMOD_LIBRARY}")
+    target_include_directories(planner_common SYSTEM PRIVATE ${PLANNER_CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(planner_common PRIVATE ${PLANNER_CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})
+    target_compile_definitions(planner_common PRIVATE PLANNER_HAVE_CHOLMOD)
+  else()
+    message(STATUS "CHOLMOD not found: the equilibrium solver uses Eigen's SimplicialLDLT")
+  endif()
+endif()
 set_target_properties(planner_common PROPERTIES OUTPUT_NAME planner-common EXPORT_NAME common
   VERSION ${PROJECT_VERSION} SOVERSION 1)
 

@@ -4,7 +4,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 packages=(cmake ninja-build g++ ccache pkg-config
-  libeigen3-dev nlohmann-json3-dev libassimp-dev
+  libeigen3-dev nlohmann-json3-dev libassimp-dev libsuitesparse-dev libopenblas-dev
   qtbase5-dev qtwebengine5-dev libqt5webchannel5-dev libqt5websockets5-dev libqt5opengl5-dev
   libvtk9-dev libvtk9-qt-dev
   libbenchmark-dev libgtest-dev

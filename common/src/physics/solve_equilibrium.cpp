@@ -22,6 +22,7 @@
 
 #include "injection_prepared.h"
 #include "planner/physics/volume.h"
+#include "sparse_cholesky.h"
 
 namespace planner::physics::detail {
 namespace {
@@ -115,14 +116,13 @@ struct Newton {
     BlockPattern H;
     std::vector<int> edgeSlot;                 // per spring, -1 if not both free
     std::vector<std::array<int, 3>> triSlot;   // per triangle: slots of (0,1), (1,2), (2,0)
-    Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt;
-    bool analysed = false;
+    SparseCholesky factor;
     int totalIterations = 0;
     int factorisations = 0;
     std::vector<double> energies;
 
     Newton(const PreparedProblem& p, const SolveOptions& opt, Watch& w)
-        : P(p), pb(*p.problem), o(opt), watch(w), nf(int(p.freeVertices.size())) {
+        : P(p), pb(*p.problem), o(opt), watch(w), nf(int(p.freeVertices.size())), factor(opt.supernodal) {
         std::vector<std::array<int, 2>> pairs;
         auto addPair = [&](int a, int b) {
             const int I = P.freeIndex[size_t(a)], J = P.freeIndex[size_t(b)];
@@ -260,15 +260,21 @@ struct Newton {
     // dx = -Proj(r) - c/(g.bM) bM with bM = M^-1 g, Proj(v) = M^-1 v - (g.M^-1 v / g.bM) bM, so
     // that g.dx = -c. False when the factorisation gives no usable answer.
     bool directStep(const Eigen::VectorXd& r, const Eigen::VectorXd& g, double c, Eigen::VectorXd& dx) {
-        bM = ldlt.solve(g);
+        // M^-1 [g r] in one solve: the triangular solves are memory-bound, a second column is ~free.
+        rhs2_.resize(g.size(), 2);
+        rhs2_.col(0) = g;
+        rhs2_.col(1) = r;
+        factor.solve(rhs2_, sol2_);
+        bM = sol2_.col(0);
         gbM = g.dot(bM);
         if (!bM.allFinite() || !(std::abs(gbM) > 1e-300)) return false;
-        project(r, projR_);
+        projR_ = sol2_.col(1);
+        projR_ -= (g.dot(projR_) / gbM) * bM;
         dx = -projR_ - (c / gbM) * bM;
         return dx.allFinite();
     }
     void project(const Eigen::VectorXd& v, Eigen::VectorXd& out) {
-        out = ldlt.solve(v);
+        factor.solve(v, out);
         out -= (g_dot(out) / gbM) * bM;
     }
     double g_dot(const Eigen::VectorXd& v) const { return gCur->dot(v); }
@@ -392,12 +398,7 @@ struct Newton {
                 if (watch.cancelled()) return Outcome::Cancelled;
                 const double mu = level == 0 ? 0.0 : k * std::pow(10.0, 2.0 * level - 10.0);
                 assemble(x, p, true, mu);
-                if (!analysed) {
-                    ldlt.analyzePattern(H.M);
-                    analysed = true;
-                }
-                ldlt.factorize(H.M);
-                haveFactor = ldlt.info() == Eigen::Success;
+                haveFactor = factor.factorize(H.M);
                 ++factorisations;
                 reuseOk = true;
                 if (level > 0) ++shiftedFactorisations;
@@ -432,6 +433,7 @@ struct Newton {
     double gbM = 0.0;
     const Eigen::VectorXd* gCur = nullptr;
     Eigen::VectorXd projR_, z_, rho_, d_, Hd_;
+    Eigen::MatrixXd rhs2_, sol2_;
     bool reuseOk = false;  // the current factorisation may precondition the next iterate's step
     int pcgIterations = 0;
     int shiftedFactorisations = 0;  // fallbacks with a diagonal shift (level >= 1)

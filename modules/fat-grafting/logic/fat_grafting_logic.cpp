@@ -105,6 +105,11 @@ Json FatGraftingLogic::commands() const {
         cmd("step.go", "show another step (one that is enabled)", {{"step", "1..4"}}),
         cmd("result", "step 4: the report of the last run (area_cm2, volume_before_cm3, volume_after_cm3, "
                       "injected_cm3, seconds, iterations, residual, pressure_pa, status, ...)"),
+        cmd("session.save", "what a saved session needs to continue: the chosen model, the markers, the parameters, "
+                            "the result model"),
+        cmd("session.load", "continue a saved session (the output of session.save); the region is confirmed again "
+                            "by the surgeon", {{"version", "1"}, {"model_id", "string"}, {"markers", "[{label, position dm}]"},
+                            {"parameters", "object"}}),
         cmd("export", "step 4: write result.ply (input's unit), report.json, region-before.ply, region-after.ply "
                       "(m), region.json (the energy) and markers.mrk.json into a new folder",
             {{"out", "folder (empty, absent, or a previous export)"}}),
@@ -138,6 +143,8 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
             throw UserError("there is no result yet: run the simulation (step 3) first");
         }
         if (method == "export") return exportResult(args);
+        if (method == "session.save") return saveSession();
+        if (method == "session.load") return loadSession(args);
     } catch (const UserError&) {
         throw;
     } catch (const IllegalTransition& e) {
@@ -362,6 +369,28 @@ Json FatGraftingLogic::confirmRegion(const Json& args) {
 }
 
 // ------------------------------------------------------------------ step 3
+
+Json FatGraftingLogic::saveSession() const {
+    return Json{{"version", 1}, {"model_id", modelId_.empty() ? Json() : Json(modelId_)},
+                {"markers", markersJson(markers_.markers())}, {"parameters", toJson(params_)},
+                {"result_model_id", resultModelId_.empty() ? Json() : Json(resultModelId_)}};
+}
+
+Json FatGraftingLogic::loadSession(const Json& args) {
+    requireIdle("restore a session");
+    if (args.value("version", 0) != 1) throw UserError("this session's fat-grafting state has an unknown version");
+    // Validate everything first: a bad session leaves the module as it was.
+    const Parameters params = applyParameters(Parameters{}, args.value("parameters", Json::object()));
+    std::vector<Marker> markers;
+    for (const auto& m : args.value("markers", Json::array()))
+        markers.push_back(Marker{m.value("label", "M" + std::to_string(markers.size() + 1)), positionArg(m)});
+    const Json modelId = args.value("model_id", Json());
+    if (modelId.is_string()) selectModel(Json{{"model_id", modelId}});
+    params_ = params;
+    markers_.replaceAll(std::move(markers));
+    markersChanged();
+    return Json{{"model_id", modelId}, {"markers", markers_.markers().size()}};
+}
 
 Json FatGraftingLogic::setParameters(const Json& args) {
     requireIdle("change the parameters");

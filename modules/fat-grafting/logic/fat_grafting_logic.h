@@ -60,6 +60,8 @@ private:
     Json cancel(CancelRequest kind);
     Json goToStep(const Json& args);
     Json exportResult(const Json& args);
+    Json saveSession() const;
+    Json loadSession(const Json& args);
 
     // helpers
     void requireIdle(const char* what) const;

@@ -484,3 +484,24 @@ TEST_F(Fixture, ExportWithoutResultIsAnError) {
     EXPECT_THROW(call("export", {{"out", tempPath("none")}}), UserError);
     EXPECT_THROW(call("result"), UserError);
 }
+
+TEST_F(Fixture, SessionStateRestoresModelMarkersAndParameters) {
+    selectAndMark();
+    call("params.set", {{"volume_cm3", 7.5}, {"solver", "xpbd"}});
+    const Json saved = call("session.save");
+
+    FatGraftingLogic restored(host);
+    restored.call("session.load", saved);
+    const Json state = restored.call("state", Json::object());
+    EXPECT_EQ(state["model"]["id"], modelId) << state.dump();
+    EXPECT_EQ(restored.call("params.get", Json::object())["volume_cm3"], 7.5);
+    EXPECT_EQ(restored.call("params.get", Json::object())["solver"], "xpbd");
+    EXPECT_EQ(restored.call("session.save", Json::object())["markers"], saved["markers"]);
+
+    // A broken state is refused and changes nothing.
+    Json broken = saved;
+    broken["markers"][0]["position"] = {0, "x", 0};
+    FatGraftingLogic untouched(host);
+    EXPECT_THROW(untouched.call("session.load", broken), std::exception);
+    EXPECT_TRUE(untouched.call("session.save", Json::object())["model_id"].is_null());
+}

@@ -51,6 +51,9 @@ struct SolveOptions {
     std::function<void(const SolveProgress&)> onProgress;  // called from the solving thread
     int threads = 1;                  // accepted, unused: every solver is single-threaded (deterministic)
     double volumeTolerance = 1e-6;    // |V - Vt| / max(|dV|, tiny) to stop at (all solvers)
+    // Equilibrium only: factorise with CHOLMOD's supernodal Cholesky when the build has it
+    // (PLANNER_HAVE_CHOLMOD); false, or a build without it: Eigen's SimplicialLDLT. Same answer.
+    bool supernodal = true;
     // PBD / XPBD only:
     double timeStep = 0.0;            // s, fixed; 0 = automatic: 0.5 sqrt(mean mass / k), the time scale of
                                       // one spring. XPBD's fixed point is biased by O(dt^2) (unconverged
