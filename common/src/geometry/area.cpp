@@ -21,11 +21,12 @@ double surfaceArea(const TriMesh& mesh) {
     return sum;
 }
 
-Eigen::VectorXd vertexAreas(const TriMesh& mesh) {
-    Eigen::VectorXd areas = Eigen::VectorXd::Zero(mesh.V.rows());
-    for (Eigen::Index t = 0; t < mesh.F.rows(); ++t) {
-        const double third = triangleArea(mesh, t) / 3.0;
-        for (int k = 0; k < 3; ++k) areas(mesh.F(t, k)) += third;
+Eigen::VectorXd vertexAreas(const Vertices& V, const Triangles& F) {
+    Eigen::VectorXd areas = Eigen::VectorXd::Zero(V.rows());
+    for (Eigen::Index t = 0; t < F.rows(); ++t) {
+        const Vec3 a = V.row(F(t, 0)), b = V.row(F(t, 1)), c = V.row(F(t, 2));
+        const double third = 0.5 * (b - a).cross(c - a).norm() / 3.0;
+        for (int k = 0; k < 3; ++k) areas(F(t, k)) += third;
     }
     return areas;
 }

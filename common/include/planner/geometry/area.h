@@ -13,7 +13,8 @@ PLANNER_API double surfaceArea(const TriMesh& mesh);
 
 // #V vector: a third of the area of every triangle touching each vertex (barycentric dual
 // area). Sums to surfaceArea(mesh); vertices in no triangle get 0.
-PLANNER_API Eigen::VectorXd vertexAreas(const TriMesh& mesh);
+PLANNER_API Eigen::VectorXd vertexAreas(const Vertices& V, const Triangles& F);
+inline Eigen::VectorXd vertexAreas(const TriMesh& mesh) { return vertexAreas(mesh.V, mesh.F); }
 
 // #V vector: totalMass shared by vertexAreas, normalised so it sums to totalMass. Throws
 // std::invalid_argument for a mesh of zero area or a negative or non-finite mass.
