@@ -146,42 +146,9 @@ ClosestPoint TriangleBvh::closestPoint(const Vec3& query) const {
     return best;
 }
 
-bool TriangleBvh::rayCast(const Vec3& origin, const Vec3& direction, RayHit& hit, double tMin, double tMax) const {
-    if (nodes_.empty()) return false;
-    const Vec3 invDir = direction.cwiseInverse();
-    bool found = false;
-    int stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-        const Node& node = nodes_[static_cast<size_t>(stack[--top])];
-        if (!rayHitsBox(node.lo, node.hi, origin, invDir, tMin, tMax)) continue;
-        if (node.left >= 0) {
-            stack[top++] = node.left;
-            stack[top++] = node.right;
-            continue;
-        }
-        for (int i = node.begin; i < node.end; ++i) {
-            const int t = order_[static_cast<size_t>(i)];
-            const Vec3 a = mesh_.V.row(mesh_.F(t, 0)), b = mesh_.V.row(mesh_.F(t, 1)), c = mesh_.V.row(mesh_.F(t, 2));
-            double s = 0;
-            Vec3 w;
-            if (rayTriangle(origin, direction, a, b, c, s, w) && s >= tMin && s <= tMax) {
-                tMax = s;  // only nearer hits from now on
-                found = true;
-                hit.t = s;
-                hit.point.triangle = t;
-                hit.point.barycentric = w;
-                hit.point.position = w(0) * a + w(1) * b + w(2) * c;
-            }
-        }
-    }
-    return found;
-}
-
-std::vector<RayHit> TriangleBvh::rayCastAll(const Vec3& origin, const Vec3& direction, double tMin, double tMax) const {
-    std::vector<RayHit> hits;
-    if (nodes_.empty()) return hits;
+template <class OnHit>
+void TriangleBvh::visitRayHits(const Vec3& origin, const Vec3& direction, double tMin, double& tMax, OnHit&& hit) const {
+    if (nodes_.empty()) return;
     const Vec3 invDir = direction.cwiseInverse();
     int stack[128];
     int top = 0;
@@ -205,10 +172,25 @@ std::vector<RayHit> TriangleBvh::rayCastAll(const Vec3& origin, const Vec3& dire
                 h.point.triangle = t;
                 h.point.barycentric = w;
                 h.point.position = w(0) * a + w(1) * b + w(2) * c;
-                hits.push_back(h);
+                hit(h);
             }
         }
     }
+}
+
+bool TriangleBvh::rayCast(const Vec3& origin, const Vec3& direction, RayHit& hit, double tMin, double tMax) const {
+    bool found = false;
+    visitRayHits(origin, direction, tMin, tMax, [&](const RayHit& h) {
+        hit = h;
+        tMax = h.t;  // only nearer hits from now on
+        found = true;
+    });
+    return found;
+}
+
+std::vector<RayHit> TriangleBvh::rayCastAll(const Vec3& origin, const Vec3& direction, double tMin, double tMax) const {
+    std::vector<RayHit> hits;
+    visitRayHits(origin, direction, tMin, tMax, [&](const RayHit& h) { hits.push_back(h); });
     std::sort(hits.begin(), hits.end(), [](const RayHit& x, const RayHit& y) { return x.t < y.t; });
     return hits;
 }

@@ -49,6 +49,10 @@ private:
         int begin = 0, end = 0;     // range in order_ for a leaf
     };
     int build(int begin, int end, const std::vector<Eigen::Vector3d>& centroids);
+    // Calls hit(RayHit) for every triangle the ray meets with t in [tMin, tMax]; `hit` may
+    // lower tMax (through the reference) to prune what lies farther.
+    template <class OnHit>
+    void visitRayHits(const Vec3& origin, const Vec3& direction, double tMin, double& tMax, OnHit&& hit) const;
 
     TriMesh mesh_;
     std::vector<Node> nodes_;
