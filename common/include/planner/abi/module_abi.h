@@ -111,8 +111,8 @@ typedef struct PlannerModuleEntry {
     void (*destroy)(void* instance);
     /* main thread. A module interface by id, or NULL. */
     const void* (*get_interface)(void* instance, const char* interface_id);
-    /* main thread. The folder of the module's HTML/JS panel, relative to the library's own
-     * folder ("fat-grafting/web"), or NULL for a module without a panel. */
+    /* Constant data, read by the host at load time: the folder of the module's HTML/JS panel,
+     * relative to the library's own folder ("fat-grafting/web"), or NULL for no panel. */
     const char* panel_dir;
 } PlannerModuleEntry;
 
