@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "planner/geometry/volume.h"
+
 namespace planner::geometry {
 
 double volumeBetween(const TriMesh& before, const TriMesh& after) {
@@ -9,18 +11,9 @@ double volumeBetween(const TriMesh& before, const TriMesh& after) {
         throw std::invalid_argument(
             "volumeBetween: the two surfaces must have the same vertices count and the same triangles");
     if (before.V.rows() == 0) return 0.0;
+    // After, plus before reversed, about one common point: the closed surface they bound.
     const Vec3 o = before.V.colwise().mean().transpose();
-    double six = 0.0;
-    for (Eigen::Index t = 0; t < after.F.rows(); ++t) {
-        const Vec3 a1 = after.V.row(after.F(t, 0)).transpose() - o;
-        const Vec3 b1 = after.V.row(after.F(t, 1)).transpose() - o;
-        const Vec3 c1 = after.V.row(after.F(t, 2)).transpose() - o;
-        const Vec3 a0 = before.V.row(before.F(t, 0)).transpose() - o;
-        const Vec3 b0 = before.V.row(before.F(t, 1)).transpose() - o;
-        const Vec3 c0 = before.V.row(before.F(t, 2)).transpose() - o;
-        six += a1.dot(b1.cross(c1)) - a0.dot(b0.cross(c0));  // after, plus before reversed
-    }
-    return six / 6.0;
+    return (sixTimesVolumeAbout(after.V, after.F, o) - sixTimesVolumeAbout(before.V, before.F, o)) / 6.0;
 }
 
 }  // namespace planner::geometry

@@ -46,9 +46,17 @@ StepStats Scenario::step() {
 
 namespace {
 
+// Every scene steps at 60 Hz with light damping; they differ in the constraint sweeps per step.
+StepSettings sceneSettings(int iterations) {
+    StepSettings s;
+    s.iterations = iterations;
+    s.damping = 0.01;
+    return s;
+}
+
 class ParticleBox final : public Scenario {
 public:
-    ParticleBox() : Scenario(settings()) {
+    ParticleBox() : Scenario(sceneSettings(3)) {
         // 20^3 particles in a lattice, slightly jittered so that the pile does not stay a lattice.
         const int n = 20;
         const double r = 0.4, gap = 2.02 * r, side = 20.0;
@@ -72,18 +80,11 @@ public:
     }
     ScenarioKind kind() const override { return ScenarioKind::ParticleBox; }
 
-private:
-    static StepSettings settings() {
-        StepSettings s;
-        s.iterations = 3;
-        s.damping = 0.01;
-        return s;
-    }
 };
 
 class FallingBall final : public Scenario {
 public:
-    FallingBall() : Scenario(settings()) {
+    FallingBall() : Scenario(sceneSettings(10)) {
         // Radius 1 dm in the thesis's decimetre models = 0.1 m here (its reported volume 0.00415 m^3).
         const TriMesh ball = makeIcosphere(3, 0.1, Vec3(0, 0.5, 0));
         ParticleMesh m;
@@ -101,18 +102,11 @@ public:
     }
     ScenarioKind kind() const override { return ScenarioKind::FallingBall; }
 
-private:
-    static StepSettings settings() {
-        StepSettings s;
-        s.iterations = 10;
-        s.damping = 0.01;
-        return s;
-    }
 };
 
 class ClothsAndBalls final : public Scenario {
 public:
-    ClothsAndBalls() : Scenario(settings()) {
+    ClothsAndBalls() : Scenario(sceneSettings(10)) {
         // Four 20 x 20 cloths side by side, each with its own density; corners pinned.
         const int res[4] = {16, 22, 30, 36};  // 2936 vertices, 5464 triangles in all
         const double side = 20.0;
@@ -138,13 +132,6 @@ public:
     }
     ScenarioKind kind() const override { return ScenarioKind::ClothsAndBalls; }
 
-private:
-    static StepSettings settings() {
-        StepSettings s;
-        s.iterations = 10;
-        s.damping = 0.01;
-        return s;
-    }
 };
 
 }  // namespace

@@ -11,4 +11,8 @@ namespace planner::geometry {
 // outward (counter-clockwise seen from outside) triangles. Mesh unit cubed.
 PLANNER_API double signedVolume(const TriMesh& mesh);
 
+// Six times the signed volume of the tetrahedra from `o` to every triangle (V #V x 3, F #F x 3):
+// the sum both signedVolume and volumeBetween are made of.
+PLANNER_API double sixTimesVolumeAbout(const Vertices& V, const Triangles& F, const Vec3& o);
+
 }  // namespace planner::geometry
