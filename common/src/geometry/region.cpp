@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
 #include <utility>
 
 #include "editable_mesh.h"
+#include "planner/geometry/bvh.h"
 #include "planner/geometry/connected_components.h"
+#include "planner/geometry/outline_curve.h"
 #include "surface_paths.h"
 
 namespace planner::geometry {
@@ -107,6 +110,7 @@ struct Side {
     std::vector<int> triangles;
     double area = 0.0;
     bool touchesOpenBoundary = false;
+    Vec3 openBoundaryPoint = Vec3::Zero();  // a point of the first open edge it touches
 };
 
 // Flood fill over triangles, never crossing an outline edge.
@@ -129,7 +133,10 @@ Side floodFill(const EditableMesh& mesh, const std::vector<int>& seeds, const st
             const int a = f[k], b = f[(k + 1) % 3];
             if (cut.count(edgeKey(a, b))) continue;  // (an outline edge on the open boundary does not count)
             const auto across = mesh.trianglesWithEdge(a, b);
-            if (across.size() == 1) side.touchesOpenBoundary = true;
+            if (across.size() == 1 && !side.touchesOpenBoundary) {
+                side.touchesOpenBoundary = true;
+                side.openBoundaryPoint = 0.5 * (mesh.V[static_cast<size_t>(a)] + mesh.V[static_cast<size_t>(b)]);
+            }
             for (int n : across)
                 if (label[static_cast<size_t>(n)] == 0) {
                     label[static_cast<size_t>(n)] = id;
@@ -146,9 +153,36 @@ Vec3 triangleNormal(const TriMesh& m, int t) {
     const Vec3 n = (b - a).cross(c - a);
     return n.norm() > 0 ? Vec3(n.normalized()) : Vec3::Zero();
 }
-}  // namespace
 
-Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
+// The area of a fan from the loop's centre to its edges: a surface spanning the outline, the
+// yardstick for what an outline can plausibly enclose.
+double spanningFanArea(const EditableMesh& mesh, const std::vector<int>& loop) {
+    Vec3 centre = Vec3::Zero();
+    for (int v : loop) centre += mesh.V[static_cast<size_t>(v)];
+    centre /= static_cast<double>(loop.size());
+    double area = 0.0;
+    for (size_t k = 0; k < loop.size(); ++k) {
+        const Vec3 a = mesh.V[static_cast<size_t>(loop[k])], b = mesh.V[static_cast<size_t>(loop[(k + 1) % loop.size()])];
+        area += 0.5 * (a - centre).cross(b - centre).norm();
+    }
+    return area;
+}
+
+// The marker nearest to p, for messages.
+size_t nearestMarker(const std::vector<SurfacePoint>& markers, const Vec3& p) {
+    size_t best = 0;
+    for (size_t i = 1; i < markers.size(); ++i)
+        if ((markers[i].position - p).squaredNorm() < (markers[best].position - p).squaredNorm()) best = i;
+    return best;
+}
+
+std::string areaText(double area, double mmPerUnit) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3g cm²", area * mmPerUnit * mmPerUnit / 100.0);
+    return buf;
+}
+
+void validateMarkers(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
     const size_t count = markers.size();
     if (count < 3)
         throw RegionError("An outline needs at least 3 markers; " + std::to_string(count) + " given.");
@@ -168,27 +202,75 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
         if (component(surface.F(markers[i].triangle, 0)) != component(surface.F(markers[0].triangle, 0)))
             throw RegionError(markerName(0) + " and " + markerName(i) +
                               " are on different parts of the model; an outline must stay on one connected surface.");
+}
 
+// The points the cut goes through, in order, each with the marker segment it belongs to.
+std::vector<OutlinePoint> outlinePoints(const TriMesh& surface, const std::vector<SurfacePoint>& markers,
+                                        const RegionOptions& options) {
+    if (options.shape == OutlineShape::Polygon) {
+        std::vector<OutlinePoint> points;
+        for (size_t i = 0; i < markers.size(); ++i) points.push_back({markers[i], static_cast<int>(i)});
+        return points;
+    }
+    const double spacing = options.spacing > 0 ? options.spacing : meanEdgeLength(surface);
+    return smoothOutline(TriangleBvh(surface), markers, spacing);
+}
+}  // namespace
+
+Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
+    RegionOptions options;
+    options.shape = OutlineShape::Polygon;
+    return buildRegion(surface, markers, options);
+}
+
+Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers, const RegionOptions& options) {
+    validateMarkers(surface, markers);
+    const size_t count = markers.size();
+    const bool smooth = options.shape == OutlineShape::Smooth;
+    const std::vector<OutlinePoint> points = outlinePoints(surface, markers, options);
+
+    // Every outline point becomes a vertex. Smooth samples that land on one vertex are merged;
+    // two markers on one vertex are the surgeon's to fix.
     EditableMesh mesh(surface);
     std::map<int, std::vector<int>> children;
-    std::vector<int> markerVertex(count);
-    for (size_t i = 0; i < count; ++i) markerVertex[i] = insertMarker(mesh, markers[i], children);
-    for (size_t i = 0; i < count; ++i) {
-        const size_t j = (i + 1) % count;
-        if (markerVertex[i] == markerVertex[j])
-            throw RegionError(markerName(i) + " and " + markerName(j) +
-                              " are too close together (on the same mesh vertex); remove one of them.");
+    std::vector<int> pointVertex, pointSegment, pointTriangle;
+    std::vector<Vec3> curve;
+    for (const auto& p : points) {
+        const int x = insertMarker(mesh, p.point, children);
+        curve.push_back(p.point.position);
+        if (!pointVertex.empty() && pointVertex.back() == x) {
+            if (!smooth)
+                throw RegionError(markerName(static_cast<size_t>(pointSegment.back())) + " and " +
+                                  markerName(static_cast<size_t>(p.segment)) +
+                                  " are too close together (on the same mesh vertex); remove one of them.");
+            continue;
+        }
+        pointVertex.push_back(x);
+        pointSegment.push_back(p.segment);
+        pointTriangle.push_back(p.point.triangle);
     }
+    while (pointVertex.size() > 1 && pointVertex.back() == pointVertex.front()) {
+        if (!smooth)
+            throw RegionError(markerName(count - 1) + " and " + markerName(0) +
+                              " are too close together (on the same mesh vertex); remove one of them.");
+        pointVertex.pop_back();
+        pointSegment.pop_back();
+        pointTriangle.pop_back();
+    }
+    if (pointVertex.size() < 3)
+        throw RegionError("The markers are too close together to outline a region; place them farther apart.");
 
-    // Join each marker to the next by the plane section (see region.h), cutting the crossed
+    // Join each point to the next by the plane section (see region.h), cutting the crossed
     // triangles; fall back to the edge path where the section cannot be walked.
+    const double h = meanEdgeLength(surface);
     Outline outline;
     int edgePathSegments = 0;
     const double onPlane = 0.05 * h;
-    for (size_t i = 0; i < count; ++i) {
-        const size_t j = (i + 1) % count;
-        const int a = markerVertex[i], b = markerVertex[j];
-        const Vec3 normal = triangleNormal(surface, markers[i].triangle) + triangleNormal(surface, markers[j].triangle);
+    const size_t pointCount = pointVertex.size();
+    for (size_t i = 0; i < pointCount; ++i) {
+        const size_t j = (i + 1) % pointCount;
+        const int a = pointVertex[i], b = pointVertex[j];
+        const Vec3 normal = triangleNormal(surface, pointTriangle[i]) + triangleNormal(surface, pointTriangle[j]);
         std::vector<PathPoint> walk;
         std::vector<int> segment;
         if (detail::planePath(mesh, a, b, normal, onPlane, walk)) {
@@ -204,19 +286,22 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
         } else {
             ++edgePathSegments;
             segment = detail::edgePath(mesh, a, b);
-            if (segment.empty())
-                throw RegionError("No path on the surface joins " + markerName(i) + " to " + markerName(j) + ".");
+            if (segment.empty()) {
+                const auto s = static_cast<size_t>(pointSegment[i]);
+                throw RegionError("No path on the surface joins " + markerName(s) + " to " +
+                                  markerName((s + 1) % count) + ".");
+            }
         }
         outline.add(std::move(segment));
     }
 
     std::vector<int> loop;
-    std::vector<size_t> segmentOf;
+    std::vector<size_t> segmentOf;  // marker segment of every loop vertex
     for (size_t i = 0; i < outline.segments.size(); ++i) {
         const auto& seg = outline.segments[i];
         for (size_t k = 0; k + 1 < seg.size(); ++k) {
             loop.push_back(seg[k]);
-            segmentOf.push_back(i);
+            segmentOf.push_back(static_cast<size_t>(pointSegment[i]));
         }
     }
     {
@@ -264,11 +349,35 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
         throw RegionError("The outline encloses no part of the surface.");
     const Side& inside = chooseLeft ? left : right;
 
+    // Plausibility: no hole inside, no leak.
+    if (inside.touchesOpenBoundary) {
+        const size_t near = nearestMarker(markers, inside.openBoundaryPoint);
+        throw RegionError("The outlined region contains a hole or an open edge of the scan (nearest to " +
+                          markerName(near) +
+                          "): its volume would not be defined. Move the outline off the hole, or outline a patch "
+                          "that does not contain it.");
+    }
+    const double spanning = spanningFanArea(mesh, loop);
+    if (options.maxAreaRatio > 0 && inside.area > options.maxAreaRatio * spanning) {
+        const bool units = options.mmPerUnit > 0;
+        char ratio[32];
+        std::snprintf(ratio, sizeof ratio, "%.0f", spanning > 0 ? inside.area / spanning : 0.0);
+        throw RegionError(
+            "The outline does not close around a patch of the surface: the side it encloses (" +
+            (units ? areaText(inside.area, options.mmPerUnit) : std::string("its area")) + ") is " + ratio +
+            " times a surface spanning the outline" +
+            (units ? " (" + areaText(spanning, options.mmPerUnit) + ")" : std::string()) +
+            ". Check that markers 1 to " + std::to_string(count) +
+            " go once around the region, on one side of any fold, hole or thin part.");
+    }
+
     Region region;
     region.surface = mesh.toTriMesh();
     region.edgePathSegments = edgePathSegments;
     region.triangles = inside.triangles;
     region.area = inside.area;
+    region.curve = std::move(curve);
+    region.spanningArea = spanning;
     std::vector<int> vertices;
     for (int t : inside.triangles)
         for (int v : mesh.F[static_cast<size_t>(t)]) vertices.push_back(v);

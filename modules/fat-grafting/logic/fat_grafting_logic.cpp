@@ -8,6 +8,7 @@
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
 #include "logic/unit_conversion.h"
+#include "logic/volume_limits.h"
 #include "planner/geometry/markups.h"
 #include "planner/physics/injection.h"
 
@@ -350,13 +351,13 @@ Json FatGraftingLogic::confirmRegion(const Json& args) {
     auto mesh = std::make_shared<TriMesh>(std::move(model->mesh));
     const std::vector<Marker> markers = markers_.markers();
     const std::string id = modelId_;
-    const double edge = params_.targetEdgeMm, tolerance = params_.snapToleranceMm;
-    startJob(Job::Region, [this, mesh, markers, id, edge, tolerance](const std::atomic<bool>& cancelFlag) {
+    const Parameters params = params_;
+    startJob(Job::Region, [this, mesh, markers, id, params](const std::atomic<bool>& cancelFlag) {
         Outcome o;
         o.job = Job::Region;
         try {
             postProgress({{"job", "region"}, {"stage", "building the region"}, {"fraction", 0.1}});
-            o.region = std::make_shared<PreparedRegion>(prepareRegion(id, *mesh, markers, edge, tolerance, &cancelFlag));
+            o.region = std::make_shared<PreparedRegion>(prepareRegion(id, *mesh, markers, params, &cancelFlag));
             postProgress({{"job", "region"}, {"stage", "done"}, {"fraction", 1.0}});
         } catch (const JobCancelled&) {
             o.cancelled = true;
@@ -395,7 +396,7 @@ Json FatGraftingLogic::loadSession(const Json& args) {
 Json FatGraftingLogic::setParameters(const Json& args) {
     requireIdle("change the parameters");
     const Parameters next = applyParameters(params_, args);
-    const bool edgeChanged = next.targetEdgeMm != params_.targetEdgeMm;
+    const bool edgeChanged = regionParametersDiffer(next, params_);
     params_ = next;
     bool invalidated = false;
     if (edgeChanged && prepared_) {
@@ -413,12 +414,13 @@ Json FatGraftingLogic::startSimulation(const Json& args) {
     if (!prepared_ || machine_.state() != State::Ready)
         throw UserError("confirm the region first (step 2): there is no region to simulate");
     if (!args.empty()) {
-        Json patch = args;
-        if (patch.contains("target_edge_mm") && patch["target_edge_mm"].is_number() &&
-            patch["target_edge_mm"].get<double>() != prepared_->targetEdgeMm)
-            throw UserError("target_edge_mm changes the region: set it with params.set and confirm the region again");
-        params_ = applyParameters(params_, patch);
+        const Parameters next = applyParameters(params_, args);
+        if (regionParametersDiffer(next, params_))
+            throw UserError("target_edge_mm, outline and feather_mm change the region: set them with params.set and "
+                            "confirm the region again");
+        params_ = next;
     }
+    if (const std::string problem = volumeProblem(*prepared_, params_); !problem.empty()) throw UserError(problem);
     lastError_.clear();
     lastFailure_ = nullptr;
     const std::shared_ptr<const PreparedRegion> prepared = prepared_;

@@ -95,6 +95,13 @@ Parameters applyParameters(const Parameters& base, const Json& patch) {
             p.maxStrain = number(patch, "max_strain", 0.01, 1e6, "");
         } else if (key == "snap_tolerance_mm") {
             p.snapToleranceMm = number(patch, "snap_tolerance_mm", 0.001, 1000, "mm");
+        } else if (key == "outline") {
+            const std::string s = v.is_string() ? v.get<std::string>() : "";
+            if (s == "smooth") p.outline = geometry::OutlineShape::Smooth;
+            else if (s == "polygon") p.outline = geometry::OutlineShape::Polygon;
+            else throw ParameterError("outline must be \"smooth\" or \"polygon\"");
+        } else if (key == "feather_mm") {
+            p.featherMm = number(patch, "feather_mm", 0, 30, "mm");
         } else {
             throw ParameterError("unknown parameter \"" + key + "\"");
         }
@@ -117,7 +124,13 @@ Json toJson(const Parameters& p) {
                 {"target_edge_mm", p.targetEdgeMm},
                 {"tissue_thickness_mm", p.tissueThicknessMm},
                 {"snap_tolerance_mm", p.snapToleranceMm},
-                {"max_strain", p.maxStrain}};
+                {"max_strain", p.maxStrain},
+                {"outline", p.outline == geometry::OutlineShape::Smooth ? "smooth" : "polygon"},
+                {"feather_mm", p.featherMm}};
+}
+
+bool regionParametersDiffer(const Parameters& a, const Parameters& b) {
+    return a.targetEdgeMm != b.targetEdgeMm || a.outline != b.outline || a.featherMm != b.featherMm;
 }
 
 Json parameterSchema() {
@@ -135,7 +148,11 @@ Json parameterSchema() {
                 {"target_edge_mm", "mm, region refinement, default 1.5 (changing it needs region.confirm again)"},
                 {"tissue_thickness_mm", "mm, tissue mass per area = 1000 kg/m³ × thickness, default 10"},
                 {"snap_tolerance_mm", "mm, farthest a marker may be from the surface, default 5"},
-                {"max_strain", "median spring strain (l-L)/L beyond which a run is infeasible, default 1.0"}};
+                {"max_strain", "median spring strain (l-L)/L beyond which a run is infeasible, default 1.0"},
+                {"outline", "\"smooth\" (a spline through the markers) | \"polygon\" (straight paths, the source "
+                            "system), default smooth (changing it needs region.confirm again)"},
+                {"feather_mm", "mm, band of skin outside the outline that moves with the graft (its outer edge "
+                               "fixed), 0..30, default 4 (changing it needs region.confirm again)"}};
 }
 
 }  // namespace planner::fat_grafting

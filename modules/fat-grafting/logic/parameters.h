@@ -34,7 +34,15 @@ struct Parameters {
     // leaves a few very short edges (~0.03 mm on the head scan) that stretch far more than the
     // tissue around them (10 cm³ in the head's cheek: median 0.5, 90 % 0.95, max 21).
     double maxStrain = 1.0;
+    // Step 2 (changing these needs region.confirm again): the outline's shape, and the band of
+    // skin outside it that moves with the graft (its outer edge fixed), so that the graft
+    // feathers into the unmoved skin instead of ending at a clamped rim.
+    geometry::OutlineShape outline = geometry::OutlineShape::Smooth;
+    double featherMm = 4.0;
 };
+
+// True when going from `a` to `b` changes the prepared region (it must be built again).
+bool regionParametersDiffer(const Parameters& a, const Parameters& b);
 
 // Applies the keys present in `patch` (names as in toJson) to a copy of `base` and returns it;
 // throws ParameterError naming the key and the accepted range. Unknown keys are errors too.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "logic/unit_conversion.h"
+#include "planner/geometry/grow_region.h"
 #include "planner/geometry/refine_region.h"
 #include "planner/geometry/snap_to_surface.h"
 #include "planner/geometry/volume.h"
@@ -17,7 +18,8 @@ void poll(const std::atomic<bool>* cancel) {
 }  // namespace
 
 PreparedRegion prepareRegion(const std::string& modelId, const TriMesh& surfaceDm, const std::vector<Marker>& markers,
-                             double targetEdgeMm, double snapToleranceMm, const std::atomic<bool>* cancel) {
+                             const Parameters& params, const std::atomic<bool>* cancel) {
+    const double targetEdgeMm = params.targetEdgeMm, snapToleranceMm = params.snapToleranceMm;
     if (surfaceDm.empty()) throw RegionProblem("the model has no triangles");
     if (markers.size() < 3)
         throw RegionProblem("a region needs at least 3 markers (there are " + std::to_string(markers.size()) + ")");
@@ -30,6 +32,7 @@ PreparedRegion prepareRegion(const std::string& modelId, const TriMesh& surfaceD
     out.input = surfaceDm;
     out.markers = markers;
     out.targetEdgeMm = targetEdgeMm;
+    out.outline = params.outline;
 
     std::vector<Vec3> positions;
     std::vector<std::string> labels;
@@ -41,7 +44,11 @@ PreparedRegion prepareRegion(const std::string& modelId, const TriMesh& surfaceD
     try {
         out.snapped = geometry::snapToSurface(surfaceDm, positions, units::mmToDm(snapToleranceMm), labels);
         poll(cancel);
-        const geometry::Region coarse = geometry::buildRegion(surfaceDm, out.snapped);
+        geometry::RegionOptions options;
+        options.shape = params.outline;
+        options.spacing = units::mmToDm(targetEdgeMm);
+        options.mmPerUnit = units::dmToMm(1.0);
+        const geometry::Region coarse = geometry::buildRegion(surfaceDm, out.snapped, options);
         out.unrefinedRegionVertices = static_cast<long long>(coarse.vertices.size());
         out.unrefinedRegionTriangles = static_cast<long long>(coarse.triangles.size());
         if (coarse.triangles.empty()) throw RegionProblem("the markers enclose no part of the surface (empty region)");
@@ -49,8 +56,12 @@ PreparedRegion prepareRegion(const std::string& modelId, const TriMesh& surfaceD
         const double edgeDm = units::mmToDm(targetEdgeMm);
         out.region = geometry::refineRegion(coarse, edgeDm, 10.0 * edgeDm);
         poll(cancel);
-        out.fan = geometry::closeRegion(out.region, geometry::Closing::Fan);
-        out.doubleLayer = geometry::closeRegion(out.region, geometry::Closing::DoubleLayer);
+        const geometry::GrownRegion grown = geometry::growRegion(out.region, units::mmToDm(params.featherMm));
+        out.patch = grown.patch;
+        out.featherMm = units::dmToMm(grown.width);
+        poll(cancel);
+        out.fan = geometry::closeRegion(out.patch, geometry::Closing::Fan);
+        out.doubleLayer = geometry::closeRegion(out.patch, geometry::Closing::DoubleLayer);
     } catch (const JobCancelled&) {
         throw;
     } catch (const RegionProblem&) {
@@ -65,8 +76,12 @@ PreparedRegion prepareRegion(const std::string& modelId, const TriMesh& surfaceD
     out.areaCm2 = units::dm2ToCm2(out.region.area);
     out.fanVolumeCm3 = units::dm3ToCm3(geometry::signedVolume(out.fan.mesh));
     out.doubleLayerVolumeCm3 = units::dm3ToCm3(geometry::signedVolume(out.doubleLayer.mesh));
-    const double refinedCm3 = units::dm3ToCm3(geometry::signedVolume(out.region.surface));
-    const double inputCm3 = units::dm3ToCm3(geometry::signedVolume(surfaceDm));
+    // About one fixed point: on an open scan a volume depends on the point, but the change of
+    // it does not, as long as the scan's own open edges stay where they are (they do).
+    const Vec3 origin = surfaceDm.V.colwise().mean().transpose();
+    const double refinedCm3 =
+        units::dm3ToCm3(geometry::sixTimesVolumeAbout(out.region.surface.V, out.region.surface.F, origin) / 6.0);
+    const double inputCm3 = units::dm3ToCm3(geometry::sixTimesVolumeAbout(surfaceDm.V, surfaceDm.F, origin) / 6.0);
     out.refinementVolumeCm3 = std::isfinite(refinedCm3 - inputCm3) ? refinedCm3 - inputCm3 : 0.0;
     if (!std::isfinite(out.areaCm2) || !(out.areaCm2 > 0)) throw RegionProblem("the region has zero area");
     return out;
@@ -87,7 +102,11 @@ Json regionStats(const PreparedRegion& p) {
                 {"volume_fan_cm3", p.fanVolumeCm3},
                 {"volume_double_layer_cm3", p.doubleLayerVolumeCm3},
                 {"refinement_volume_cm3", p.refinementVolumeCm3},
-                {"markers", p.markers.size()}};
+                {"markers", p.markers.size()},
+                {"outline", p.outline == geometry::OutlineShape::Smooth ? "smooth" : "polygon"},
+                {"feather_mm", p.featherMm},
+                {"patch_vertices", p.patch.vertices.size()},
+                {"patch_area_cm2", units::dm2ToCm2(p.patch.area)}};
 }
 
 }  // namespace planner::fat_grafting

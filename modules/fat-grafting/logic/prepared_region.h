@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "logic/marker_editor.h"
+#include "logic/parameters.h"
 #include "planner/geometry/closing.h"
 #include "planner/geometry/region.h"
 #include "planner/geometry/surface_point.h"
@@ -35,16 +36,21 @@ struct PreparedRegion {
     std::vector<geometry::SurfacePoint> snapped;  // on the input surface
     long long unrefinedRegionVertices = 0;
     long long unrefinedRegionTriangles = 0;
-    geometry::Region region;                      // refined; region.surface is the whole model, dm
+    geometry::Region region;                      // inside the outline, refined; region.surface is the whole model, dm
+    // What the simulation moves: the region and the feathering band around it (same surface),
+    // its outer loop fixed. The closed models are of the patch.
+    geometry::Region patch;
+    double featherMm = 0;                         // band width reached (the parameter, or less near a hole)
     geometry::ClosedRegion fan;                   // dm
     geometry::ClosedRegion doubleLayer;           // dm
-    double areaCm2 = 0;
+    double areaCm2 = 0;                           // inside the outline
     double fanVolumeCm3 = 0;          // V0 of the fan-closed model
     double doubleLayerVolumeCm3 = 0;  // 0 by construction
     // Volume the refinement itself added to the model (0 for flat midpoint splits): the
     // surgeon's ΔV is relative to the scan as loaded, so a run injects ΔV minus this.
     double refinementVolumeCm3 = 0;
     double targetEdgeMm = 0;
+    geometry::OutlineShape outline = geometry::OutlineShape::Smooth;
 
     const geometry::ClosedRegion& closed(geometry::Closing closing) const {
         return closing == geometry::Closing::Fan ? fan : doubleLayer;
@@ -54,11 +60,13 @@ struct PreparedRegion {
     }
 };
 
-// Snaps the markers (dm) to `surfaceDm`, builds the region, refines it (and a ring of
-// 10 × targetEdge around it) to `targetEdgeMm`, and closes it both ways. Polls `cancel`
-// between the stages (throws JobCancelled). Throws RegionProblem with a readable message.
+// Snaps the markers (dm) to `surfaceDm` (params.snapToleranceMm), builds the region with the
+// outline params.outline, refines it (and a ring of 10 × targetEdge around it) to
+// params.targetEdgeMm, grows the feathering band (params.featherMm), and closes the patch both
+// ways. Polls `cancel` between the stages (throws JobCancelled). Throws RegionProblem with a
+// readable message.
 PreparedRegion prepareRegion(const std::string& modelId, const TriMesh& surfaceDm, const std::vector<Marker>& markers,
-                             double targetEdgeMm, double snapToleranceMm, const std::atomic<bool>* cancel = nullptr);
+                             const Parameters& params, const std::atomic<bool>* cancel = nullptr);
 
 // For the panel and the report: counts, area (cm²), V0 (cm³).
 Json regionStats(const PreparedRegion& prepared);

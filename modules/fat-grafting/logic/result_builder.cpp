@@ -28,6 +28,7 @@ Json baseReport(const PreparedRegion& prepared, const InjectionSetup& setup, con
                 {"area_cm2", prepared.areaCm2},
                 {"volume_before_cm3", units::m3ToCm3(setup.v0M3)},
                 {"requested_cm3", params.volumeCm3},
+                {"procedure", params.volumeCm3 < 0 ? "liposuction" : "graft"},
                 {"refinement_volume_cm3", prepared.refinementVolumeCm3},
                 {"target_volume_cm3", units::m3ToCm3(setup.problem.targetVolume)},
                 {"closing", params.closing == geometry::Closing::Fan ? "fan" : "double-layer"},

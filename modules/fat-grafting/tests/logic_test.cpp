@@ -186,9 +186,9 @@ TEST_F(Fixture, Step2BuildsTheRegionOnTheWorker) {
     EXPECT_EQ(st["step"], 3);
     EXPECT_EQ(st["steps_enabled"], Json::array({true, true, true, false}));
     const double capArea = 2 * M_PI * 100.0 * (1 - std::cos(25.0 * M_PI / 180));  // cm² on r = 10 cm
-    // The boundary joins 8 markers: about the inscribed octagon's share of the cap.
-    const double octagonShare = 4 * std::sin(M_PI / 4) / M_PI;
-    EXPECT_NEAR(st["region"]["area_cm2"].get<double>(), octagonShare * capArea, 0.04 * capArea);
+    // The smooth outline through 8 markers on the cap's rim is nearly the rim circle itself
+    // (the source system's octagon would give 4 sin(pi/4) / pi = 90 % of the cap).
+    EXPECT_NEAR(st["region"]["area_cm2"].get<double>(), capArea, 0.02 * capArea);
     EXPECT_GT(st["region"]["volume_fan_cm3"].get<double>(), 0.0);
     EXPECT_NEAR(st["region"]["volume_double_layer_cm3"].get<double>(), 0.0, 1e-9);
     EXPECT_GT(st["region"]["interior_vertices"].get<int>(), st["region"]["unrefined_vertices"].get<int>());

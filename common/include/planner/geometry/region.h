@@ -26,6 +26,26 @@ struct Region {
     std::vector<int> fixed;         // the vertices that must not move (= the boundary), sorted
     double area = 0.0;              // in the surface's unit squared
     int edgePathSegments = 0;       // marker-to-marker paths that fell back to mesh edges (see below)
+    // The outline as intended, on the surface, in order (#curve x 3, the surface's unit): the
+    // markers for the polygon outline, the projected spline samples for the smooth one. The
+    // cut follows it through these points; between them it is the plane section (see below).
+    std::vector<Vec3> curve;
+    double spanningArea = 0.0;      // area of a fan spanning the outline (the plausibility yardstick)
+};
+
+enum class OutlineShape {
+    Smooth,  // a closed centripetal Catmull-Rom spline through the markers, on the surface
+    Polygon  // straight surface paths from marker to marker (the source system)
+};
+
+struct RegionOptions {
+    OutlineShape shape = OutlineShape::Smooth;
+    double spacing = 0.0;       // Smooth: spline sample spacing (surface unit); 0 = the mean edge length
+    // Refuse an inside side whose area exceeds this many times the area of a fan spanning the
+    // outline: a patch of a face is at most a deep bowl (a hemisphere is 2x its disc), whereas
+    // an outline that failed to close around a patch "encloses" the rest of the head.
+    double maxAreaRatio = 3.0;
+    double mmPerUnit = 0.0;     // for messages: > 0 states areas in cm², else only their ratio
 };
 
 // How the outline is drawn, and why:
@@ -50,9 +70,23 @@ struct Region {
 // the same vertex), markers on different connected parts, an outline that crosses or touches
 // itself, an outline that does not separate the surface (around a handle or tube).
 //
+// With options (the module's way):
+// - Smooth outline: the spline is sampled at `spacing`, the samples are projected onto the
+//   surface and joined as above (consecutive samples that land on one vertex are merged), so
+//   the boundary is smooth and has no corner at the markers; crossings are found on the cut
+//   itself (two paths sharing a vertex), so a simple loop over a fold is accepted.
+// - An inside that touches an open edge of the scan (a hole, or the border of a face-only
+//   scan) while the outside does too is refused: the region would contain a hole, and no
+//   volume of a region with a hole is meaningful.
+// - An inside far larger than a surface spanning the outline (maxAreaRatio) is refused: the
+//   outline did not close around a patch ("leaks").
+//
 // Joins consecutive markers (and the last to the first) by paths on the surface and returns
 // the part of the surface inside the loop. On a closed surface the inside is the smaller side
-// by area. Throws RegionError.
+// by area. Throws RegionError. The two-argument form is the source system's polygon outline
+// (RegionOptions{OutlineShape::Polygon}).
 PLANNER_API Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers);
+PLANNER_API Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers,
+                               const RegionOptions& options);
 
 }  // namespace planner::geometry
