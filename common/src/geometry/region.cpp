@@ -182,6 +182,44 @@ std::string areaText(double area, double mmPerUnit) {
     return buf;
 }
 
+// Dense samples of a smooth outline can make the cut step back through a vertex it has just
+// passed (a sample snapped onto a vertex the previous plane section also went through): a
+// back-and-forth of a few edges, not a crossing. Cuts out every closed sub-loop of the loop
+// shorter than `maxLength` (the loop is then simple there); a real crossing is between two
+// parts of the outline far apart along it, and stays for the check that follows.
+void pruneExcursions(const EditableMesh& mesh, std::vector<int>& loop, std::vector<size_t>& segmentOf, double maxLength) {
+    for (bool changed = true; changed;) {
+        changed = false;
+        std::map<int, size_t> last;
+        for (size_t k = 0; k < loop.size() && !changed; ++k) {
+            const auto it = last.find(loop[k]);
+            if (it != last.end()) {
+                const size_t from = it->second;
+                double length = 0;
+                for (size_t j = from; j < k; ++j)
+                    length += (mesh.V[static_cast<size_t>(loop[j + 1])] - mesh.V[static_cast<size_t>(loop[j])]).norm();
+                double rest = -length;
+                for (size_t j = 0; j < loop.size(); ++j)
+                    rest += (mesh.V[static_cast<size_t>(loop[(j + 1) % loop.size()])] -
+                             mesh.V[static_cast<size_t>(loop[j])]).norm();
+                if (length <= maxLength && length < rest) {
+                    loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(from), loop.begin() + static_cast<std::ptrdiff_t>(k));
+                    segmentOf.erase(segmentOf.begin() + static_cast<std::ptrdiff_t>(from),
+                                    segmentOf.begin() + static_cast<std::ptrdiff_t>(k));
+                    changed = true;
+                } else if (rest <= maxLength && rest < length) {  // the short way round passes the loop's start
+                    loop = std::vector<int>(loop.begin() + static_cast<std::ptrdiff_t>(from),
+                                            loop.begin() + static_cast<std::ptrdiff_t>(k));
+                    segmentOf = std::vector<size_t>(segmentOf.begin() + static_cast<std::ptrdiff_t>(from),
+                                                    segmentOf.begin() + static_cast<std::ptrdiff_t>(k));
+                    changed = true;
+                }
+            }
+            last[loop[k]] = k;
+        }
+    }
+}
+
 void validateMarkers(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
     const size_t count = markers.size();
     if (count < 3)
@@ -204,34 +242,24 @@ void validateMarkers(const TriMesh& surface, const std::vector<SurfacePoint>& ma
                               " are on different parts of the model; an outline must stay on one connected surface.");
 }
 
-// The points the cut goes through, in order, each with the marker segment it belongs to.
-std::vector<OutlinePoint> outlinePoints(const TriMesh& surface, const std::vector<SurfacePoint>& markers,
-                                        const RegionOptions& options) {
-    if (options.shape == OutlineShape::Polygon) {
-        std::vector<OutlinePoint> points;
-        for (size_t i = 0; i < markers.size(); ++i) points.push_back({markers[i], static_cast<int>(i)});
-        return points;
-    }
-    const double spacing = options.spacing > 0 ? options.spacing : meanEdgeLength(surface);
-    return smoothOutline(TriangleBvh(surface), markers, spacing);
-}
-}  // namespace
+// The outline cut into `mesh` through `points` in order: every point becomes a vertex, each is
+// joined to the next by the plane section (see region.h) with the crossed triangles split, or
+// by the edge path where the section cannot be walked. Smooth samples that land on one vertex
+// are merged (two markers on one vertex are the surgeon's to fix). Throws RegionError for a
+// loop that crosses or touches itself.
+struct CutLoop {
+    std::vector<int> loop;          // closed vertex loop, first not repeated
+    std::vector<size_t> segmentOf;  // marker segment of every loop vertex
+    std::vector<Vec3> curve;        // the points, as given
+    int edgePathSegments = 0;
+};
 
-Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
-    RegionOptions options;
-    options.shape = OutlineShape::Polygon;
-    return buildRegion(surface, markers, options);
-}
-
-Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers, const RegionOptions& options) {
-    validateMarkers(surface, markers);
-    const size_t count = markers.size();
-    const bool smooth = options.shape == OutlineShape::Smooth;
-    const std::vector<OutlinePoint> points = outlinePoints(surface, markers, options);
+CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<OutlinePoint>& points, size_t count,
+                bool smooth, double spacing) {
+    const double h = meanEdgeLength(surface);
 
     // Every outline point becomes a vertex. Smooth samples that land on one vertex are merged;
     // two markers on one vertex are the surgeon's to fix.
-    EditableMesh mesh(surface);
     std::map<int, std::vector<int>> children;
     std::vector<int> pointVertex, pointSegment, pointTriangle;
     std::vector<Vec3> curve;
@@ -262,7 +290,6 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
 
     // Join each point to the next by the plane section (see region.h), cutting the crossed
     // triangles; fall back to the edge path where the section cannot be walked.
-    const double h = meanEdgeLength(surface);
     Outline outline;
     int edgePathSegments = 0;
     const double onPlane = 0.05 * h;
@@ -304,6 +331,7 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
             segmentOf.push_back(static_cast<size_t>(pointSegment[i]));
         }
     }
+    if (smooth) pruneExcursions(mesh, loop, segmentOf, 2.0 * spacing + 2.0 * h);
     {
         std::map<int, size_t> seen;
         for (size_t k = 0; k < loop.size(); ++k) {
@@ -317,6 +345,58 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
             }
         }
     }
+
+    CutLoop out;
+    out.loop = std::move(loop);
+    out.segmentOf = std::move(segmentOf);
+    out.curve = std::move(curve);
+    out.edgePathSegments = edgePathSegments;
+    return out;
+}
+
+// The polygon outline's paths on the surface, marker to marker (each from its marker to the
+// next, both included): the base the smooth curve is laid along.
+std::vector<std::vector<Vec3>> polygonPaths(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
+    EditableMesh scratch(surface);
+    std::vector<OutlinePoint> corners;
+    for (size_t i = 0; i < markers.size(); ++i) corners.push_back({markers[i], static_cast<int>(i)});
+    const CutLoop polygon = cutLoop(scratch, surface, corners, markers.size(), false, 0.0);
+    std::vector<std::vector<Vec3>> paths(markers.size());
+    for (size_t k = 0; k < polygon.loop.size(); ++k)
+        paths[polygon.segmentOf[k]].push_back(scratch.V[static_cast<size_t>(polygon.loop[k])]);
+    for (size_t i = 0; i < markers.size(); ++i) paths[i].push_back(markers[(i + 1) % markers.size()].position);
+    return paths;
+}
+
+}  // namespace
+
+Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
+    RegionOptions options;
+    options.shape = OutlineShape::Polygon;
+    return buildRegion(surface, markers, options);
+}
+
+Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers, const RegionOptions& options) {
+    validateMarkers(surface, markers);
+    const size_t count = markers.size();
+    const bool smooth = options.shape == OutlineShape::Smooth;
+    std::vector<OutlinePoint> points;
+    if (!smooth) {
+        for (size_t i = 0; i < count; ++i) points.push_back({markers[i], static_cast<int>(i)});
+    } else {
+        const double spacing = options.spacing > 0 ? options.spacing : meanEdgeLength(surface);
+        const TriangleBvh bvh(surface);
+        try {
+            points = smoothOutlineAlong(bvh, markers, polygonPaths(surface, markers), spacing);
+        } catch (const RegionError&) {
+            points = smoothOutline(bvh, markers, spacing);  // no polygon to lay it along: project the spline alone
+        }
+    }
+    EditableMesh mesh(surface);
+    CutLoop cut0 = cutLoop(mesh, surface, points, count, smooth, options.spacing > 0 ? options.spacing : meanEdgeLength(surface));
+    std::vector<int>& loop = cut0.loop;
+    const int edgePathSegments = cut0.edgePathSegments;
+    std::vector<Vec3>& curve = cut0.curve;
 
     // The two sides of the outline: triangles holding an outline edge forwards (left) or
     // backwards (right), grown over every edge that is not on the outline.

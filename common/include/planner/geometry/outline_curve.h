@@ -31,4 +31,13 @@ struct OutlinePoint {
 PLANNER_API std::vector<OutlinePoint> smoothOutline(const TriangleBvh& bvh, const std::vector<SurfacePoint>& markers,
                                                     double spacing);
 
+// The same spline laid along paths that already lie on the surface (paths[i] runs from marker i
+// to marker i+1, both included: the polygon outline's plane sections): the sample at fraction s
+// of segment i is the point at that fraction of the path's length, moved by the spline's offset
+// from the chord there and projected onto the surface near it. The offset is small and vanishes
+// at the markers, so the curve stays on the sheet of the surface the path is on, where a
+// projection of the spline alone can jump across a fold when markers are sparse on a curved face.
+PLANNER_API std::vector<OutlinePoint> smoothOutlineAlong(const TriangleBvh& bvh, const std::vector<SurfacePoint>& markers,
+                                                         const std::vector<std::vector<Vec3>>& paths, double spacing);
+
 }  // namespace planner::geometry
