@@ -4,6 +4,7 @@
 // the shared scan is absent.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
 
 #include "planner/geometry/area.h"
@@ -12,6 +13,7 @@
 #include "planner/geometry/markups.h"
 #include "planner/geometry/refine_region.h"
 #include "planner/geometry/region.h"
+#include "planner/geometry/remesh_band.h"
 #include "planner/geometry/snap_to_surface.h"
 #include "planner/geometry/subdivide_midpoint.h"
 #include "planner/geometry/volume.h"
@@ -24,6 +26,7 @@ using namespace planner;
 using namespace planner::geometry;
 
 struct Fixture {
+    TriMesh raw;  // as read
     TriMesh dense;
     std::vector<Vec3> positions;
     std::vector<std::string> labels;
@@ -36,7 +39,8 @@ const Fixture* fixture() {
         const auto path = test::sharedHeadScan();
         if (!path) return out;
         out = std::make_unique<Fixture>();
-        out->dense = subdivideMidpoint(subdivideMidpoint(test::readPlyForTests(*path)));
+        out->raw = test::readPlyForTests(*path);
+        out->dense = subdivideMidpoint(subdivideMidpoint(out->raw));
         for (const auto& p : readMarkups(test::sourceDir() + "/tests/fixtures/head-left-cheek.mrk.json").points) {
             out->positions.push_back(p.positionMm / 50.0);  // 1 file unit = 50 mm
             out->labels.push_back(p.label);
@@ -107,6 +111,65 @@ void BM_RefineCheek(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_RefineCheek)->Unit(benchmark::kMillisecond);
+
+// remeshBand on the scan as read (the region preparation's input), 1.5 mm edges and a 5 mm ring:
+// the cut's slivers become a mesh of >= 20 degree angles. Target: well under 0.5 s.
+void BM_RemeshBandHeadCheek(benchmark::State& state) {
+    const Fixture* f = fixture();
+    if (!f) {
+        state.SkipWithError("the shared head scan is not available");
+        return;
+    }
+    const Region region = buildRegion(f->raw, snapToSurface(f->raw, f->positions, 1.0 / 50.0, f->labels));
+    RemeshBandOptions options;
+    options.targetEdge = 1.5 / 50.0;
+    options.ringWidth = 5.0 / 50.0;
+    for (auto _ : state) {
+        RemeshBandStats stats;
+        const Region remeshed = remeshBand(region, options, &stats);
+        state.counters["region_vertices"] = static_cast<double>(remeshed.vertices.size());
+        state.counters["min_angle_deg"] = stats.minAngleDeg;
+        state.counters["bad_triangles"] = stats.badTriangles;
+    }
+}
+BENCHMARK(BM_RemeshBandHeadCheek)->Unit(benchmark::kMillisecond);
+
+// The same on the project's phantom (mm; always available): its cheek, and a 40-marker ellipse.
+void remeshPhantom(benchmark::State& state, bool ellipse) {
+    static const TriMesh phantom = test::readPlyForTests(test::phantomHead());
+    std::vector<Vec3> markers;
+    for (const auto& p : readMarkups(test::sourceDir() + "/resources/models/phantom-left-cheek.mrk.json").points)
+        markers.push_back(p.positionMm);
+    if (ellipse) {
+        Vec3 centre = Vec3::Zero();
+        for (const Vec3& m : markers) centre += m;
+        centre /= static_cast<double>(markers.size());
+        const ClosestPoint c = TriangleBvh(phantom).closestPoint(centre);
+        const auto f = phantom.F.row(c.point.triangle);
+        const Vec3 a = phantom.V.row(f(0)), b = phantom.V.row(f(1)), d = phantom.V.row(f(2));
+        const Vec3 n = (b - a).cross(d - a).normalized(), u = n.unitOrthogonal(), w = n.cross(u);
+        markers.clear();
+        for (int i = 0; i < 40; ++i) {
+            const double phi = 0.1 + 2 * 3.14159265358979323846 * i / 40;
+            markers.push_back(c.point.position + 22.0 * std::cos(phi) * u + 15.0 * std::sin(phi) * w);
+        }
+    }
+    const Region region = buildRegion(phantom, snapToSurface(phantom, markers, 15.0));
+    RemeshBandOptions options;
+    options.targetEdge = 1.5;
+    options.ringWidth = 5.0;
+    for (auto _ : state) {
+        RemeshBandStats stats;
+        const Region remeshed = remeshBand(region, options, &stats);
+        state.counters["region_vertices"] = static_cast<double>(remeshed.vertices.size());
+        state.counters["min_angle_deg"] = stats.minAngleDeg;
+        state.counters["bad_triangles"] = stats.badTriangles;
+    }
+}
+void BM_RemeshBandPhantomCheek(benchmark::State& state) { remeshPhantom(state, false); }
+void BM_RemeshBandPhantomEllipse40(benchmark::State& state) { remeshPhantom(state, true); }
+BENCHMARK(BM_RemeshBandPhantomCheek)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RemeshBandPhantomEllipse40)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
