@@ -18,6 +18,17 @@ OutlinePolyline::OutlinePolyline(std::vector<Vec3> points) : points_(std::move(p
     for (size_t i = 0; i < points_.size(); ++i)
         cumulative_[i + 1] = cumulative_[i] + (points_[(i + 1) % points_.size()] - points_[i]).norm();
     length_ = cumulative_.back();
+    // Bounding spheres of runs of kBlock segments, to skip most of them in distance().
+    for (size_t b = 0; b * kBlock < points_.size(); ++b) {
+        const size_t end = std::min(points_.size(), (b + 1) * kBlock);
+        Vec3 centre = Vec3::Zero();
+        for (size_t i = b * kBlock; i <= end; ++i) centre += points_[i % points_.size()];
+        centre /= static_cast<double>(end - b * kBlock + 1);
+        double radius = 0;
+        for (size_t i = b * kBlock; i <= end; ++i) radius = std::max(radius, (points_[i % points_.size()] - centre).norm());
+        blockCentre_.push_back(centre);
+        blockRadius_.push_back(radius);
+    }
 }
 
 Vec3 OutlinePolyline::at(double s) const {
@@ -57,8 +68,12 @@ double OutlinePolyline::chordDeviation(double s0, double s1) const {
 
 double OutlinePolyline::distance(const Vec3& p) const {
     double best = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < points_.size(); ++i)
-        best = std::min(best, segmentDistance(p, points_[i], points_[(i + 1) % points_.size()]));
+    const size_t n = points_.size();
+    for (size_t b = 0; b < blockCentre_.size(); ++b) {
+        if ((p - blockCentre_[b]).norm() - blockRadius_[b] >= best) continue;  // no closer segment in it
+        for (size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
+            best = std::min(best, segmentDistance(p, points_[i], points_[(i + 1) % n]));
+    }
     return best;
 }
 

@@ -30,6 +30,9 @@ private:
     std::vector<Vec3> points_;
     std::vector<double> cumulative_;  // #points + 1, arc length at each point (last = length)
     double length_ = 0.0;
+    static constexpr size_t kBlock = 16;
+    std::vector<Vec3> blockCentre_;  // segments [b kBlock, (b+1) kBlock): a sphere holding them
+    std::vector<double> blockRadius_;
 };
 
 // Distance from p to the segment a-b.

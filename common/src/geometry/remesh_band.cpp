@@ -35,7 +35,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kOutlineTolerance = 0.05;             // chord deviation, in targetEdge
 constexpr double kCornerAngle = 20.0 * kPi / 180.0;    // an outline turn this sharp is pinned
 constexpr double kSmoothFloor = 10.0 * kPi / 180.0;    // remeshing passes never go below this...
-constexpr int kRemeshIterations = 8;
+constexpr int kRemeshIterations = 5;
 constexpr int kQualityRounds = 8;
 
 using Tri = std::array<int, 3>;
@@ -54,6 +54,9 @@ private:
     void updateVertex(int v);
     double edgeTarget(int a, int b) const { return 0.5 * (target_[static_cast<size_t>(a)] + target_[static_cast<size_t>(b)]); }
     std::pair<Vec3, Vec3> project(const Vec3& p) const;  // position, unit normal
+    // project(p), false when the closest point's normal is more than 60 degrees from `normal` or
+    // the point is more than h/2 away.
+    bool projectNear(const Vec3& p, const Vec3& normal, Vec3& position, Vec3& n) const;
     bool isLoopEdge(int a, int b) const {
         return onLoop_[static_cast<size_t>(a)] && onLoop_[static_cast<size_t>(b)] &&
                (next_[static_cast<size_t>(a)] == b || next_[static_cast<size_t>(b)] == a);
@@ -223,6 +226,25 @@ void Remesher::buildZone() {
             auto& n = refN_[static_cast<size_t>(v)];
             if (n.squaredNorm() > 0 && std::abs(n.squaredNorm() - 1.0) > 1e-12) n.normalize();
         }
+    // A scan vertex where the input's normals disagree by more than 30 degrees sits on a crease
+    // or a crumpled patch of the scan: moving it would fold the surface, so it stays.
+    const double creaseCos = std::cos(30.0 * kPi / 180.0);
+    for (int t : queue)
+        for (int v : F[static_cast<size_t>(t)]) {
+            const auto i = static_cast<size_t>(v);
+            if (fixed_[i]) continue;
+            for (int u : m_.vt[i])
+                if (m_.normal(u).dot(refN_[i]) < creaseCos) fixed_[i] = 1;
+        }
+    // Where the scan folds onto itself (neighbouring triangles facing apart), the ring around
+    // the fold stays too: closest points there may land on the other layer.
+    std::vector<int> folded;
+    for (int t : queue)
+        for (int v : F[static_cast<size_t>(t)])
+            for (int u : m_.vt[static_cast<size_t>(v)])
+                if (m_.normal(u).dot(m_.normal(t)) < 0) folded.push_back(v);
+    for (int v : folded)
+        for (int x : m_.neighbours(v)) fixed_[static_cast<size_t>(x)] = 1;
     for (int t : queue)
         for (int v : F[static_cast<size_t>(t)]) updateVertex(v);
 }
@@ -251,6 +273,12 @@ void Remesher::buildProjection() {
     zone.F.resize(static_cast<Eigen::Index>(tris.size()), 3);
     for (size_t t = 0; t < tris.size(); ++t) zone.F.row(static_cast<Eigen::Index>(t)) << tris[t][0], tris[t][1], tris[t][2];
     bvh_ = TriangleBvh(zone);
+}
+
+bool Remesher::projectNear(const Vec3& p, const Vec3& normal, Vec3& position, Vec3& n) const {
+    std::tie(position, n) = project(p);
+    // A closest point on another sheet (a lip, an ear's fold) or far away is no projection.
+    return n.dot(normal) >= 0.5 * normal.norm() && (position - p).norm() <= 0.5 * h_;
 }
 
 std::pair<Vec3, Vec3> Remesher::project(const Vec3& p) const {
@@ -330,9 +358,12 @@ bool Remesher::trySplit(int a, int b) {
         if (s >= poly_.length()) s -= poly_.length();
         p = poly_.at(s);
         n = project(p).second;
-    } else {
-        std::tie(p, n) = project(0.5 * (m_.V[static_cast<size_t>(a)] + m_.V[static_cast<size_t>(b)]));
+    } else if (!projectNear(0.5 * (m_.V[static_cast<size_t>(a)] + m_.V[static_cast<size_t>(b)]),
+                            refN_[static_cast<size_t>(a)] + refN_[static_cast<size_t>(b)], p, n)) {
+        return false;
     }
+    double before = kPi;
+    for (int t : tris) before = std::min(before, m_.minAngle(t));
     // The four new triangles, checked before the split.
     std::vector<Tri> pieces;
     const int x = m_.vertexCount();
@@ -348,7 +379,7 @@ bool Remesher::trySplit(int a, int b) {
     refN_[static_cast<size_t>(x)] = n;
     const double q = evaluate(pieces, -1, p);
     m_.V.pop_back();
-    if (q < 0) {
+    if (q < 0.5 * std::min(before, kSmoothFloor)) {
         fixed_.pop_back();
         corner_.pop_back();
         onLoop_.pop_back();
@@ -497,7 +528,8 @@ bool Remesher::trySmooth(int v) {
     const Vec3& nrm = refN_[i];
     Vec3 d = centre - m_.V[i];
     d -= nrm * nrm.dot(d);
-    const auto [q, qn] = project(m_.V[i] + 0.8 * d);
+    Vec3 q, qn;
+    if (!projectNear(m_.V[i] + 0.8 * d, nrm, q, qn)) return false;
     return moveVertex(v, q, qn, 0.0, floor);
 }
 
@@ -553,7 +585,8 @@ bool Remesher::tryImprove(int v) {
             const Vec3 u = n.unitOrthogonal(), w = n.cross(u);
             for (int k = 0; k < 8; ++k) {
                 const double angle = 2 * kPi * k / 8;
-                const auto [q, qn] = project(m_.V[i] + step * (std::cos(angle) * u + std::sin(angle) * w));
+                Vec3 q, qn;
+                if (!projectNear(m_.V[i] + step * (std::cos(angle) * u + std::sin(angle) * w), n, q, qn)) continue;
                 const double sc = score(q, qn);
                 if (sc > best + 1e-9 && moveVertex(v, q, qn, 0.0, 0.0)) {
                     best = sc;
@@ -607,7 +640,7 @@ int Remesher::collapsePass() {
 
 int Remesher::flipPass(bool valenceMode) {
     int total = 0;
-    for (int sweep = 0; sweep < 6; ++sweep) {
+    for (int sweep = 0; sweep < 3; ++sweep) {
         int count = 0;
         for (const auto& [a, b] : zoneEdges())
             if (tryFlip(a, b, valenceMode)) ++count;
@@ -637,8 +670,16 @@ bool Remesher::lengthBad(int t) const {
 
 int Remesher::qualityRound() {
     flipPass(false);
-    const double goal = o_.minAngleDeg * kPi / 180.0;
-    auto isBad = [&](int t) { return m_.minAngle(t) < goal || lengthBad(t); };
+    // The band must reach the goal; the grading margin, where the fixed border's long edges
+    // meet short ones, only three quarters of it.
+    auto goalOf = [&](int t) {
+        const Tri& f = m_.F[static_cast<size_t>(t)];
+        const double g = o_.minAngleDeg * kPi / 180.0;
+        for (int v : f)
+            if (target_[static_cast<size_t>(v)] > 1.0001 * h_) return 0.75 * g;
+        return g;
+    };
+    auto isBad = [&](int t) { return m_.minAngle(t) < goalOf(t) || lengthBad(t); };
     std::vector<std::pair<double, int>> bad;
     forZoneRows([&](int t) {
         if (isBad(t)) bad.push_back({m_.minAngle(t), t});
@@ -654,8 +695,8 @@ int Remesher::qualityRound() {
             return m_.length(f[x], f[(x + 1) % 3]) < m_.length(f[y], f[(y + 1) % 3]);
         });
         const int a = f[order[0]], b = f[(order[0] + 1) % 3];
-        const bool sliver = m_.minAngle(t) < goal;
-        const double floor = sliver ? m_.minAngle(t) + 1e-9 : goal;
+        const bool sliver = m_.minAngle(t) < goalOf(t);
+        const double floor = sliver ? m_.minAngle(t) + 1e-9 : goalOf(t);
         if (m_.length(a, b) < edgeTarget(a, b) && (tryCollapse(a, b, 1.45, floor) || tryCollapse(b, a, 1.45, floor))) continue;
         for (int v : f)
             if (tryImprove(v) && !isBad(t)) break;
@@ -673,9 +714,12 @@ Region Remesher::run(RemeshBandStats* stats) {
         flipPass(true);
         smoothPass();
     }
+    int left = -1;
     for (int round = 0; round < kQualityRounds; ++round) {
         ++iterations_;
-        if (qualityRound() == 0) break;
+        const int now = qualityRound();
+        if (now == 0 || (left >= 0 && now >= left)) break;  // done, or stuck on what cannot move
+        left = now;
     }
     flipPass(false);
     if (std::getenv("PLANNER_REMESH_DEBUG") != nullptr) debugReport();
