@@ -66,15 +66,15 @@ double OutlinePolyline::chordDeviation(double s0, double s1) const {
     return worst;
 }
 
-double OutlinePolyline::distance(const Vec3& p) const {
-    double best = std::numeric_limits<double>::infinity();
+double OutlinePolyline::distance(const Vec3& p, double upperBound) const {
+    double best = upperBound;
     const size_t n = points_.size();
     for (size_t b = 0; b < blockCentre_.size(); ++b) {
         if ((p - blockCentre_[b]).norm() - blockRadius_[b] >= best) continue;  // no closer segment in it
         for (size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
             best = std::min(best, segmentDistance(p, points_[i], points_[(i + 1) % n]));
     }
-    return best;
+    return std::isfinite(best) && best >= upperBound ? distance(p) : best;
 }
 
 double OutlinePolyline::turnAngle(int i) const {

@@ -1,6 +1,7 @@
 #pragma once
 // Private to the geometry sources: a closed polyline parametrised by arc length, for keeping a
 // resampled outline on the outline it came from.
+#include <limits>
 #include <vector>
 
 #include "planner/mesh.h"
@@ -21,8 +22,9 @@ public:
     // Largest distance of the polyline's points strictly between s0 and s1 (forwards) from the
     // chord at(s0)-at(s1).
     double chordDeviation(double s0, double s1) const;
-    // Euclidean distance from p to the polyline.
-    double distance(const Vec3& p) const;
+    // Euclidean distance from p to the polyline. A known upper bound (the distance of a point
+    // nearby plus how far it is) lets it skip most segments.
+    double distance(const Vec3& p, double upperBound = std::numeric_limits<double>::infinity()) const;
     // The angle the polyline turns by at point i (0 when straight), radians.
     double turnAngle(int i) const;
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -305,6 +306,7 @@ void Remesher::updateVertex(int v) {
     bool inside = onLoop_[i] != 0;
     for (int t : m_.vt[i]) inside = inside || m_.inside[static_cast<size_t>(t)];
     dist_[i] = inside ? 0.0 : poly_.distance(m_.V[i]);
+
     const double g = std::clamp((dist_[i] - ringStart_) / std::max(zoneRadius_ - ringStart_, 1e-300), 0.0, 1.0);
     target_[i] = h_ + g * (borderEdge_ - h_);
 }
@@ -501,9 +503,17 @@ bool Remesher::moveVertex(int v, const Vec3& p, const Vec3& n, double s, double 
         refN_[i] = oldN;
         return false;
     }
+    const double bound = dist_[i] + (p - m_.V[i]).norm() + 1e-12 * h_;  // distance is 1-Lipschitz
+    const bool wasOutside = dist_[i] > 0;
     m_.V[i] = p;
     s_[i] = s;
-    updateVertex(v);
+    if (wasOutside && !onLoop_[i]) {
+        dist_[i] = poly_.distance(p, bound);
+        const double g = std::clamp((dist_[i] - ringStart_) / std::max(zoneRadius_ - ringStart_, 1e-300), 0.0, 1.0);
+        target_[i] = h_ + g * (borderEdge_ - h_);
+    } else {
+        updateVertex(v);
+    }
     return true;
 }
 
@@ -685,6 +695,7 @@ int Remesher::qualityRound() {
         if (isBad(t)) bad.push_back({m_.minAngle(t), t});
     });
     std::sort(bad.begin(), bad.end());
+    std::vector<int> tried;  // each vertex is moved at most once a round
     for (const auto& [angle, t] : bad) {
         (void)angle;
         if (m_.dead[static_cast<size_t>(t)] || !isBad(t)) continue;
@@ -698,8 +709,11 @@ int Remesher::qualityRound() {
         const bool sliver = m_.minAngle(t) < goalOf(t);
         const double floor = sliver ? m_.minAngle(t) + 1e-9 : goalOf(t);
         if (m_.length(a, b) < edgeTarget(a, b) && (tryCollapse(a, b, 1.45, floor) || tryCollapse(b, a, 1.45, floor))) continue;
-        for (int v : f)
+        for (int v : f) {
+            if (std::find(tried.begin(), tried.end(), v) != tried.end()) continue;
+            tried.push_back(v);
             if (tryImprove(v) && !isBad(t)) break;
+        }
     }
     int left = 0;
     forZoneRows([&](int t) { left += isBad(t) ? 1 : 0; });
@@ -707,23 +721,38 @@ int Remesher::qualityRound() {
 }
 
 Region Remesher::run(RemeshBandStats* stats) {
+    const bool debug = std::getenv("PLANNER_REMESH_DEBUG") != nullptr;
+    auto clock = std::chrono::steady_clock::now();
+    auto lap = [&](const char* what) {
+        if (!debug) return;
+        const auto now = std::chrono::steady_clock::now();
+        std::fprintf(stderr, "remeshBand %s: %.1f ms\n", what, std::chrono::duration<double, std::milli>(now - clock).count());
+        clock = now;
+    };
     for (int it = 0; it < kRemeshIterations; ++it) {
         ++iterations_;
         splitPass();
+        lap("split");
         collapsePass();
+        lap("collapse");
         flipPass(true);
+        lap("flip");
         smoothPass();
+        lap("smooth");
     }
     int left = -1;
     for (int round = 0; round < kQualityRounds; ++round) {
         ++iterations_;
         const int now = qualityRound();
+        lap("quality round");
         if (now == 0 || (left >= 0 && now >= left)) break;  // done, or stuck on what cannot move
         left = now;
     }
     flipPass(false);
-    if (std::getenv("PLANNER_REMESH_DEBUG") != nullptr) debugReport();
-    return assemble(stats);
+    if (debug) debugReport();
+    Region out = assemble(stats);
+    lap("assemble");
+    return out;
 }
 
 Region Remesher::assemble(RemeshBandStats* stats) const {
@@ -856,7 +885,11 @@ Region remeshBand(const Region& region, const RemeshBandOptions& options, Remesh
     if (!(options.ringWidth >= 0.0) || !std::isfinite(options.ringWidth))
         throw std::invalid_argument("remeshBand: the ring width must not be negative");
     if (region.boundaryLoop.size() < 3) throw std::invalid_argument("remeshBand: the region has no boundary loop");
+    const auto start = std::chrono::steady_clock::now();
     Remesher remesher(region, options);
+    if (std::getenv("PLANNER_REMESH_DEBUG") != nullptr)
+        std::fprintf(stderr, "remeshBand setup: %.1f ms\n",
+                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     return remesher.run(stats);
 }
 
