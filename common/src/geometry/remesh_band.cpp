@@ -102,7 +102,7 @@ private:
     int nFIn_ = 0;
     OutlinePolyline poly_;
     double tolerance_;
-    double ringStart_ = 0, zoneRadius_ = 0, borderEdge_ = 0;
+    double ringStart_ = 0, zoneRadius_ = 0, borderEdge_ = 0, gradeEnd_ = 0;
     // Per vertex.
     std::vector<char> fixed_, onLoop_, openBoundary_, corner_;  // corners do not slide (but may be collapsed)
     std::vector<int> next_, prev_;
@@ -162,18 +162,18 @@ Remesher::Remesher(const Region& region, const RemeshBandOptions& options)
 
 void Remesher::buildZone() {
     const auto& F = m_.F;
-    // The input's edge length beside the outline, outside: the size the zone grades to.
+    // The input's edge length beside the outline, outside: the longest edge of each triangle
+    // there (the cut's slivers have one edge of the input's length and two short ones).
     double sum = 0;
     int count = 0;
     for (int v : region_.boundaryLoop)
         for (int t : m_.vt[static_cast<size_t>(v)]) {
             if (m_.inside[static_cast<size_t>(t)]) continue;
             const auto& f = F[static_cast<size_t>(t)];
-            for (int k = 0; k < 3; ++k) sum += m_.length(f[k], f[(k + 1) % 3]);
-            count += 3;
+            sum += std::max({m_.length(f[0], f[1]), m_.length(f[1], f[2]), m_.length(f[2], f[0])});
+            ++count;
         }
     const double inputEdge = count > 0 ? sum / count : h_;
-    borderEdge_ = std::max(h_, inputEdge);
     ringStart_ = o_.ringWidth + 1.5 * h_;
     zoneRadius_ = o_.ringWidth + 3.0 * h_ + 2.0 * inputEdge;
 
@@ -202,6 +202,25 @@ void Remesher::buildZone() {
     }
     zoneRows_ = queue;
     std::sort(zoneRows_.begin(), zoneRows_.end());
+    // The size the zone grades to: its border's edges (they stay), reached a border edge's
+    // length before the zone's radius.
+    {
+        double borderSum = 0;
+        int borderCount = 0;
+        for (int t : queue) {
+            const auto& f = F[static_cast<size_t>(t)];
+            for (int k = 0; k < 3; ++k) {
+                bool border = false;
+                for (int u : m_.trianglesWithEdge(f[k], f[(k + 1) % 3])) border = border || !m_.zone[static_cast<size_t>(u)];
+                if (border) {
+                    borderSum += m_.length(f[k], f[(k + 1) % 3]);
+                    ++borderCount;
+                }
+            }
+        }
+        borderEdge_ = std::max(h_, borderCount > 0 ? borderSum / borderCount : inputEdge);
+        gradeEnd_ = std::max(ringStart_ + h_, zoneRadius_ - borderEdge_);
+    }
     // Fixed: touching a triangle outside the zone, an open or non-manifold edge.
     for (int t : queue) {
         const auto& f = F[static_cast<size_t>(t)];
@@ -307,7 +326,7 @@ void Remesher::updateVertex(int v) {
     for (int t : m_.vt[i]) inside = inside || m_.inside[static_cast<size_t>(t)];
     dist_[i] = inside ? 0.0 : poly_.distance(m_.V[i]);
 
-    const double g = std::clamp((dist_[i] - ringStart_) / std::max(zoneRadius_ - ringStart_, 1e-300), 0.0, 1.0);
+    const double g = std::clamp((dist_[i] - ringStart_) / std::max(gradeEnd_ - ringStart_, 1e-300), 0.0, 1.0);
     target_[i] = h_ + g * (borderEdge_ - h_);
 }
 
@@ -496,6 +515,9 @@ bool Remesher::tryFlip(int a, int b, bool valenceMode) {
 
 bool Remesher::moveVertex(int v, const Vec3& p, const Vec3& n, double s, double minAllowed) {
     const auto i = static_cast<size_t>(v);
+    // The scan's own vertices move only in the band (region + ring): in the grading margin the
+    // mesh is coarser, and a moved scan vertex would cut its facets' corners (Hausdorff).
+    if (v < nIn_ && target_[i] > 1.0001 * h_) return false;
     const Vec3 oldN = refN_[i];
     if (n.squaredNorm() > 0) refN_[i] = n;
     const double after = evaluate(fan(v), v, p);
@@ -509,7 +531,7 @@ bool Remesher::moveVertex(int v, const Vec3& p, const Vec3& n, double s, double 
     s_[i] = s;
     if (wasOutside && !onLoop_[i]) {
         dist_[i] = poly_.distance(p, bound);
-        const double g = std::clamp((dist_[i] - ringStart_) / std::max(zoneRadius_ - ringStart_, 1e-300), 0.0, 1.0);
+        const double g = std::clamp((dist_[i] - ringStart_) / std::max(gradeEnd_ - ringStart_, 1e-300), 0.0, 1.0);
         target_[i] = h_ + g * (borderEdge_ - h_);
     } else {
         updateVertex(v);

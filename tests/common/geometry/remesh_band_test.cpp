@@ -248,13 +248,14 @@ void expectRemeshed(const Region& in, const Region& out, const RemeshBandOptions
     EXPECT_NEAR(surfaceArea(T), surfaceArea(S), 0.01 * surfaceArea(S));
 }
 
-// The region and the ring reach the goal. The grading margin (between the ring and the zone's
-// fixed border) does not always reach the brief's ~10 degrees: measured down to 3.5 degrees on
-// the phantom's random loops (see the printed table), so only "no sliver" is asserted there.
-constexpr double kTransitionFloorDeg = 3.0;
+// The region and the ring reach the goal; the grading margin (between the ring and the zone's
+// fixed border) at least 10 degrees (measured >= 20 on the phantom and the icosphere).
+// The surface moves by the scan's vertices sliding in the band, which cuts their facets'
+// corners: measured up to 0.11 h on the phantom (3.7 mm facets, h = 1.5 mm).
+constexpr double kTransitionFloorDeg = 10.0;
 
 void expectQuality(const Measured& m, const RemeshBandOptions& o, double transitionFloor = kTransitionFloorDeg,
-                   double hausdorffLimit = 0.1) {
+                   double hausdorffLimit = 0.15) {
     EXPECT_LT(m.hausdorff, hausdorffLimit * o.targetEdge);
     EXPECT_GE(m.minAngle, o.minAngleDeg);
     EXPECT_GE(m.minEdge, 0.5 * o.targetEdge);
@@ -441,8 +442,8 @@ TEST(RemeshBand, SharedHeadCheek) {
     print("shared head cheek", m, stats, o.targetEdge);
     // The scan has a crumpled, self-overlapping patch below the cheek (4-6 h from the outline);
     // its vertices stay where they are (creases are frozen), so its own slivers stay too.
-    // Near that patch the surface moves most: measured 0.28 h.
-    expectQuality(m, o, 0.0, 0.35);
+    // Near that patch the surface moves most: measured 0.16 h.
+    expectQuality(m, o, 0.0, 0.25);
 }
 
 }  // namespace
