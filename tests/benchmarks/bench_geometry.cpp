@@ -112,8 +112,8 @@ void BM_RefineCheek(benchmark::State& state) {
 }
 BENCHMARK(BM_RefineCheek)->Unit(benchmark::kMillisecond);
 
-// remeshBand on the scan as read (the region preparation's input), 1.5 mm edges and a 5 mm ring:
-// the cut's slivers become a mesh of >= 20 degree angles. Target: well under 0.5 s.
+// remeshBand on the scan as read (the region preparation's input), 1.5 mm edges and a ring of
+// Arg mm: the cut's slivers become a mesh of >= 20 degree angles. Target: well under 0.5 s.
 void BM_RemeshBandHeadCheek(benchmark::State& state) {
     const Fixture* f = fixture();
     if (!f) {
@@ -123,7 +123,7 @@ void BM_RemeshBandHeadCheek(benchmark::State& state) {
     const Region region = buildRegion(f->raw, snapToSurface(f->raw, f->positions, 1.0 / 50.0, f->labels));
     RemeshBandOptions options;
     options.targetEdge = 1.5 / 50.0;
-    options.ringWidth = 5.0 / 50.0;
+    options.ringWidth = static_cast<double>(state.range(0)) / 50.0;
     for (auto _ : state) {
         RemeshBandStats stats;
         const Region remeshed = remeshBand(region, options, &stats);
@@ -132,7 +132,7 @@ void BM_RemeshBandHeadCheek(benchmark::State& state) {
         state.counters["bad_triangles"] = stats.badTriangles;
     }
 }
-BENCHMARK(BM_RemeshBandHeadCheek)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RemeshBandHeadCheek)->Arg(5)->Arg(15)->Unit(benchmark::kMillisecond);
 
 // The same on the project's phantom (mm; always available): its cheek, and a 40-marker ellipse.
 void remeshPhantom(benchmark::State& state, bool ellipse) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -744,11 +745,11 @@ int Remesher::qualityRound() {
 
 Region Remesher::run(RemeshBandStats* stats) {
     const bool debug = std::getenv("PLANNER_REMESH_DEBUG") != nullptr;
-    auto clock = std::chrono::steady_clock::now();
+    auto clock = std::clock();
     auto lap = [&](const char* what) {
         if (!debug) return;
-        const auto now = std::chrono::steady_clock::now();
-        std::fprintf(stderr, "remeshBand %s: %.1f ms\n", what, std::chrono::duration<double, std::milli>(now - clock).count());
+        const std::clock_t now = std::clock();
+        std::fprintf(stderr, "remeshBand %s: %.1f ms CPU\n", what, 1000.0 * static_cast<double>(now - clock) / CLOCKS_PER_SEC);
         clock = now;
     };
     for (int it = 0; it < kRemeshIterations; ++it) {

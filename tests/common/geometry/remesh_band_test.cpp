@@ -424,6 +424,12 @@ TEST(RemeshBand, Deterministic) {
     EXPECT_TRUE(a.surface.F == b.surface.F);
     EXPECT_EQ(a.boundaryLoop, b.boundaryLoop);
     EXPECT_EQ(a.triangles, b.triangles);
+    // The scan's vertex count, given, is what the default infers from buildRegion's layout.
+    RemeshBandOptions given = o;
+    given.inputVertexCount = static_cast<int>(p.mesh.V.rows());
+    const Region c = remeshBand(r, given);
+    EXPECT_TRUE(a.surface.V == c.surface.V);
+    EXPECT_TRUE(a.surface.F == c.surface.F);
 }
 
 TEST(RemeshBand, SharedHeadCheek) {

@@ -8,10 +8,11 @@ namespace planner::geometry {
 struct RemeshBandOptions {
     double targetEdge = 0;      // surface unit; > 0
     double ringWidth = 0;       // surface unit, >= 0: the ring outside the outline that must be of quality too
-    double minAngleDeg = 20.0;  // the guarantee to reach
+    double minAngleDeg = 20.0;  // the goal; RemeshBandStats::badTriangles says what stayed below it
     // Vertices with index < inputVertexCount are the scan's own (never removed, they keep their
     // index). -1: inferred as buildRegion leaves them: the appended vertices are the tail of V
-    // that lies on the outline (pass the scan's vertex count when you have it).
+    // that lies on the outline (pass the scan's vertex count when you have it: should the scan's
+    // own last vertices lie on the outline, the inference counts them as appended).
     int inputVertexCount = -1;
 };
 
@@ -36,24 +37,34 @@ struct RemeshBandStats {
 //
 // The remeshed zone = the region + the outside triangles of the input whose vertices are all
 // within ringWidth + a grading margin (3 targetEdge + 2 input edges near the outline) of the
-// outline polyline, reached from the region. In the margin the target edge grows linearly
-// towards the input's edge length, so the zone meets the untouched mesh without a size jump.
-// - Outside the zone nothing changes: vertices keep index and position, triangles their
-//   vertices (and their rows, when the zone does not shrink in triangle count).
-// - Scan vertices (index < inputVertexCount) are never removed and keep their index; inside
-//   the zone (off the outline) they may slide along the surface. Appended vertices (the cut's
-//   and the remesher's) are created, moved and removed freely, and renumbered compactly after
-//   the scan's vertices.
-// - The outline stays a closed edge loop between the region and the rest: its vertices stay on
-//   the input outline polyline (split at arc-length midpoints, slid along it, collapsed along it
-//   when the chord stays within 5% of targetEdge of the polyline). The outline's corners
-//   (turning more than 20 degrees) and the scan's vertices on it stay where they are.
-// - Every zone vertex is on the input surface (closest point projection onto the zone's input
-//   triangles); no triangle turns over relative to the input surface; edges on the zone's
-//   border and on an open boundary of the scan are never changed.
-// How: Botsch & Kobbelt (2004) isotropic remeshing passes (split > 4/3 h, collapse < 4/5 h,
-// valence flips, tangential smoothing + projection), then a quality pass on the triangles still
-// below minAngleDeg (max-min-angle flips, collapses, hill-climbing vertex moves). Deterministic.
+// outline polyline (Euclidean), reached from the region across the surface. From ringWidth +
+// 1.5 targetEdge outwards the target edge grows linearly to the mean length of the zone's
+// border edges, so the zone meets the untouched mesh without a size jump.
+// - Outside the zone nothing changes: vertices keep index and position (bitwise), triangles
+//   their vertices, and their rows too when the zone does not end with fewer triangles than it
+//   started with (a dead row takes a new triangle; otherwise later rows shift).
+// - Scan vertices (index < inputVertexCount) are never removed and keep their index. In the band
+//   (region + ring + 1.5 targetEdge) they may slide along the surface (those on the outline along
+//   the outline); in the grading margin, on a crease of the input (a triangle of the fan more
+//   than 30 degrees from the vertex's mean normal) or next to a fold of the input (neighbouring
+//   triangles facing apart) they stay. Where the scan is finer than targetEdge / 2, an edge
+//   between two scan vertices may therefore stay shorter than targetEdge / 2.
+// - Appended vertices (the cut's and the remesher's) are created, moved and removed freely, and
+//   renumbered compactly, in their old order, after the scan's vertices.
+// - The outline stays a closed edge loop between the region and the rest, oriented as the input
+//   loop: its vertices stay on the input outline polyline (split at arc-length midpoints, slid
+//   along it, collapsed along it only when the new chord stays within 5% of targetEdge of the
+//   polyline). Corners (turning more than 20 degrees) never slide.
+// - Every vertex of the zone is on the input surface (closest point on the zone's input
+//   triangles, only accepted within 60 degrees of the vertex's normal and h/2 of the point, so
+//   that it never jumps to a nearby sheet such as the other lip); no operation leaves a
+//   triangle more than 60 degrees from the input's normals at its vertices, or a degenerate one.
+//   Edges on the zone's border and on an open boundary of the scan never change.
+// How: Botsch & Kobbelt (2004) isotropic remeshing, 5 iterations (split > 4/3 h, collapse
+// < 4/5 h, valence flips, tangential smoothing + projection), then up to 8 quality rounds on the
+// triangles below minAngleDeg (0.75 minAngleDeg in the grading margin) or with an edge outside
+// [0.52, 1.48] of its target: max-min-angle flips, collapse of the shortest edge, hill climbing
+// of the vertices' fan min angle. Deterministic (no hashing, fixed orders).
 // Throws std::invalid_argument for a non-positive targetEdge, a negative ringWidth, or a region
 // without a boundary loop.
 PLANNER_API Region remeshBand(const Region& region, const RemeshBandOptions& options, RemeshBandStats* stats = nullptr);
