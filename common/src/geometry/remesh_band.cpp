@@ -614,18 +614,28 @@ bool Remesher::tryImprove(int v) {
                 }
                 continue;
             }
+            // The 8 directions are scored in the tangent plane (a step of at most h/5 is off the
+            // surface by far less than it moves); only the best one is projected and re-scored.
             const Vec3 n = refN_[i];
             const Vec3 u = n.unitOrthogonal(), w = n.cross(u);
+            double bestGuess = best;
+            Vec3 guess = Vec3::Zero();
             for (int k = 0; k < 8; ++k) {
                 const double angle = 2 * kPi * k / 8;
-                Vec3 q, qn;
-                if (!projectNear(m_.V[i] + step * (std::cos(angle) * u + std::sin(angle) * w), n, q, qn)) continue;
-                const double sc = score(q, qn);
-                if (sc > best + 1e-9 && moveVertex(v, q, qn, 0.0, 0.0)) {
-                    best = sc;
-                    improved = moved = true;
-                    break;
+                const Vec3 q = m_.V[i] + step * (std::cos(angle) * u + std::sin(angle) * w);
+                const double sc = score(q, n);
+                if (sc > bestGuess + 1e-9) {
+                    bestGuess = sc;
+                    guess = q;
                 }
+            }
+            if (!(bestGuess > best + 1e-9)) continue;
+            Vec3 q, qn;
+            if (!projectNear(guess, n, q, qn)) continue;
+            const double sc = score(q, qn);
+            if (sc > best + 1e-9 && moveVertex(v, q, qn, 0.0, 0.0)) {
+                best = sc;
+                improved = moved = true;
             }
         }
     }
