@@ -4,7 +4,7 @@
 
 #include "logic/unit_conversion.h"
 #include "planner/geometry/grow_region.h"
-#include "planner/geometry/refine_region.h"
+#include "planner/geometry/remesh_band.h"
 #include "planner/geometry/snap_to_surface.h"
 #include "planner/geometry/volume.h"
 
@@ -54,7 +54,15 @@ PreparedRegion prepareRegion(const std::string& modelId, const TriMesh& surfaceD
         if (coarse.triangles.empty()) throw RegionProblem("the markers enclose no part of the surface (empty region)");
         poll(cancel);
         const double edgeDm = units::mmToDm(targetEdgeMm);
-        out.region = geometry::refineRegion(coarse, edgeDm, 10.0 * edgeDm);
+        // A clean rim: the region and a ring that holds the feathering band remeshed to the
+        // target edge, angles >= 20°; the scan outside stays as it was.
+        geometry::RemeshBandOptions remesh;
+        remesh.targetEdge = edgeDm;
+        remesh.ringWidth = units::mmToDm(params.featherMm) + edgeDm;
+        remesh.inputVertexCount = static_cast<int>(surfaceDm.vertexCount());
+        geometry::RemeshBandStats remeshStats;
+        out.region = geometry::remeshBand(coarse, remesh, &remeshStats);
+        out.rimMinAngleDeg = remeshStats.minAngleDeg;
         poll(cancel);
         const geometry::GrownRegion grown = geometry::growRegion(out.region, units::mmToDm(params.featherMm));
         out.patch = grown.patch;
@@ -105,6 +113,7 @@ Json regionStats(const PreparedRegion& p) {
                 {"markers", p.markers.size()},
                 {"outline", p.outline == geometry::OutlineShape::Smooth ? "smooth" : "polygon"},
                 {"feather_mm", p.featherMm},
+                {"min_angle_deg", p.rimMinAngleDeg},
                 {"patch_vertices", p.patch.vertices.size()},
                 {"patch_area_cm2", units::dm2ToCm2(p.patch.area)}};
 }

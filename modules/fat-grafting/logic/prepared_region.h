@@ -41,6 +41,7 @@ struct PreparedRegion {
     // its outer loop fixed. The closed models are of the patch.
     geometry::Region patch;
     double featherMm = 0;                         // band width reached (the parameter, or less near a hole)
+    double rimMinAngleDeg = 0;                    // smallest triangle angle of the region and its ring
     geometry::ClosedRegion fan;                   // dm
     geometry::ClosedRegion doubleLayer;           // dm
     double areaCm2 = 0;                           // inside the outline
@@ -61,7 +62,7 @@ struct PreparedRegion {
 };
 
 // Snaps the markers (dm) to `surfaceDm` (params.snapToleranceMm), builds the region with the
-// outline params.outline, refines it (and a ring of 10 × targetEdge around it) to
+// outline params.outline, remeshes it (and a ring around it that holds the band) to
 // params.targetEdgeMm, grows the feathering band (params.featherMm), and closes the patch both
 // ways. Polls `cancel` between the stages (throws JobCancelled). Throws RegionProblem with a
 // readable message.

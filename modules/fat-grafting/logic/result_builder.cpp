@@ -96,6 +96,13 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
         maxMoveMm = std::max(maxMoveMm, moveMm);
         r.meshDm.V.row(global) = dm.transpose();
     }
+    // The scan's own vertices against the scan as loaded (the remeshed rim may have slid some
+    // of them along the surface before the run): what a surgeon compares the result with.
+    for (Eigen::Index i = 0; i < std::min(prepared.input.vertexCount(), r.meshDm.vertexCount()); ++i) {
+        const double moveMm = units::dmToMm((r.meshDm.V.row(i) - prepared.input.V.row(i)).norm());
+        r.displacementMm[static_cast<std::size_t>(i)] = moveMm;
+        maxMoveMm = std::max(maxMoveMm, moveMm);
+    }
     const double afterM3 = geometry::signedVolume(r.closedAfterM);
     r.report["volume_after_cm3"] = units::m3ToCm3(afterM3);
     r.report["injected_cm3"] = units::m3ToCm3(afterM3 - setup.v0M3) + prepared.refinementVolumeCm3;

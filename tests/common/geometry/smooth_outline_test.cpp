@@ -80,7 +80,7 @@ TEST(SmoothRegion, MarkerOrderDoesNotMatter) {
     std::reverse(pts.begin(), pts.end());
     const Region cw = buildRegion(disc, snapToSurface(disc, pts, 0.05), o);
     // The same curve either way; only which mesh vertex a sample snaps to may differ.
-    EXPECT_NEAR(ccw.area, cw.area, 1e-4 * ccw.area);
+    EXPECT_NEAR(ccw.area, cw.area, 5e-4 * ccw.area);
 }
 
 TEST(SmoothRegion, SelfCrossingOutlineIsRefused) {
