@@ -32,6 +32,24 @@ std::string validate(const InjectionProblem& pb) {
     if (!std::isfinite(pb.density) || pb.density < 0.0) return "the fluid density must be finite and not negative";
     if (!std::isfinite(pb.targetVolume)) return "the target volume must be finite";
     if (!(pb.maxStrain > 0.0)) return "the strain limit must be positive";
+    if (pb.bendingTriangles.rows() && (pb.bendingTriangles.minCoeff() < 0 || pb.bendingTriangles.maxCoeff() >= n))
+        return "a bending triangle refers to a vertex that does not exist";
+    if (!std::isfinite(pb.bendingStiffness) || pb.bendingStiffness < 0.0)
+        return "the bending stiffness must be finite and not negative (N m)";
+    if (pb.deepLayerNormals.rows() && pb.deepLayerNormals.rows() != n)
+        return "there must be one deep-layer normal per vertex (or none)";
+    if (pb.deepLayerNormals.rows() && !pb.deepLayerNormals.allFinite()) return "the deep-layer normals must be finite";
+    if (!std::isfinite(pb.deepLayerAllowance) || !std::isfinite(pb.deepLayerStiffness) || pb.deepLayerStiffness < 0.0 ||
+        !(pb.deepLayerSmoothing > 0.0) || !std::isfinite(pb.deepLayerSmoothing))
+        return "the deep layer needs a finite allowance, a stiffness >= 0 and a positive smoothing";
+    // Vertices no triangle uses (the outside ring of the bending hinges) must not move: nothing
+    // would hold them.
+    std::vector<char> used(size_t(n), 0), isFixed(size_t(n), 0);
+    for (Eigen::Index t = 0; t < pb.closed.F.rows(); ++t)
+        for (int c = 0; c < 3; ++c) used[size_t(pb.closed.F(t, c))] = 1;
+    for (int f : pb.fixed) isFixed[size_t(f)] = 1;
+    for (Eigen::Index i = 0; i < n; ++i)
+        if (!used[size_t(i)] && !isFixed[size_t(i)]) return "a vertex outside the closed model's triangles is not fixed";
     return {};
 }
 
@@ -69,12 +87,62 @@ PreparedProblem prepare(const InjectionProblem& pb) {
     const double tiny = std::max(1e-9 * std::abs(pb.targetVolume), 1e-3 * std::pow(P.meanRest, 3));
     P.volumeScale = std::max(std::abs(P.dV), tiny);
     P.hydrostatic = pb.density > 0.0 && pb.gravity.squaredNorm() > 0.0;
+    P.potential = P.hydrostatic && pb.hydrostaticModel == HydrostaticModel::Potential;
+    if (pb.bendingStiffness > 0.0 && pb.bendingTriangles.rows()) {
+        for (auto& h : bendingHinges(X, pb.bendingTriangles)) {
+            bool moves = false;
+            for (int v : h.v) moves = moves || P.freeIndex[size_t(v)] >= 0;
+            if (moves) P.hinges.push_back(h);  // a hinge of fixed vertices only is a constant
+        }
+    }
+    if (pb.deepLayerNormals.rows() && pb.deepLayerStiffness > 0.0) {
+        const Eigen::VectorXd A = vertexAreas(X, pb.closed.F);
+        std::vector<double> w;
+        for (int i : P.freeVertices)
+            if (pb.deepLayerNormals.row(i).squaredNorm() > 0.0 && A(i) > 0.0) {
+                P.deepVertices.push_back(i);
+                w.push_back(pb.deepLayerStiffness * A(i));
+            }
+        P.deepWeight = Eigen::Map<Eigen::VectorXd>(w.data(), Eigen::Index(w.size()));
+    }
     return P;
+}
+
+DeepPenalty deepPenalty(double s, double eps) {
+    DeepPenalty d;
+    if (s <= 0.0) return d;
+    if (s < eps) {
+        d.value = s * s * s / (6.0 * eps);
+        d.slope = s * s / (2.0 * eps);
+        d.curvature = s / eps;
+    } else {
+        d.value = 0.5 * s * s - 0.5 * eps * s + eps * eps / 6.0;
+        d.slope = s - 0.5 * eps;
+        d.curvature = 1.0;
+    }
+    return d;
+}
+
+double smoothTerms(const PreparedProblem& P, const Vertices& x, Vertices* grad) {
+    const auto& pb = *P.problem;
+    double e = 0.0;
+    if (P.potential) e += hydrostaticPotential(x, pb.closed.F, pb.density, pb.gravity, P.origin, grad);
+    if (!P.hinges.empty()) e += bendingEnergy(P.hinges, pb.closed.V, x, pb.bendingStiffness, grad);
+    for (size_t k = 0; k < P.deepVertices.size(); ++k) {
+        const int i = P.deepVertices[k];
+        const Vec3 n = pb.deepLayerNormals.row(i).transpose();
+        const double s = -n.dot((x.row(i) - pb.closed.V.row(i)).transpose()) - pb.deepLayerAllowance;
+        const DeepPenalty d = deepPenalty(s, pb.deepLayerSmoothing);
+        const double w = P.deepWeight(Eigen::Index(k));
+        e += w * d.value;
+        if (grad && d.slope != 0.0) grad->row(i) -= (w * d.slope) * n.transpose();
+    }
+    return e;
 }
 
 void externalLoad(const PreparedProblem& P, const Vertices& x, Vertices& fext) {
     fext = P.gravityLoad;
-    if (!P.hydrostatic) return;
+    if (!P.hydrostatic || P.potential) return;
     const auto& pb = *P.problem;
     Vertices h;
     hydrostaticForces(x, pb.closed.F, vertexAreas(x, pb.closed.F), pb.density, pb.gravity, h);
@@ -96,7 +164,7 @@ double energyAndGradient(const PreparedProblem& P, const Vertices& x, const Vert
             grad.row(j) -= f.transpose();
         }
     }
-    return e;
+    return e + smoothTerms(P, x, &grad);
 }
 
 double energy(const PreparedProblem& P, const Vertices& x, const Vertices& fext) {
@@ -106,7 +174,7 @@ double energy(const PreparedProblem& P, const Vertices& x, const Vertices& fext)
         const double l = (x.row(P.edges[s][0]) - x.row(P.edges[s][1])).norm() - P.rest(Eigen::Index(s));
         e += 0.5 * k * l * l;
     }
-    return e;
+    return e + smoothTerms(P, x, nullptr);
 }
 
 Residual staticResidual(const PreparedProblem& P, const Vertices& x) {

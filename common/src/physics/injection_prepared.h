@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/physics/bending.h"
 #include "planner/physics/injection.h"
 
 namespace planner::physics::detail {
@@ -22,8 +23,18 @@ struct PreparedProblem {
     double V0 = 0.0;                // volume at rest
     double dV = 0.0;                // target - V0
     double volumeScale = 0.0;       // max(|dV|, tiny): denominator of the volume error
-    bool hydrostatic = false;
+    bool hydrostatic = false;       // some hydrostatic load (column or potential)
+    bool potential = false;         // ... and it is the potential E_h (equilibrium only)
+    std::vector<BendingHinge> hinges;  // empty = no bending
+    std::vector<int> deepVertices;     // free vertices on the deep layer
+    Eigen::VectorXd deepWeight;        // per deepVertices: kappa A_i, N/m
 };
+
+// The deep layer's one-sided C2 penalty phi (see InjectionProblem) and its derivatives.
+struct DeepPenalty {
+    double value = 0.0, slope = 0.0, curvature = 0.0;
+};
+DeepPenalty deepPenalty(double s, double eps);
 
 // Empty string when the problem is well-formed; otherwise a readable reason.
 std::string validate(const InjectionProblem& problem);
@@ -34,6 +45,9 @@ void externalLoad(const PreparedProblem& P, const Vertices& x, Vertices& fext);
 // E(x) = sum k/2 (l - L)^2 - fext.(x - X0); grad (out) #V x 3 (rows of fixed vertices included).
 double energyAndGradient(const PreparedProblem& P, const Vertices& x, const Vertices& fext, Vertices& grad);
 double energy(const PreparedProblem& P, const Vertices& x, const Vertices& fext);
+// The terms beyond springs and the lagged load: E_h (potential), bending, deep layer. grad
+// (optional) is ADDED to.
+double smoothTerms(const PreparedProblem& P, const Vertices& x, Vertices* grad);
 
 struct Residual {
     double value = 0.0;     // normalised, see injectionResidual

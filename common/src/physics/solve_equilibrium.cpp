@@ -11,8 +11,10 @@
 // preconditioner of a projected CG on the Newton system (inexact Newton, loose early); below a
 // small residual the CG runs on the exact Hessian, which restores the fast final convergence.
 // When M is not usable (factorisation fails, or the step is not a descent direction on the
-// constraint) a growing Levenberg-Marquardt shift is added. The hydrostatic load is re-evaluated
-// at every iterate (lagged).
+// constraint) a growing Levenberg-Marquardt shift is added. The column hydrostatic load is
+// re-evaluated at every iterate (lagged); the potential one (E_h), bending and the deep layer are
+// part of E with their exact Hessians (E_h's is indefinite but small next to the springs': it is
+// kept in the projected matrix too).
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -21,6 +23,7 @@
 #include <Eigen/SparseCore>
 
 #include "injection_prepared.h"
+#include "planner/physics/hydrostatic.h"
 #include "planner/physics/volume.h"
 #include "sparse_cholesky.h"
 
@@ -116,6 +119,7 @@ struct Newton {
     BlockPattern H;
     std::vector<int> edgeSlot;                 // per spring, -1 if not both free
     std::vector<std::array<int, 3>> triSlot;   // per triangle: slots of (0,1), (1,2), (2,0)
+    std::vector<std::array<int, 16>> hingeSlot;  // per hinge: slot of corner pair (a, b) at 4 a + b
     SparseCholesky factor;
     int totalIterations = 0;
     int factorisations = 0;
@@ -130,6 +134,9 @@ struct Newton {
             pairs.push_back({std::max(I, J), std::min(I, J)});
         };
         for (const auto& e : P.edges) addPair(e[0], e[1]);
+        for (const auto& h : P.hinges)
+            for (int a = 0; a < 4; ++a)
+                for (int b = a + 1; b < 4; ++b) addPair(h.v[size_t(a)], h.v[size_t(b)]);
         const Triangles& F = pb.closed.F;
         for (Eigen::Index t = 0; t < F.rows(); ++t)
             for (int c = 0; c < 3; ++c) addPair(F(t, c), F(t, (c + 1) % 3));
@@ -141,6 +148,13 @@ struct Newton {
             const int I = P.freeIndex[size_t(P.edges[e][0])], J = P.freeIndex[size_t(P.edges[e][1])];
             edgeSlot[e] = (I >= 0 && J >= 0 && I != J) ? H.slotOf(I, J) : -1;
         }
+        hingeSlot.resize(P.hinges.size());
+        for (size_t h = 0; h < P.hinges.size(); ++h)
+            for (int a = 0; a < 4; ++a)
+                for (int b = 0; b < 4; ++b) {
+                    const int I = P.freeIndex[size_t(P.hinges[h].v[size_t(a)])], J = P.freeIndex[size_t(P.hinges[h].v[size_t(b)])];
+                    hingeSlot[h][size_t(4 * a + b)] = (I >= 0 && J >= 0 && I != J) ? H.slotOf(I, J) : -1;
+                }
         triSlot.resize(size_t(F.rows()));
         for (Eigen::Index t = 0; t < F.rows(); ++t)
             for (int c = 0; c < 3; ++c) {
@@ -186,7 +200,50 @@ struct Newton {
                 }
             }
         }
+        addSmoothTerms(x);
         if (mu > 0.0) H.shiftDiagonal(mu);
+    }
+
+    // The Hessians of bending (constant), the deep layer (diagonal blocks) and E_h.
+    void addSmoothTerms(const Vertices& x) {
+        const double D = pb.bendingStiffness;
+        for (size_t h = 0; h < P.hinges.size(); ++h) {
+            const auto& hg = P.hinges[h];
+            for (int a = 0; a < 4; ++a) {
+                const int I = P.freeIndex[size_t(hg.v[size_t(a)])];
+                if (I < 0) continue;
+                for (int b = 0; b < 4; ++b) {
+                    const double c = D * hg.weight * hg.k[size_t(a)] * hg.k[size_t(b)];
+                    const int J = P.freeIndex[size_t(hg.v[size_t(b)])];
+                    if (I == J) H.addDiag(I, c * Mat3::Identity());
+                    else if (a < b && hingeSlot[h][size_t(4 * a + b)] >= 0)
+                        H.addOff(I, J, hingeSlot[h][size_t(4 * a + b)], c * Mat3::Identity());
+                }
+            }
+        }
+        for (size_t k = 0; k < P.deepVertices.size(); ++k) {
+            const int i = P.deepVertices[k];
+            const Vec3 n = pb.deepLayerNormals.row(i).transpose();
+            const double s = -n.dot((x.row(i) - pb.closed.V.row(i)).transpose()) - pb.deepLayerAllowance;
+            const double c = deepPenalty(s, pb.deepLayerSmoothing).curvature;
+            if (c > 0.0) H.addDiag(P.freeIndex[size_t(i)], (P.deepWeight(Eigen::Index(k)) * c) * (n * n.transpose()));
+        }
+        if (P.potential) {
+            const Triangles& F = pb.closed.F;
+            std::array<Mat3, 9> B;
+            for (Eigen::Index t = 0; t < F.rows(); ++t) {
+                int I[3];
+                bool any = false;
+                for (int c = 0; c < 3; ++c) any |= (I[c] = P.freeIndex[size_t(F(t, c))]) >= 0;
+                if (!any) continue;
+                hydrostaticPotentialTriangleHessian(x, F, t, pb.density, pb.gravity, P.origin, B);
+                for (int c = 0; c < 3; ++c) {
+                    if (I[c] >= 0) H.addDiag(I[c], B[size_t(4 * c)]);
+                    const int d = (c + 1) % 3, s = triSlot[size_t(t)][size_t(c)];
+                    if (s >= 0) H.addOff(I[c], I[d], s, B[size_t(3 * c + d)]);
+                }
+            }
+        }
     }
 
     void toFree(const Vertices& G, Eigen::VectorXd& g) const {

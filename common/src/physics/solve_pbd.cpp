@@ -8,7 +8,12 @@
 
 namespace planner::physics::detail {
 
-SolveResult solvePbd(const InjectionProblem& pb, bool xpbd, const SolveOptions& o) {
+SolveResult solvePbd(const InjectionProblem& full, bool xpbd, const SolveOptions& o) {
+    // The source system's model: no bending, no deep layer, the column load (see injection.h).
+    InjectionProblem pb = full;
+    pb.hydrostaticModel = HydrostaticModel::Column;
+    pb.bendingTriangles.resize(0, 3);
+    pb.deepLayerNormals.resize(0, 3);
     const PreparedProblem P = prepare(pb);
     Watch watch(o);
     SolveResult res;
@@ -73,7 +78,15 @@ SolveResult solvePbd(const InjectionProblem& pb, bool xpbd, const SolveOptions& 
         if (step % checkEvery == 0) {
             r = staticResidual(P, sys.mesh(0).x);
             const double strain = maxStrain(P, sys.mesh(0).x);
-            if (strain > hardStrain || !std::isfinite(r.value)) {
+            // A run whose residual grew far beyond its start blew up (time step too large for the
+            // springs): that is divergence, not a volume the tissue cannot take.
+            if (!std::isfinite(r.value) || !std::isfinite(strain) || (strain > hardStrain && r.value > 10.0 * r0.value)) {
+                res.status = SolveStatus::Diverged;
+                res.message = "The PBD simulation diverged (the residual grew instead of falling); try a smaller "
+                              "time step, more damping or the equilibrium solver.";
+                break;
+            }
+            if (strain > hardStrain) {
                 res.status = SolveStatus::Infeasible;
                 res.message = infeasibleMessage(P, strain);
                 break;

@@ -79,7 +79,9 @@ SparseCholesky::SparseCholesky(bool supernodal) : impl_(std::make_unique<Impl>()
 #ifdef PLANNER_HAVE_CHOLMOD
     impl_->supernodal = supernodal;
     if (supernodal) singleThreadedBlas();
-    impl_->llt.cholmod().print = 1;  // errors only: "not positive definite" is an answer, not news
+    // Silent: CHOLMOD prints to stdout, which the CLI keeps for JSON; a failed factorisation is an
+    // answer (info() != Success), not news.
+    impl_->llt.cholmod().print = 0;
 #else
     (void)supernodal;
 #endif

@@ -15,7 +15,10 @@ Json cliPlan(const Json& flags) {
         {"density", "density_kg_m3"},       {"stiffness", "stiffness_n_per_m"},
         {"damping", "damping"},             {"tolerance", "tolerance"},
         {"time-budget-s", "time_budget_s"}, {"target-edge-mm", "target_edge_mm"},
-        {"snap-tolerance-mm", "snap_tolerance_mm"}, {"tissue-thickness-mm", "tissue_thickness_mm"}};
+        {"snap-tolerance-mm", "snap_tolerance_mm"}, {"tissue-thickness-mm", "tissue_thickness_mm"},
+        {"preset", "preset"},               {"bending-stiffness-n-m", "bending_stiffness_n_m"},
+        {"clamped-rim", "clamped_rim"},     {"hydrostatic-load", "hydrostatic_load"},
+        {"deep-layer", "deep_layer"},       {"deep-layer-stiffness-n-m3", "deep_layer_stiffness_n_m3"}};
     auto text = [&](const char* key) -> std::string {
         if (!flags.contains(key)) return {};
         const Json& v = flags[key];
@@ -30,7 +33,9 @@ Json cliPlan(const Json& flags) {
             throw std::invalid_argument("unknown flag --" + key +
                                         " (fat-grafting takes --model --units --scale --markers --volume-cm3 --closing "
                                         "--solver --gravity --density --stiffness --damping --tolerance "
-                                        "--time-budget-s --target-edge-mm --snap-tolerance-mm --tissue-thickness-mm --out)");
+                                        "--time-budget-s --target-edge-mm --snap-tolerance-mm --tissue-thickness-mm --preset "
+                                        "--bending-stiffness-n-m --clamped-rim --hydrostatic-load --deep-layer "
+                                        "--deep-layer-stiffness-n-m3 --out)");
         params[p->second] = it.value().is_string() ? it.value() : Json(it.value().dump());
     }
     for (const char* required : {"model", "markers", "volume-cm3", "out"})

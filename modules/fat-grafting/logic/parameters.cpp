@@ -46,13 +46,54 @@ bool onOff(const Json& v, const char* key) {
 
 }  // namespace
 
+bool applyPreset(const std::string& name, Parameters& p) {
+    if (name == "clinical") {
+        p.solver = physics::SolverKind::Equilibrium;
+        p.bendingStiffnessNm = 1e-3;
+        p.clampedRim = true;
+        p.potentialLoad = true;
+        p.deepLayer = true;
+    } else if (name == "thesis") {
+        p.solver = physics::SolverKind::PbdThesis;
+        p.bendingStiffnessNm = 0.0;
+        p.clampedRim = false;
+        p.potentialLoad = false;
+        p.deepLayer = false;
+    } else {
+        return false;
+    }
+    p.preset = name;
+    return true;
+}
+
 Parameters applyParameters(const Parameters& base, const Json& patch) {
     if (!patch.is_object()) throw ParameterError("the parameters must be a JSON object");
     Parameters p = base;
+    // The preset first, so that the other keys of the same patch refine it.
+    if (patch.contains("preset")) {
+        const Json& v = patch.at("preset");
+        if (!v.is_string() || !applyPreset(v.get<std::string>(), p))
+            throw ParameterError("preset must be \"clinical\" or \"thesis\"");
+    }
     for (auto it = patch.begin(); it != patch.end(); ++it) {
         const std::string& key = it.key();
         const Json& v = it.value();
-        if (key == "volume_cm3") {
+        if (key == "preset") {
+            continue;
+        } else if (key == "bending_stiffness_n_m") {
+            p.bendingStiffnessNm = number(patch, "bending_stiffness_n_m", 0, 1, "N m");
+        } else if (key == "clamped_rim") {
+            p.clampedRim = onOff(v, "clamped_rim");
+        } else if (key == "hydrostatic_load") {
+            const std::string s = v.is_string() ? v.get<std::string>() : "";
+            if (s == "potential") p.potentialLoad = true;
+            else if (s == "column") p.potentialLoad = false;
+            else throw ParameterError("hydrostatic_load must be \"potential\" or \"column\"");
+        } else if (key == "deep_layer") {
+            p.deepLayer = onOff(v, "deep_layer");
+        } else if (key == "deep_layer_stiffness_n_m3") {
+            p.deepLayerStiffnessNM3 = number(patch, "deep_layer_stiffness_n_m3", 0, 1e13, "N/m³");
+        } else if (key == "volume_cm3") {
             p.volumeCm3 = number(patch, "volume_cm3", -5000, 5000, "cm³");
         } else if (key == "closing") {
             const std::string s = v.is_string() ? v.get<std::string>() : "";
@@ -117,7 +158,13 @@ Json toJson(const Parameters& p) {
                 {"target_edge_mm", p.targetEdgeMm},
                 {"tissue_thickness_mm", p.tissueThicknessMm},
                 {"snap_tolerance_mm", p.snapToleranceMm},
-                {"max_strain", p.maxStrain}};
+                {"max_strain", p.maxStrain},
+                {"preset", p.preset},
+                {"bending_stiffness_n_m", p.bendingStiffnessNm},
+                {"clamped_rim", p.clampedRim},
+                {"hydrostatic_load", p.potentialLoad ? "potential" : "column"},
+                {"deep_layer", p.deepLayer},
+                {"deep_layer_stiffness_n_m3", p.deepLayerStiffnessNM3}};
 }
 
 Json parameterSchema() {
@@ -135,7 +182,16 @@ Json parameterSchema() {
                 {"target_edge_mm", "mm, region refinement, default 1.5 (changing it needs region.confirm again)"},
                 {"tissue_thickness_mm", "mm, tissue mass per area = 1000 kg/m³ × thickness, default 10"},
                 {"snap_tolerance_mm", "mm, farthest a marker may be from the surface, default 5"},
-                {"max_strain", "median spring strain (l-L)/L beyond which a run is infeasible, default 1.0"}};
+                {"max_strain", "median spring strain (l-L)/L beyond which a run is infeasible, default 1.0"},
+                {"preset", "\"clinical\" (default: bending, clamped rim, deep layer, potential load, equilibrium) | "
+                           "\"thesis\" (the source system: membrane, fixed rim, column load, pbd-thesis); applied "
+                           "before the other keys of the same request"},
+                {"bending_stiffness_n_m", "advanced: skin bending stiffness D = E t³/(12(1-ν²)), N m, 0..1, default 1e-3"},
+                {"clamped_rim", "advanced: on | off, bending hinges across the rim to the unmoved skin, default on"},
+                {"hydrostatic_load", "advanced: \"potential\" | \"column\" (the source system's), default potential"},
+                {"deep_layer", "advanced: on | off, skin cannot sink (injections) or go deeper than the tissue "
+                               "thickness (liposuction), default on"},
+                {"deep_layer_stiffness_n_m3", "advanced: N/m³, the deep layer's penalty stiffness, default 1e9"}};
 }
 
 }  // namespace planner::fat_grafting

@@ -1,6 +1,7 @@
 #pragma once
 // Step 3: what the surgeon sets, with the checks that turn nonsense into a readable message.
 #include <stdexcept>
+#include <string>
 
 #include "planner/geometry/closing.h"
 #include "planner/json.h"
@@ -34,7 +35,25 @@ struct Parameters {
     // leaves a few very short edges (~0.03 mm on the head scan) that stretch far more than the
     // tissue around them (10 cm³ in the head's cheek: median 0.5, 90 % 0.95, max 21).
     double maxStrain = 1.0;
+
+    // The tissue model (advanced settings; `preset` sets them all at once):
+    //   clinical (default): skin with bending, clamped at the unmoved skin by the ring of triangles
+    //     outside the region, a deep layer under it, the hydrostatic load as a potential;
+    //   thesis: the source system's membrane with a fixed rim, the column load and its PBD solver.
+    std::string preset = "clinical";
+    // Skin bending stiffness D = E t^3 / (12 (1 - nu^2)), N m. Default 1e-3 N m: E = 1 MPa
+    // (facial skin in vivo, suction/indentation: 0.1-1 MPa, e.g. Agache et al. 1980: 0.42-0.85 MPa
+    // by torsion; Diridollou et al. 2000 suction: up to ~1 MPa), t = 2.2 mm (facial dermis+epidermis
+    // 1.5-2.5 mm, Chopra et al. 2015), nu = 0.49: 1e6 * 2.2e-3^3 / (12 * 0.76) = 1.17e-3 N m.
+    double bendingStiffnessNm = 1e-3;
+    bool clampedRim = true;               // bending hinges across the rim to the unmoved skin outside
+    bool potentialLoad = true;            // hydrostatic load: potential (true) or the column load
+    bool deepLayer = true;                // the one-sided foundation under the skin
+    double deepLayerStiffnessNM3 = 1e9;   // N/m³ per m of penetration (see physics/injection.h)
 };
+
+// The physical settings of a preset ("clinical" | "thesis"), applied to `p`; false if unknown.
+bool applyPreset(const std::string& name, Parameters& p);
 
 // Applies the keys present in `patch` (names as in toJson) to a copy of `base` and returns it;
 // throws ParameterError naming the key and the accepted range. Unknown keys are errors too.

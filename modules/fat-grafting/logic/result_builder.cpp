@@ -102,10 +102,15 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
     {
         // How far the springs stretched: the median and the 90 % quantile describe the tissue,
         // the maximum is usually one of the short edges along the boundary cut.
+        // Only springs with a free end: the double layer's fixed copy never stretches and would
+        // pull the median to 0.
         std::vector<double> strain;
         const auto& pb = setup.problem;
+        std::vector<char> isFixed(static_cast<std::size_t>(pb.closed.V.rows()), 0);
+        for (int f : pb.fixed) isFixed[static_cast<std::size_t>(f)] = 1;
         for (std::size_t e = 0; e < pb.edges.size(); ++e) {
             const double L = pb.restLengths[static_cast<Eigen::Index>(e)];
+            if (isFixed[static_cast<std::size_t>(pb.edges[e][0])] && isFixed[static_cast<std::size_t>(pb.edges[e][1])]) continue;
             if (L > 0)
                 strain.push_back(((solve.x.row(pb.edges[e][0]) - solve.x.row(pb.edges[e][1])).norm() - L) / L);
         }

@@ -12,9 +12,23 @@
 
 namespace planner::physics {
 
+// How the weight of the injected fluid loads the walls.
+enum class HydrostaticModel {
+    Column,    // the source system's: rho |g| h_i A_i along g, h_i a ray-cast column height, re-evaluated
+               // at every iterate (lagged, not differentiated; 0.8-1.46 x the fluid's weight)
+    Potential  // E_h = rho |g| int_V height dV (hydrostatic.h): exact pressure, exact weight, a Hessian
+};
+
 // The energy that is minimised (and that region.json states explicitly):
-//   E(x) = sum_edges k/2 (|x_i - x_j| - L_ij)^2  - sum_i m_i g.x_i  - (hydrostatic work)
+//   E(x) = sum_edges k/2 (|x_i - x_j| - L_ij)^2  - sum_i m_i g.x_i  - (hydrostatic work | + E_h(x))
+//          + D/2 sum_hinges w_e |sum_j K_ej (x_j - X_j)|^2             (bending, bending.h)
+//          + sum_i kappa A_i phi(-n_i.(x_i - X_i) - d)                 (deep layer, one-sided)
 //   subject to  V(x) = targetVolume,  x_i = X_i for fixed i.
+// closed.V may hold vertices that no triangle of closed.F uses (e.g. the ring of unmoved skin
+// outside the region that clamps the bending hinges): they must be fixed; their mass may be 0.
+// The PBD solvers (pbd-thesis, xpbd) solve the source system's model only: springs, gravity, the
+// column load and the volume; they ignore bending and the deep layer and always use the column
+// load (their residual is measured on that model).
 struct InjectionProblem {
     TriMesh closed;                   // closed, outward-oriented, metres (#V x 3, #F x 3)
     std::vector<int> fixed;           // vertex indices that never move
@@ -26,6 +40,19 @@ struct InjectionProblem {
     double density = 0.0;             // kg/m^3 of the injected fluid; 0 = no hydrostatic pressure
     double targetVolume = 0.0;        // m^3 = V0 + dV
     double maxStrain = 1.0;           // largest edge strain (l - L)/L a solution may need; beyond: Infeasible
+    HydrostaticModel hydrostaticModel = HydrostaticModel::Column;  // equilibrium only (PBD: always Column)
+    // Bending (equilibrium only): the triangles over which the skin bends (#B x 3, rows indexing
+    // closed.V; hinges = their interior edges, weights at rest); empty or D = 0: a pure membrane.
+    Triangles bendingTriangles;
+    double bendingStiffness = 0.0;    // D, N m (plate: E t^3 / (12 (1 - nu^2)))
+    // Deep layer (equilibrium only): a one-sided elastic foundation under the skin. Vertex i with a
+    // non-zero row n_i (unit rest outward normal) pays kappa A_i phi(s), s = -n_i.(x_i - X_i) - d
+    // (how far it went in beyond the allowance d), A_i its dual area in closed.F at rest, phi a C2
+    // one-sided quadratic: 0 for s <= 0, s^3 / (6 eps) up to eps, then s^2/2 - eps s/2 + eps^2/6.
+    Vertices deepLayerNormals;        // #V x 3 or empty (= no deep layer)
+    double deepLayerAllowance = 0.0;  // d, m: how far inward a vertex may move freely
+    double deepLayerStiffness = 1e9;  // kappa, N/m^3 (Pa per m of penetration)
+    double deepLayerSmoothing = 2e-5; // eps, m
 };
 
 enum class SolverKind {
