@@ -270,7 +270,8 @@ struct Newton {
         return std::abs(closedVolume(x, pb.closed.F, P.origin) - target) <= 1e-10 * P.volumeScale;
     }
 
-    // Membrane predictor: a k-weighted graph Laplacian pushed by grad V, scaled to reach the target.
+    // Predictor: a k-weighted graph Laplacian (+ the bending Hessian) pushed by grad V, scaled to
+    // reach the target.
     void predict(Vertices& x, double target) const {
         if (nf == 0) return;
         std::vector<Eigen::Triplet<double>> t;
@@ -281,6 +282,18 @@ struct Newton {
             if (J >= 0) t.emplace_back(J, J, k);
             if (I >= 0 && J >= 0 && I != J) t.emplace_back(I, J, -k), t.emplace_back(J, I, -k);
         }
+        // With bending: its (constant, scalar-per-pair) Hessian too, so that the predicted shape is
+        // a plate's, not a membrane's (which would start Newton with a steep rim far from a clamped one).
+        const double D = pb.bendingStiffness;
+        for (const auto& h : P.hinges)
+            for (int a = 0; a < 4; ++a) {
+                const int I = P.freeIndex[size_t(h.v[size_t(a)])];
+                if (I < 0) continue;
+                for (int b = 0; b < 4; ++b) {
+                    const int J = P.freeIndex[size_t(h.v[size_t(b)])];
+                    if (J >= 0) t.emplace_back(I, J, D * h.weight * h.k[size_t(a)] * h.k[size_t(b)]);
+                }
+            }
         for (int I = 0; I < nf; ++I) t.emplace_back(I, I, 1e-9 * k);  // free-floating parts stay solvable
         SpMat L(nf, nf);
         L.setFromTriplets(t.begin(), t.end());
