@@ -1,0 +1,74 @@
+// The clinical tissue model as the module builds it (injection_setup.cpp) and the presets.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "logic/injection_setup.h"
+#include "logic/parameters.h"
+#include "logic/prepared_region.h"
+#include "logic/result_builder.h"
+#include "test_scenes.h"
+
+using namespace planner;
+using namespace planner::fat_grafting;
+
+namespace {
+
+PreparedRegion capRegion() {
+    std::vector<Marker> markers;
+    for (const Vec3& p : test::capRing(25.0, 8)) markers.push_back({"", p});
+    return prepareRegion("sphere", test::sphereDm(4), markers, 1.5 * 3, 5.0);  // edge 4.5 mm on a 1 dm sphere
+}
+
+}  // namespace
+
+TEST(TissueSetup, PresetsSetThePhysicalModelAndOtherKeysRefineIt) {
+    const Parameters clinical = applyParameters(Parameters{}, Json::object());
+    EXPECT_EQ(clinical.preset, "clinical");
+    EXPECT_GT(clinical.bendingStiffnessNm, 0.0);
+    EXPECT_TRUE(clinical.potentialLoad && clinical.deepLayer && clinical.clampedRim);
+    const Parameters thesis = applyParameters(Parameters{}, Json{{"preset", "thesis"}, {"bending_stiffness_n_m", 2e-3}});
+    EXPECT_EQ(thesis.solver, physics::SolverKind::PbdThesis);
+    EXPECT_FALSE(thesis.potentialLoad || thesis.deepLayer || thesis.clampedRim);
+    EXPECT_EQ(thesis.bendingStiffnessNm, 2e-3);  // the explicit key wins over the preset
+    EXPECT_THROW(applyParameters(Parameters{}, Json{{"preset", "balloon"}}), ParameterError);
+    EXPECT_THROW(applyParameters(Parameters{}, Json{{"hydrostatic_load", "rays"}}), ParameterError);
+    // the existing keys and the round trip through toJson
+    const Parameters back = applyParameters(Parameters{}, toJson(thesis));
+    EXPECT_EQ(back.preset, "thesis");
+    EXPECT_EQ(back.potentialLoad, thesis.potentialLoad);
+    const Json keys = toJson(clinical), schema = parameterSchema();
+    for (auto it = keys.begin(); it != keys.end(); ++it) EXPECT_TRUE(schema.contains(it.key())) << it.key();
+}
+
+TEST(TissueSetup, ClinicalProblemClampsTheRimWithFixedOutsideVerticesAndSolves) {
+    const PreparedRegion region = capRegion();
+    Parameters params = applyParameters(Parameters{}, Json{{"volume_cm3", 1.0}});
+    for (auto closing : {geometry::Closing::Fan, geometry::Closing::DoubleLayer}) {
+        params.closing = closing;
+        const InjectionSetup s = makeInjection(region, params);
+        const auto& p = s.problem;
+        const auto& closed = region.closed(closing);
+        ASSERT_GT(p.closed.V.rows(), closed.mesh.V.rows());  // the outside ring was appended
+        std::set<int> fixed(p.fixed.begin(), p.fixed.end());
+        for (Eigen::Index i = closed.mesh.V.rows(); i < p.closed.V.rows(); ++i) {
+            EXPECT_TRUE(fixed.count(int(i)));
+            EXPECT_EQ(p.masses(i), 0.0);
+        }
+        EXPECT_GT(p.bendingTriangles.rows(), region.region.triangles.size());
+        EXPECT_EQ(p.hydrostaticModel, physics::HydrostaticModel::Potential);
+        physics::SolveOptions o;
+        const physics::SolveResult r = physics::solveInjection(p, physics::SolverKind::Equilibrium, o);
+        ASSERT_EQ(r.status, physics::SolveStatus::Converged) << r.message;
+        EXPECT_LE(r.iterations, 30);
+        // nothing sinks by more than 0.1 mm
+        double inward = 0.0;
+        for (Eigen::Index i = 0; i < p.deepLayerNormals.rows(); ++i)
+            if (p.deepLayerNormals.row(i).squaredNorm() > 0)
+                inward = std::max(inward, -p.deepLayerNormals.row(i).dot(r.x.row(i) - p.closed.V.row(i)));
+        EXPECT_LE(inward, 1e-4);
+        const SimulationResult res = buildResult(region, s, r, params);
+        ASSERT_TRUE(res.ok) << res.message;
+        EXPECT_GT(res.report["strain"]["median"].get<double>(), 0.0);  // the double layer's copy is not counted
+    }
+}
