@@ -6,6 +6,18 @@
 // (1000 kg/m³, like water) `tissue_thickness_mm` thick (default 10 mm) over the closed model,
 // i.e. a surface density of 1000 × t kg/m², so every particle carries 1000·t·(its dual area).
 // The fluid density ρ (density_kg_m3) is the injected fat's, used for the hydrostatic load.
+//
+// The tissue model (Parameters::preset; physics/injection.h states the energy):
+// - clinical (default): the hydrostatic load as the potential ρ|g|∫_V h dV; quadratic bending of
+//   the skin (D = bending_stiffness_n_m) over the closed model's skin triangles plus, with
+//   clamped_rim, the surface triangles outside it that touch its fixed skin vertices (their other
+//   vertices are appended to the problem as fixed, zero-mass vertices in no triangle: the hinges
+//   across the rim keep the graft tangent to the unmoved skin); a deep layer under every skin
+//   vertex along its rest outward normal (area-weighted surface normal): an injection may not push
+//   skin inward at all (allowance 0), a liposuction (ΔV < 0) may draw it in by up to
+//   tissue_thickness_mm; stiffness deep_layer_stiffness_n_m3 (1e9 N/m³: 10 kg/m² of tissue under
+//   gravity sinks by 0.1 µm, a 10 N/m membrane tension over a 1 mm radius of curvature by 10 µm).
+// - thesis: the source system's membrane, fixed rim, column load and pbd-thesis solver.
 #include "logic/parameters.h"
 #include "logic/prepared_region.h"
 #include "planner/json.h"
