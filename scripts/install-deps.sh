@@ -9,7 +9,8 @@ packages=(cmake ninja-build g++ ccache pkg-config
   libvtk9-dev libvtk9-qt-dev
   libbenchmark-dev libgtest-dev
   xvfb xauth libgl1-mesa-dri
-  chromium)
+  chromium
+  python3-numpy)  # scripts/graft-shape-metrics.py
 
 missing=()
 for p in "${packages[@]}"; do
