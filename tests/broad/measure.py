@@ -1,0 +1,186 @@
+"""Independent measurements of one finished case, from the files alone (input model, markers,
+DIR/result.ply, DIR/region-before.ply, DIR/region-after.ply, report.json): none of the module's
+code. Everything in mm, mm^2 (reported cm^2), mm^3 (reported cm^3), degrees.
+
+result.ply holds the input's vertices first (same indices), new vertices appended; it is in the
+input file's unit. region-before/after.ply are the region's closed model (skin patch + closing) in
+metres, same vertex order and faces in both."""
+import numpy as np
+import trimesh
+from matplotlib.path import Path
+from scipy.spatial import cKDTree
+
+from spline import surface_curve
+from surface import local_normal
+
+
+def signed_volume(V, F, ref):
+    """Sum of the signed tetra volumes (ref, a, b, c). The difference of two meshes that agree
+    outside a patch with a fixed rim is the volume between the patches, whatever ref is, so it is
+    exact on open meshes too, as long as ref is the same for both."""
+    a, b, c = V[F[:, 0]] - ref, V[F[:, 1]] - ref, V[F[:, 2]] - ref
+    return np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0
+
+
+def min_angles_deg(V, F):
+    """#F minimum interior angle of each triangle."""
+    P = V[F]
+    out = np.full(len(F), 180.0)
+    for i in range(3):
+        e1 = P[:, (i + 1) % 3] - P[:, i]
+        e2 = P[:, (i + 2) % 3] - P[:, i]
+        n = np.linalg.norm(e1, axis=1) * np.linalg.norm(e2, axis=1)
+        cos = np.einsum("ij,ij->i", e1, e2) / np.where(n > 0, n, 1)
+        ang = np.degrees(np.arccos(np.clip(cos, -1, 1)))
+        ang[n == 0] = 0.0
+        out = np.minimum(out, ang)
+    return out
+
+
+def face_normals(V, F):
+    n = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
+    ln = np.linalg.norm(n, axis=1, keepdims=True)
+    return n / np.where(ln > 0, ln, 1)
+
+
+class Outline:
+    """The smooth surface curve through the markers and what it encloses on the input surface,
+    found on a finely subdivided crop: faces whose centres project into the curve on its mean
+    plane, in connected pieces that reach the curve (so a surface behind the region is not
+    counted)."""
+
+    def __init__(self, mesh_mm, markers_mm):
+        self.curve, self.snapped = surface_curve(mesh_mm, markers_mm)
+        self.curve_tree = cKDTree(self.curve)
+        c0 = self.curve.mean(0)
+        r = np.linalg.norm(self.curve - c0, axis=1).max()
+        self.centre, self.radius = c0, r
+        n = local_normal(mesh_mm, c0, radius_mm=r)
+        self.normal = n
+        near = (np.linalg.norm(mesh_mm.vertices[mesh_mm.faces] - c0, axis=2) < 1.5 * r + 5).any(1)
+        crop = mesh_mm.submesh([np.flatnonzero(near)], append=True)
+        Vs, Fs = trimesh.remesh.subdivide_to_size(crop.vertices, crop.faces, max_edge=0.8, max_iter=12)
+        fine = trimesh.Trimesh(Vs, Fs, process=False)
+        u = np.cross(n, [0, 0, 1.0]) if abs(n[2]) < 0.9 else np.cross(n, [1.0, 0, 0])
+        u /= np.linalg.norm(u)
+        v = np.cross(n, u)
+        to2d = lambda P: np.c_[(P - c0) @ u, (P - c0) @ v]  # noqa: E731
+        cen = fine.triangles_center
+        inside = Path(to2d(self.curve)).contains_points(to2d(cen))
+        inside &= fine.face_normals @ n > -0.5
+        keep = np.zeros(len(Fs), bool)
+        if inside.any():
+            idx = np.flatnonzero(inside)
+            adj = fine.face_adjacency
+            both = inside[adj[:, 0]] & inside[adj[:, 1]]
+            labels = trimesh.graph.connected_component_labels(adj[both], node_count=len(Fs))
+            near_curve = self.curve_tree.query(cen[idx])[0] < 1.5
+            good = np.unique(labels[idx[near_curve]])
+            keep = inside & np.isin(labels, good)
+        self.fine_tree = cKDTree(cen)
+        self.fine_inside = keep
+        self.area_mm2 = float(fine.area_faces[keep].sum())
+
+    def inside(self, P):
+        """#P bool: on the enclosed side (nearest fine face within 1.5 mm is enclosed)."""
+        P = np.atleast_2d(P)
+        out = np.zeros(len(P), bool)
+        near = np.flatnonzero(np.linalg.norm(P - self.centre, axis=1) < 1.5 * self.radius + 5)
+        if len(near):
+            d, i = self.fine_tree.query(P[near], distance_upper_bound=1.5)
+            ok = np.isfinite(d)
+            out[near[ok]] = self.fine_inside[i[ok]]
+        return out
+
+    def distance(self, P, cap_mm=50.0):
+        """Distance to the curve's samples (<= 0.13 mm above the true one), capped at cap_mm."""
+        d = self.curve_tree.query(np.atleast_2d(P), distance_upper_bound=cap_mm)[0]
+        return np.minimum(d, cap_mm)
+
+
+def measure(case, inp_mm, outline, out_dir):
+    """Measurements of a successful case (the export exists)."""
+    s = case["mm_per_unit"]
+    res = trimesh.load(f"{out_dir}/result.ply", process=False, force="mesh")
+    Vr = np.asarray(res.vertices, float) * s
+    Fr = np.asarray(res.faces, np.int64)
+    Vin, Fin = np.asarray(inp_mm.vertices), np.asarray(inp_mm.faces)
+    nV = len(Vin)
+    m = {}
+    ref = Vin.min(0)  # any fixed point, the same for both
+    dv = (signed_volume(Vr, Fr, ref) - signed_volume(Vin, Fin, ref)) / 1000.0
+    m["injected_cm3"] = dv
+    m["vol_err_pct"] = 100.0 * (dv - case["volume_cm3"]) / case["volume_cm3"]
+    m["area_indep_cm2"] = outline.area_mm2 / 100.0
+
+    # before positions of every result vertex: the input's, or the region's closed model's
+    rb = trimesh.load(f"{out_dir}/region-before.ply", process=False, force="mesh")
+    ra = trimesh.load(f"{out_dir}/region-after.ply", process=False, force="mesh")
+    Rb, Ra = np.asarray(rb.vertices) * 1000.0, np.asarray(ra.vertices) * 1000.0
+    d, j = cKDTree(Ra).query(Vr)
+    matched = d < 1e-6 * max(1.0, np.abs(Vr).max())
+    Pb = Vr.copy()
+    Pb[:nV] = Vin
+    new = np.arange(len(Vr)) >= nV
+    Pb[new & matched] = Rb[j[new & matched]]
+    # the region's skin faces: the closed model's faces whose vertices are all result vertices
+    in_result = np.zeros(len(Ra), bool)
+    in_result[j[matched]] = True
+    skin = in_result[ra.faces].all(1)
+    skinF = np.asarray(ra.faces)[skin]
+    m["area_module_cm2"] = float(trimesh.triangles.area(Rb[skinF]).sum()) / 100.0
+    edges = np.sort(np.vstack([skinF[:, [0, 1]], skinF[:, [1, 2]], skinF[:, [2, 0]]]), axis=1)
+    uniq, cnt = np.unique(edges, axis=0, return_counts=True)
+    bnd = uniq[cnt == 1]
+    if len(bnd):
+        bp = np.vstack([Rb[bnd[:, 0]], 0.5 * (Rb[bnd[:, 0]] + Rb[bnd[:, 1]])])
+        db = outline.distance(bp)
+        m["bnd_to_curve_max_mm"] = float(db.max())
+        m["bnd_to_curve_mean_mm"] = float(db.mean())
+        m["curve_to_bnd_max_mm"] = float(cKDTree(bp).query(outline.curve)[0].max())
+
+    disp = np.linalg.norm(Vr - Pb, axis=1)
+    dist = outline.distance(Pb)
+    ins = outline.inside(Pb)
+    moved = disp > 0.05
+    leak = moved & (dist > 3.0) & ~ins
+    varea = np.zeros(len(Vr))
+    fa = trimesh.triangles.area(Pb[Fr])
+    for k in range(3):
+        np.add.at(varea, Fr[:, k], fa / 3.0)
+    m["leak_vertices"] = int(leak.sum())
+    m["leak_area_cm2"] = float(varea[leak].sum()) / 100.0
+    out = ~ins & (dist > 1.0)
+    m["max_disp_outside_mm"] = float(disp[out].max()) if out.any() else 0.0
+
+    # region + a 2 mm ring: result faces touching the module's region, enclosed, or near the curve
+    cen_b = Pb[Fr].mean(1)
+    region_v = np.zeros(len(Vr), bool)
+    region_v[np.flatnonzero(matched)] = True
+    sel = region_v[Fr].any(1) | outline.inside(cen_b) | (outline.distance(cen_b) < 2.0)
+    m["min_angle_before_deg"] = float(min_angles_deg(Pb, Fr[sel]).min()) if sel.any() else np.nan
+    m["min_angle_after_deg"] = float(min_angles_deg(Vr, Fr[sel]).min()) if sel.any() else np.nan
+
+    # the rim: faces that moved, within 3 mm of a vertex that did not
+    mv = disp > 1e-6
+    moved_f = mv[Fr].any(1)
+    still = np.flatnonzero(~mv & np.isin(np.arange(len(Vr)), Fr[moved_f]))
+    if moved_f.any() and len(still):
+        drim = cKDTree(Pb[still]).query(cen_b[moved_f])[0]
+        rimF = Fr[moved_f][drim < 3.0]
+        ang = np.degrees(np.arccos(np.clip(np.einsum("ij,ij->i", face_normals(Pb, rimF), face_normals(Vr, rimF)),
+                                           -1, 1)))
+        m["rim_slope_median_deg"] = float(np.median(ang)) if len(ang) else np.nan
+    # vertex normals of the before surface, for inward (negative) displacement
+    fn = face_normals(Pb, Fr) * fa[:, None]
+    vn = np.zeros_like(Pb)
+    for k in range(3):
+        np.add.at(vn, Fr[:, k], fn)
+    vn /= np.maximum(np.linalg.norm(vn, axis=1, keepdims=True), 1e-12)
+    normal_disp = np.einsum("ij,ij->i", Vr - Pb, vn)
+    m["max_inward_mm"] = float(max(0.0, -normal_disp[mv].min())) if mv.any() else 0.0
+    m["max_disp_mm"] = float(disp.max())
+    cap = 2.0 * case["volume_cm3"] * 1000.0 / max(outline.area_mm2, 1e-9)
+    m["disp_over_cap"] = m["max_disp_mm"] / cap
+    m["moved_vertices"] = int(mv.sum())
+    return m
