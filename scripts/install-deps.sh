@@ -25,6 +25,13 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
+# The broad test sets (tests/broad) measure the CLI's results in Python, independently of the C++.
+if ! python3 -c "import numpy, scipy, trimesh, rtree, matplotlib" 2>/dev/null; then
+  echo "== pip install (broad test sets)"
+  python3 -m pip --version >/dev/null 2>&1 || { $sudo_cmd apt-get update -qq; DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq python3-pip >/dev/null; }
+  python3 -m pip install --quiet --break-system-packages numpy scipy trimesh rtree matplotlib
+fi
+
 # The panel tests drive headless Chromium with playwright-core (no browser download).
 panel="$here/tests/host/panel"
 if [ -f "$panel/package.json" ] && [ ! -d "$panel/node_modules/playwright-core" ]; then

@@ -19,6 +19,7 @@ planner_add_test_dir(common_geometry_tests ${CMAKE_CURRENT_SOURCE_DIR}/common/ge
 planner_add_test_dir(common_physics_tests ${CMAKE_CURRENT_SOURCE_DIR}/common/physics planner_common planner_test_support)
 planner_add_test_dir(wrappers_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/wrappers planner_io planner_test_support)
 add_subdirectory(host)
+add_subdirectory(broad)
 if(PLANNER_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

@@ -49,6 +49,8 @@ def parse():
     p.add_argument("--csv-dir", default=os.path.join(heads_mod.REPO, "docs", "benchmarks"))
     p.add_argument("--no-csv", action="store_true")
     p.add_argument("--only", default="", help="comma-separated case ids (substring match)")
+    p.add_argument("--from-rows", default="", help="print the table, CSV and checks of a saved rows.jsonl "
+                                                   "(a run's WORK/rows.jsonl) instead of running")
     return p.parse_args()
 
 
@@ -102,6 +104,9 @@ def evaluate(case, run, inputs, closed_by_kind):
 
 def main():
     a = parse()
+    if a.from_rows:
+        rows = [json.loads(line) for line in open(a.from_rows) if line.strip()]
+        return report(a, rows)
     sets = ["random", "sites", "open"] if a.set == "all" else [a.set]
     if a.quick:
         sets = ["random", "sites", "open"] if a.set == "all" else sets
@@ -129,6 +134,7 @@ def main():
     inputs = Inputs()
     closed_by_kind = {}
     rows = []
+    stream = open(os.path.join(a.work, "rows.jsonl"), "w")   # as they come: a stopped run keeps its rows
 
     def one(case):
         return case, run_case(a.cli, case, os.path.join(a.work, "out", case["id"]), a.timeout)
@@ -141,12 +147,15 @@ def main():
             if case["set"] == "sites" and row["outcome"] == "success":
                 closed_by_kind[(case["head"], case["kind"])] = case
             rows.append(row)
+            stream.write(json.dumps(row, default=float) + "\n")
+            stream.flush()
             print(f"  {row['id']:<44} {row['outcome']:<8} {row.get('status', ''):<11} "
                   f"err {row.get('vol_err_pct', float('nan')):+9.3f} %  leak {row.get('leak_vertices', '-')!s:>5}  "
                   f"{row['wall_s']:5.1f} s  {row.get('message', '')[:80]}", flush=True)
-    with open(os.path.join(a.work, "rows.json"), "w") as f:
-        json.dump(rows, f, indent=1, default=float)
+    return report(a, rows)
 
+
+def report(a, rows):
     print()
     table.print_table(rows, sys.stdout)
     summ = table.summary(rows)

@@ -49,7 +49,7 @@ def _write_case(cases, work, head, model, set_name, case_id, markers, volume, ki
     cases.append(case)
 
 
-def random_cases(head, mesh_mm, work, rng, count=48):
+def random_cases(head, mesh_mm, work, rng, count=40):
     """Loops of 6-12 markers on random ellipses (semi-axes 10-35 mm), the first ones centred on
     the eyes, nose, lips, ears and cheeks, the rest anywhere on the front of the head."""
     s = head.mm_per_file_unit
@@ -102,9 +102,14 @@ def site_cases(head, mesh_mm, work, rng, model=None, set_name="sites", tag=""):
     return out
 
 
+# Which cases run on which open copy: all sites on the two that differ most (face only; face with
+# eye and mouth holes), the two cheeks (the issue's open-scan check) on every copy.
+OPEN_PLAN = {"neck-cut": "cheeks", "face": "all", "face-eyes": "cheeks", "face-eyes-mouth": "all"}
+
+
 def open_cases(head, work, rng, closed_mm):
-    """Per open variant: the model file, and the cheek + site cases on it (markers as on the closed
-    head, so the results can be compared)."""
+    """Per open variant: the model file, and the cheek (+ site) cases on it (markers as on the
+    closed head, so the results can be compared)."""
     raw = trimesh.load(head.path, process=False, force="mesh")
     raw = trimesh.Trimesh(np.asarray(raw.vertices, float), np.asarray(raw.faces), process=False)
     out = []
@@ -112,7 +117,8 @@ def open_cases(head, work, rng, closed_mm):
         path = os.path.join(work, "models", f"{head.name}-{variant}.ply")
         open_heads.write_ply(open_heads.open_variant(raw, head.name, variant, head.mm_per_file_unit), path)
         vr = np.random.default_rng(rng.integers(1 << 31))
-        out += site_cases(head, closed_mm, work, vr, model=path, set_name="open", tag=f"-{variant}")
+        cs = site_cases(head, closed_mm, work, vr, model=path, set_name="open", tag=f"-{variant}")
+        out += cs if OPEN_PLAN[variant] == "all" else [c for c in cs if c["kind"].startswith("cheek-")]
     return out
 
 

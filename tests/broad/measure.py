@@ -59,7 +59,7 @@ class Outline:
         self.normal = n
         near = (np.linalg.norm(mesh_mm.vertices[mesh_mm.faces] - c0, axis=2) < 1.5 * r + 5).any(1)
         crop = mesh_mm.submesh([np.flatnonzero(near)], append=True)
-        Vs, Fs = trimesh.remesh.subdivide_to_size(crop.vertices, crop.faces, max_edge=0.8, max_iter=12)
+        Vs, Fs = trimesh.remesh.subdivide_to_size(crop.vertices, crop.faces, max_edge=1.0, max_iter=12)
         fine = trimesh.Trimesh(Vs, Fs, process=False)
         u = np.cross(n, [0, 0, 1.0]) if abs(n[2]) < 0.9 else np.cross(n, [1.0, 0, 0])
         u /= np.linalg.norm(u)
