@@ -26,7 +26,7 @@ import heads as heads_mod  # noqa: E402
 import table  # noqa: E402
 from markups import read_points_mm  # noqa: E402
 from measure import Outline, measure  # noqa: E402
-from run_cli import outcome, run_case  # noqa: E402
+from run_cli import is_internal, outcome, run_case  # noqa: E402
 from surface import load_mm  # noqa: E402
 
 # The quick subset: cheap, and between them they touch every rule (a cheek, a small site, loops
@@ -85,6 +85,8 @@ def evaluate(case, run, inputs, closed_by_kind):
     row = {k: case.get(k) for k in ("id", "set", "head", "kind", "volume_cm3", "markers_n", "variant")}
     o, msg = outcome(run)
     rep = run["report"] or {}
+    if o == "hang":
+        msg = f"no answer in {run['wall_s']:.0f} s"
     row.update(outcome=o, message=msg, cause=table.cause_of(msg) if o != "success" else "",
                status=rep.get("status", ""), wall_s=run["wall_s"], iterations=rep.get("iterations"),
                reported_cm3=rep.get("injected_cm3"))
@@ -106,6 +108,12 @@ def main():
     a = parse()
     if a.from_rows:
         rows = [json.loads(line) for line in open(a.from_rows) if line.strip()]
+        for r in rows:   # rows saved by an older classification
+            if r["outcome"] == "refused" and is_internal(r.get("message", "")):
+                r.update(outcome="crash", message="internal error: " + r["message"])
+                r["cause"] = table.cause_of(r["message"])
+            if r["outcome"] == "hang" and not r.get("message"):
+                r.update(message=f"no answer in {r['wall_s']:.0f} s", cause=f"no answer in # s")
         return report(a, rows)
     sets = ["random", "sites", "open"] if a.set == "all" else [a.set]
     if a.quick:

@@ -33,6 +33,15 @@ def run_case(cli, case, out_dir, timeout_s=60.0):
             "out": out_dir, "cmd": cmd}
 
 
+# Messages that are a C++ exception's own text, not a cause a surgeon can act on: a crash.
+INTERNAL = ("Segmentation", "Aborted", "terminate called", "std::", "bad_alloc", "unordered_map::at", "map::at",
+            "vector::_M_range_check", "basic_string", "out_of_range")
+
+
+def is_internal(message: str) -> bool:
+    return any(w in (message or "") for w in INTERNAL)
+
+
 def outcome(run):
     """success | refused (non-zero exit or error status, with a message) | crash | hang.
     A success can still be wrong: that is for the measurements to say."""
@@ -52,6 +61,6 @@ def outcome(run):
         return "crash", "exit 0 without report.json"
     if not msg:
         return "crash", f"exit {rc} without a message"
-    if any(w in msg for w in ("Segmentation", "Aborted", "terminate called", "std::bad_alloc")):
-        return "crash", msg
+    if is_internal(msg):
+        return "crash", f"internal error: {msg}"
     return "refused", msg

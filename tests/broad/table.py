@@ -49,10 +49,16 @@ def print_table(rows, out):
 
 
 def summary(rows):
-    """Per set: counts and the worst numbers."""
+    """Per set and head ("sites/shared"), and per set over both heads ("sites/all"): counts and
+    the worst numbers."""
     out = {}
+    groups = []
     for s in sorted({r["set"] for r in rows}):
-        rs = [r for r in rows if r["set"] == s]
+        hs = sorted({r["head"] for r in rows if r["set"] == s})
+        groups += [(f"{s}/{h}", [r for r in rows if r["set"] == s and r["head"] == h]) for h in hs]
+        if len(hs) > 1:
+            groups.append((f"{s}/all", [r for r in rows if r["set"] == s]))
+    for s, rs in groups:
         ok = [r for r in rs if r["outcome"] == "success"]
         val = lambda k: np.array([r[k] for r in ok if r.get(k) is not None and np.isfinite(r[k])])  # noqa: E731
         err = val("vol_err_pct")
