@@ -49,6 +49,8 @@ def parse():
     p.add_argument("--csv-dir", default=os.path.join(heads_mod.REPO, "docs", "benchmarks"))
     p.add_argument("--no-csv", action="store_true")
     p.add_argument("--only", default="", help="comma-separated case ids (substring match)")
+    p.add_argument("--remeasure", action="store_true", help="measure the exports of the last run in --work "
+                                                              "again (rows.jsonl, cases.json) without running the CLI")
     p.add_argument("--from-rows", default="", help="print the table, CSV and checks of a saved rows.jsonl "
                                                    "(a run's WORK/rows.jsonl) instead of running")
     return p.parse_args()
@@ -106,6 +108,8 @@ def evaluate(case, run, inputs, closed_by_kind):
 
 def main():
     a = parse()
+    if a.remeasure:
+        return remeasure(a)
     if a.from_rows:
         rows = [json.loads(line) for line in open(a.from_rows) if line.strip()]
         for r in rows:   # rows saved by an older classification
@@ -160,6 +164,27 @@ def main():
             print(f"  {row['id']:<44} {row['outcome']:<8} {row.get('status', ''):<11} "
                   f"err {row.get('vol_err_pct', float('nan')):+9.3f} %  leak {row.get('leak_vertices', '-')!s:>5}  "
                   f"{row['wall_s']:5.1f} s  {row.get('message', '')[:80]}", flush=True)
+    return report(a, rows)
+
+
+def remeasure(a):
+    """The measurements of a finished run again, from its exports (after a change to measure.py)."""
+    cases = {c["id"]: c for c in json.load(open(os.path.join(a.work, "cases.json")))}
+    old = [json.loads(line) for line in open(os.path.join(a.work, "rows.jsonl")) if line.strip()]
+    inputs, closed_by_kind, rows = Inputs(), {}, []
+    for r in sorted(old, key=lambda r: {"sites": 0, "random": 1, "open": 2}[r["set"]]):
+        case = cases[r["id"]]
+        out = os.path.join(a.work, "out", case["id"])
+        run = {"hung": r["outcome"] == "hang", "rc": 0 if r["outcome"] == "success" else 1,
+               "stderr": r.get("message", ""), "wall_s": r["wall_s"], "out": out,
+               "report": json.load(open(os.path.join(out, "report.json"))) if r["outcome"] == "success" else None}
+        row = evaluate(case, run, inputs, closed_by_kind) if r["outcome"] == "success" else r
+        if case["set"] == "sites" and row["outcome"] == "success":
+            closed_by_kind[(case["head"], case["kind"])] = case
+        rows.append(row)
+    with open(os.path.join(a.work, "rows.jsonl"), "w") as f:
+        for row in rows:
+            f.write(json.dumps(row, default=float) + "\n")
     return report(a, rows)
 
 

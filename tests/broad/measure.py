@@ -43,11 +43,22 @@ def face_normals(V, F):
     return n / np.where(ln > 0, ln, 1)
 
 
+# Half-width of the wall along the curve: wider than the fine faces (<= 1 mm, centre within 0.67 mm
+# of any of its points) and than the curve's straight steps across the coarse scan's creases.
+WALL_MM = 1.5
+
+
 class Outline:
-    """The smooth surface curve through the markers and what it encloses on the input surface,
-    found on a finely subdivided crop: faces whose centres project into the curve on its mean
-    plane, in connected pieces that reach the curve (so a surface behind the region is not
-    counted)."""
+    """The smooth surface curve through the markers and what it encloses on the input surface, on
+    a finely subdivided crop (edges <= 1 mm) of the input around the curve.
+
+    Enclosed, topologically: the faces within WALL_MM of the curve form a wall (every face the curve
+    crosses is in it); the pieces of the rest that do not reach the crop's outer cut are the enclosed
+    side (a hole of the scan or a slit inside the outline does not make a piece outside), plus half
+    the wall. Where no piece is enclosed (the curve does not separate the crop) the fallback is a
+    projection: faces
+    whose centres project into the curve on its mean plane, in pieces that reach the curve.
+    `method` says which was used."""
 
     def __init__(self, mesh_mm, markers_mm):
         self.curve, self.snapped = surface_curve(mesh_mm, markers_mm)
@@ -57,29 +68,50 @@ class Outline:
         self.centre, self.radius = c0, r
         n = local_normal(mesh_mm, c0, radius_mm=r)
         self.normal = n
-        near = (np.linalg.norm(mesh_mm.vertices[mesh_mm.faces] - c0, axis=2) < 1.5 * r + 5).any(1)
+        reach = 1.5 * r + 5
+        near = (np.linalg.norm(mesh_mm.vertices[mesh_mm.faces] - c0, axis=2) < reach).any(1)
         crop = mesh_mm.submesh([np.flatnonzero(near)], append=True)
         Vs, Fs = trimesh.remesh.subdivide_to_size(crop.vertices, crop.faces, max_edge=1.0, max_iter=12)
         fine = trimesh.Trimesh(Vs, Fs, process=False)
-        u = np.cross(n, [0, 0, 1.0]) if abs(n[2]) < 0.9 else np.cross(n, [1.0, 0, 0])
-        u /= np.linalg.norm(u)
-        v = np.cross(n, u)
-        to2d = lambda P: np.c_[(P - c0) @ u, (P - c0) @ v]  # noqa: E731
         cen = fine.triangles_center
-        inside = Path(to2d(self.curve)).contains_points(to2d(cen))
-        inside &= fine.face_normals @ n > -0.5
-        keep = np.zeros(len(Fs), bool)
-        if inside.any():
-            idx = np.flatnonzero(inside)
-            adj = fine.face_adjacency
-            both = inside[adj[:, 0]] & inside[adj[:, 1]]
-            labels = trimesh.graph.connected_component_labels(adj[both], node_count=len(Fs))
-            near_curve = self.curve_tree.query(cen[idx])[0] < 1.5
-            good = np.unique(labels[idx[near_curve]])
-            keep = inside & np.isin(labels, good)
+        area = fine.area_faces
+        adj = fine.face_adjacency
+        wall = self.curve_tree.query(cen, distance_upper_bound=WALL_MM)[0] < WALL_MM
+        border_edges = trimesh.grouping.group_rows(fine.edges_sorted, require_count=1)
+        border_v = np.zeros(len(Vs), bool)
+        border_v[fine.edges_sorted[border_edges].ravel()] = True
+        # only the crop's own cut counts (its vertices are all beyond `reach`): a border nearer the
+        # curve is a hole of the scan or a surface entering a slit (eyelids, lips), not the outside
+        border_v &= np.linalg.norm(Vs - c0, axis=1) > reach - 1e-6
+        free = ~wall
+        both = free[adj[:, 0]] & free[adj[:, 1]]
+        labels = trimesh.graph.connected_component_labels(adj[both], node_count=len(Fs))
+        touches = np.zeros(labels.max() + 1, bool)
+        touches[labels[border_v[Fs].any(1)]] = True
+        enclosed = free & ~touches[labels]
+        if enclosed.any():
+            self.method = "topology"
+            keep = enclosed
+            self.area_mm2 = float(area[enclosed].sum() + 0.5 * area[wall].sum())
+            keep = keep | wall   # for the inside test, the wall counts as inside
+        else:
+            self.method = "projection"
+            u = np.cross(n, [0, 0, 1.0]) if abs(n[2]) < 0.9 else np.cross(n, [1.0, 0, 0])
+            u /= np.linalg.norm(u)
+            v = np.cross(n, u)
+            to2d = lambda P: np.c_[(P - c0) @ u, (P - c0) @ v]  # noqa: E731
+            inside = Path(to2d(self.curve)).contains_points(to2d(cen))
+            inside &= fine.face_normals @ n > -0.5
+            keep = np.zeros(len(Fs), bool)
+            if inside.any():
+                idx = np.flatnonzero(inside)
+                both = inside[adj[:, 0]] & inside[adj[:, 1]]
+                lab = trimesh.graph.connected_component_labels(adj[both], node_count=len(Fs))
+                near_curve = self.curve_tree.query(cen[idx])[0] < 1.5
+                keep = inside & np.isin(lab, np.unique(lab[idx[near_curve]]))
+            self.area_mm2 = float(area[keep].sum())
         self.fine_tree = cKDTree(cen)
         self.fine_inside = keep
-        self.area_mm2 = float(fine.area_faces[keep].sum())
 
     def inside(self, P):
         """#P bool: on the enclosed side (nearest fine face within 1.5 mm is enclosed)."""
@@ -112,6 +144,7 @@ def measure(case, inp_mm, outline, out_dir):
     m["injected_cm3"] = dv
     m["vol_err_pct"] = 100.0 * (dv - case["volume_cm3"]) / case["volume_cm3"]
     m["area_indep_cm2"] = outline.area_mm2 / 100.0
+    m["area_method"] = outline.method
 
     # before positions of every result vertex: the input's, or the region's closed model's
     rb = trimesh.load(f"{out_dir}/region-before.ply", process=False, force="mesh")

@@ -33,4 +33,13 @@ def surface_curve(mesh, markers_mm, spacing_mm=0.25):
     length = np.linalg.norm(np.diff(np.vstack([coarse, coarse[:1]]), axis=0), axis=1).sum()
     per = max(8, int(np.ceil(length / spacing_mm / len(snapped))))
     curve, _, _ = closest(mesh, catmull_rom_closed(snapped, per))
-    return curve, snapped
+    # The closest point jumps across creases of a coarse scan (gaps up to a few mm): fill them with
+    # straight steps, so that the curve is a gap-free polyline (a wall the area test cannot leak
+    # through) lying on or just beside the surface.
+    nxt = np.roll(curve, -1, axis=0)
+    gaps = np.linalg.norm(nxt - curve, axis=1)
+    out = []
+    for p, q, g in zip(curve, nxt, gaps):
+        k = max(1, int(np.ceil(g / spacing_mm)))
+        out.append(p + np.outer(np.arange(k) / k, q - p))
+    return np.vstack(out), snapped

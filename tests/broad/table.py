@@ -14,7 +14,7 @@ COLUMNS = [  # (key, header, format)
     ("min_angle_before_deg", "angB", "{:.2f}"), ("min_angle_after_deg", "angA", "{:.2f}"),
     ("bnd_to_curve_max_mm", "bnd", "{:.2f}"), ("rim_slope_median_deg", "rim°", "{:.1f}"),
     ("max_inward_mm", "inward", "{:.2f}"), ("disp_over_cap", "d/cap", "{:.2f}"),
-    ("closed_diff_mm", "vsClosed", "{:.3f}"),
+    ("area_method", "A_how", "{}"), ("closed_diff_mm", "vsClosed", "{:.3f}"),
     ("wall_s", "wall", "{:.1f}"), ("iterations", "iters", "{}"), ("cause", "cause", "{}"),
 ]
 
