@@ -111,13 +111,7 @@ def main():
     if a.remeasure:
         return remeasure(a)
     if a.from_rows:
-        rows = [json.loads(line) for line in open(a.from_rows) if line.strip()]
-        for r in rows:   # rows saved by an older classification
-            if r["outcome"] == "refused" and is_internal(r.get("message", "")):
-                r.update(outcome="crash", message="internal error: " + r["message"])
-                r["cause"] = table.cause_of(r["message"])
-            if r["outcome"] == "hang" and not r.get("message"):
-                r.update(message=f"no answer in {r['wall_s']:.0f} s", cause=f"no answer in # s")
+        rows = upgrade([json.loads(line) for line in open(a.from_rows) if line.strip()])
         return report(a, rows)
     sets = ["random", "sites", "open"] if a.set == "all" else [a.set]
     if a.quick:
@@ -167,10 +161,21 @@ def main():
     return report(a, rows)
 
 
+def upgrade(rows):
+    """Rows saved by an older outcome classification, classified as today."""
+    for r in rows:
+        if r["outcome"] == "refused" and is_internal(r.get("message", "")):
+            r.update(outcome="crash", message="internal error: " + r["message"])
+            r["cause"] = table.cause_of(r["message"])
+        if r["outcome"] == "hang" and not r.get("message"):
+            r.update(message=f"no answer in {r['wall_s']:.0f} s", cause="no answer in # s")
+    return rows
+
+
 def remeasure(a):
     """The measurements of a finished run again, from its exports (after a change to measure.py)."""
     cases = {c["id"]: c for c in json.load(open(os.path.join(a.work, "cases.json")))}
-    old = [json.loads(line) for line in open(os.path.join(a.work, "rows.jsonl")) if line.strip()]
+    old = upgrade([json.loads(line) for line in open(os.path.join(a.work, "rows.jsonl")) if line.strip()])
     inputs, closed_by_kind, rows = Inputs(), {}, []
     for r in sorted(old, key=lambda r: {"sites": 0, "random": 1, "open": 2}[r["set"]]):
         case = cases[r["id"]]
