@@ -101,8 +101,8 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
     for (Eigen::Index i = 0; i < std::min(prepared.input.vertexCount(), r.meshDm.vertexCount()); ++i) {
         const double moveMm = units::dmToMm((r.meshDm.V.row(i) - prepared.input.V.row(i)).norm());
         r.displacementMm[static_cast<std::size_t>(i)] = moveMm;
-        maxMoveMm = std::max(maxMoveMm, moveMm);
     }
+    maxMoveMm = *std::max_element(r.displacementMm.begin(), r.displacementMm.end());
     const double afterM3 = geometry::signedVolume(r.closedAfterM);
     r.report["volume_after_cm3"] = units::m3ToCm3(afterM3);
     r.report["injected_cm3"] = units::m3ToCm3(afterM3 - setup.v0M3) + prepared.refinementVolumeCm3;

@@ -17,7 +17,9 @@ namespace {
 PreparedRegion capRegion() {
     std::vector<Marker> markers;
     for (const Vec3& p : test::capRing(25.0, 8)) markers.push_back({"", p});
-    return prepareRegion("sphere", test::sphereDm(4), markers, 1.5 * 3, 5.0);  // edge 4.5 mm on a 1 dm sphere
+    Parameters params;
+    params.targetEdgeMm = 1.5 * 3;  // edge 4.5 mm on a 1 dm sphere
+    return prepareRegion("sphere", test::sphereDm(4), markers, params);
 }
 
 }  // namespace
