@@ -5,6 +5,8 @@ code. Everything in mm, mm^2 (reported cm^2), mm^3 (reported cm^3), degrees.
 result.ply holds the input's vertices first (same indices), new vertices appended; it is in the
 input file's unit. region-before/after.ply are the region's closed model (skin patch + closing) in
 metres, same vertex order and faces in both."""
+import json
+
 import numpy as np
 import trimesh
 from matplotlib.path import Path
@@ -152,50 +154,75 @@ def measure(case, inp_mm, outline, out_dir):
     Rb, Ra = np.asarray(rb.vertices) * 1000.0, np.asarray(ra.vertices) * 1000.0
     d, j = cKDTree(Ra).query(Vr)
     matched = d < 1e-6 * max(1.0, np.abs(Vr).max())
+    # Before = the simulated patch's rest (region-before.ply) where the result vertex is in the
+    # patch, else the result itself (it did not move in the run; a remeshed rim may have slid a
+    # scan vertex along the surface before the run, which `off` below measures).
     Pb = Vr.copy()
-    Pb[:nV] = Vin
-    new = np.arange(len(Vr)) >= nV
-    Pb[new & matched] = Rb[j[new & matched]]
+    Pb[matched] = Rb[j[matched]]
     # the region's skin faces: the closed model's faces whose vertices are all result vertices
     in_result = np.zeros(len(Ra), bool)
     in_result[j[matched]] = True
     skin = in_result[ra.faces].all(1)
     skinF = np.asarray(ra.faces)[skin]
-    m["area_module_cm2"] = float(trimesh.triangles.area(Rb[skinF]).sum()) / 100.0
-    edges = np.sort(np.vstack([skinF[:, [0, 1]], skinF[:, [1, 2]], skinF[:, [2, 0]]]), axis=1)
-    uniq, cnt = np.unique(edges, axis=0, return_counts=True)
-    bnd = uniq[cnt == 1]
+    report = json.load(open(f"{out_dir}/report.json"))
+    loop_mm = report.get("region", {}).get("outline_loop_mm")
+    if loop_mm:
+        # The closed model is the patch (region + feathering band): the outline is inside it,
+        # and the module states where (its loop, mm, in the model's frame, as Vr here).
+        m["area_module_cm2"] = float(report.get("area_cm2", np.nan))
+        L = np.asarray(loop_mm, float)
+        bp = np.vstack([L, 0.5 * (L + np.roll(L, -1, axis=0))])
+        bnd = [1]
+    else:
+        m["area_module_cm2"] = float(trimesh.triangles.area(Rb[skinF]).sum()) / 100.0
+        edges = np.sort(np.vstack([skinF[:, [0, 1]], skinF[:, [1, 2]], skinF[:, [2, 0]]]), axis=1)
+        uniq, cnt = np.unique(edges, axis=0, return_counts=True)
+        bnd = uniq[cnt == 1]
+        if len(bnd):
+            bp = np.vstack([Rb[bnd[:, 0]], 0.5 * (Rb[bnd[:, 0]] + Rb[bnd[:, 1]])])
     if len(bnd):
-        bp = np.vstack([Rb[bnd[:, 0]], 0.5 * (Rb[bnd[:, 0]] + Rb[bnd[:, 1]])])
         db = outline.distance(bp)
         m["bnd_to_curve_max_mm"] = float(db.max())
         m["bnd_to_curve_mean_mm"] = float(db.mean())
         m["curve_to_bnd_max_mm"] = float(cKDTree(bp).query(outline.curve)[0].max())
 
     disp = np.linalg.norm(Vr - Pb, axis=1)
+    # How far each result vertex is off the input surface: a remeshed rim may slide the scan's
+    # vertices along the surface (a move nobody sees), so "moved" means "left the surface".
+    off = np.zeros(len(Vr))
+    cand = np.flatnonzero(disp > 1e-6)
+    if len(cand):
+        off[cand] = trimesh.proximity.closest_point(inp_mm, Vr[cand])[1]
+    feather = float(report.get("region", {}).get("feather_mm", 0.0))
     dist = outline.distance(Pb)
     ins = outline.inside(Pb)
-    moved = disp > 0.05
-    leak = moved & (dist > 3.0) & ~ins
+    moved = off > 0.05
+    # the feathering band (skin outside the outline that moves with the graft, report's
+    # feather_mm) belongs to the result; a leak is beyond it
+    leak = moved & (dist > 3.0 + feather) & ~ins
     varea = np.zeros(len(Vr))
     fa = trimesh.triangles.area(Pb[Fr])
     for k in range(3):
         np.add.at(varea, Fr[:, k], fa / 3.0)
     m["leak_vertices"] = int(leak.sum())
     m["leak_area_cm2"] = float(varea[leak].sum()) / 100.0
-    out = ~ins & (dist > 1.0)
-    m["max_disp_outside_mm"] = float(disp[out].max()) if out.any() else 0.0
+    out = ~ins & (dist > 1.0 + feather)
+    m["max_disp_outside_mm"] = float(off[out].max()) if out.any() else 0.0
 
     # region + a 2 mm ring: result faces touching the module's region, enclosed, or near the curve
     cen_b = Pb[Fr].mean(1)
+    # (the closed model's vertices: region-*.ply also carry unreferenced fixed vertices, the ring
+    # of unmoved skin the tissue model's bending is clamped to)
+    used = np.zeros(len(Ra), bool)
+    used[np.asarray(ra.faces).ravel()] = True
     region_v = np.zeros(len(Vr), bool)
-    region_v[np.flatnonzero(matched)] = True
+    region_v[np.flatnonzero(matched)[used[j[matched]]]] = True
     sel = region_v[Fr].any(1) | outline.inside(cen_b) | (outline.distance(cen_b) < 2.0)
     m["min_angle_before_deg"] = float(min_angles_deg(Pb, Fr[sel]).min()) if sel.any() else np.nan
     m["min_angle_after_deg"] = float(min_angles_deg(Vr, Fr[sel]).min()) if sel.any() else np.nan
 
     # the rim: faces that moved, within 3 mm of a vertex that did not
-    mv = disp > 1e-6
+    mv = off > 1e-4
     moved_f = mv[Fr].any(1)
     still = np.flatnonzero(~mv & np.isin(np.arange(len(Vr)), Fr[moved_f]))
     if moved_f.any() and len(still):

@@ -54,11 +54,12 @@ PreparedRegion prepareRegion(const std::string& modelId, const TriMesh& surfaceD
         if (coarse.triangles.empty()) throw RegionProblem("the markers enclose no part of the surface (empty region)");
         poll(cancel);
         const double edgeDm = units::mmToDm(targetEdgeMm);
-        // A clean rim: the region and a ring that holds the feathering band remeshed to the
+        // A clean rim: the region and a ring that holds the feathering band and the row of
+        // triangles beyond it (the tissue model's bending is clamped to them) remeshed to the
         // target edge, angles >= 20°; the scan outside stays as it was.
         geometry::RemeshBandOptions remesh;
         remesh.targetEdge = edgeDm;
-        remesh.ringWidth = units::mmToDm(params.featherMm) + edgeDm;
+        remesh.ringWidth = units::mmToDm(params.featherMm) + 2.0 * edgeDm;
         remesh.inputVertexCount = static_cast<int>(surfaceDm.vertexCount());
         geometry::RemeshBandStats remeshStats;
         out.region = geometry::remeshBand(coarse, remesh, &remeshStats);
@@ -96,7 +97,15 @@ PreparedRegion prepareRegion(const std::string& modelId, const TriMesh& surfaceD
 }
 
 Json regionStats(const PreparedRegion& p) {
-    return Json{{"model_id", p.modelId},
+    // Where the outline ended up (mm, the model's frame), for anyone checking it against the
+    // markers: the patch's closed model ends at the feathering band's rim, not at the outline.
+    Json loop = Json::array();
+    for (int v : p.region.boundaryLoop) {
+        const Vec3 x = p.region.surface.V.row(v).transpose();
+        loop.push_back({units::dmToMm(x.x()), units::dmToMm(x.y()), units::dmToMm(x.z())});
+    }
+    return Json{{"outline_loop_mm", loop},
+                {"model_id", p.modelId},
                 {"area_cm2", p.areaCm2},
                 {"vertices", p.region.vertices.size()},
                 {"triangles", p.region.triangles.size()},
