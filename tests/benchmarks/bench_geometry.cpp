@@ -10,6 +10,7 @@
 #include "planner/geometry/area.h"
 #include "planner/geometry/bvh.h"
 #include "planner/geometry/closing.h"
+#include "planner/geometry/grow_region.h"
 #include "planner/geometry/markups.h"
 #include "planner/geometry/refine_region.h"
 #include "planner/geometry/region.h"
@@ -170,6 +171,34 @@ void BM_RemeshBandPhantomCheek(benchmark::State& state) { remeshPhantom(state, f
 void BM_RemeshBandPhantomEllipse40(benchmark::State& state) { remeshPhantom(state, true); }
 BENCHMARK(BM_RemeshBandPhantomCheek)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RemeshBandPhantomEllipse40)->Unit(benchmark::kMillisecond);
+
+// The region preparation as the module runs it on the shared head's cheek (1 unit = 50 mm):
+// the smooth outline (spline along the polygon's surface paths) cut in, the rim remeshed to
+// 1.5 mm with a 7 mm ring (4 mm feathering band + 2 edges), the band grown, the patch closed.
+// Target: the whole preparation under 0.5 s.
+void BM_SmoothRegionPreparationHeadCheek(benchmark::State& state) {
+    const Fixture* f = fixture();
+    if (!f) {
+        state.SkipWithError("the shared head scan is not available");
+        return;
+    }
+    const auto markers = snapToSurface(f->raw, f->positions, 1.0 / 50.0, f->labels);
+    RegionOptions outline;
+    outline.spacing = 1.5 / 50.0;
+    outline.mmPerUnit = 50.0;
+    RemeshBandOptions remesh;
+    remesh.targetEdge = 1.5 / 50.0;
+    remesh.ringWidth = 7.0 / 50.0;
+    remesh.inputVertexCount = static_cast<int>(f->raw.vertexCount());
+    for (auto _ : state) {
+        const Region region = buildRegion(f->raw, markers, outline);
+        const Region remeshed = remeshBand(region, remesh);
+        const GrownRegion grown = growRegion(remeshed, 4.0 / 50.0);
+        benchmark::DoNotOptimize(closeRegion(grown.patch, Closing::Fan));
+        state.counters["patch_vertices"] = static_cast<double>(grown.patch.vertices.size());
+    }
+}
+BENCHMARK(BM_SmoothRegionPreparationHeadCheek)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,11 +1,11 @@
 # The broad sets' cheap subset (tests/broad/broad_sets.py --quick): real planner-cli runs measured
 # by Python (numpy, scipy, trimesh: scripts/install-deps.sh). Registered only where those import.
-#   broad_sets_quick          --check base: must pass on main today (no crash, hang, refusal without
-#                             a message, or closed-head volume > 0.1 % off).
-#   broad_sets_quick_issue10  --check issue10: issue 10's "done when" (no leak, open heads within
-#                             0.1 %, min angle >= 20°/10°, boundary on the smooth outline). FAILS on
-#                             main today by design; DISABLED until the fixes land: the lead removes
-#                             the DISABLED property when they do.
+#   broad_sets_quick          --check regions: no crash, hang, refusal without a message, leak, or
+#                             volume > 0.1 % off (open heads too); the sets' success rates.
+#   broad_sets_quick_issue10  --check issue10: all of issue 10's "done when" (also min angle >= 20°/10°
+#                             everywhere, boundary within 0.5 mm of the smooth outline, open = closed
+#                             within 0.1 mm). Still FAILS on the shared head's rim angles; DISABLED
+#                             until it passes.
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   message(STATUS "broad sets: no python3, broad_sets_quick not registered")
@@ -18,9 +18,9 @@ if(NOT _broad_py EQUAL 0)
                  "broad_sets_quick not registered")
   return()
 endif()
-foreach(level base issue10)
+foreach(level regions issue10)
   set(_name broad_sets_quick)
-  if(NOT level STREQUAL "base")
+  if(NOT level STREQUAL "regions")
     set(_name broad_sets_quick_${level})
   endif()
   add_test(NAME ${_name}

@@ -2,7 +2,10 @@
 
   base     must hold on main today: nothing crashes or hangs, every refusal names its cause, and a
            success on a CLOSED head injects the requested volume within 0.1 %.
-  issue10  the 'done when' of issue 10, expected to FAIL on main today (polygon outline, sliver rim,
+  regions  base, and what the smooth outline, the hole and leak refusals and the closed-patch
+           volumes brought: no leak, every success within 0.1 % on open heads too, >= 90 % of the
+           random loops and all sites succeed (the CTest subset runs at this level).
+  issue10  the whole 'done when' of issue 10, which still FAILS (it did on main before the regions work) (polygon outline, sliver rim,
            leaks, whole-model volumes on open scans); the lead switches it on as the fixes land:
            no leak; every success within 0.1 % also on open heads; >= 90 % of the random loops and
            all sites succeed; open results match the closed head's within 0.1 mm; min angle of the
@@ -11,7 +14,7 @@
 Each failure is one line naming the case and the rule."""
 import numpy as np
 
-LEVELS = ("none", "base", "issue10")
+LEVELS = ("none", "base", "regions", "issue10")
 
 
 def _f(r, k):
@@ -35,13 +38,15 @@ def failures(rows, level):
         closed = r.get("variant", "closed") == "closed"
         if err is None:
             out.append(f"{r['id']}: success but the volume could not be measured")
-        elif abs(err) > 0.1 and (closed or level == "issue10"):
+        elif abs(err) > 0.1 and (closed or level != "base"):
             out.append(f"{r['id']}: success with the volume {err:+.3f} % off the request")
-        if level != "issue10":
+        if level == "base":
             continue
         if (r.get("leak_vertices") or 0) > 0:
             out.append(f"{r['id']}: leak, {r['leak_vertices']} vertices moved > 3 mm outside the outline "
                        f"(max {r.get('max_disp_outside_mm', 0):.2f} mm)")
+        if level != "issue10":
+            continue
         a_b, a_a = _f(r, "min_angle_before_deg"), _f(r, "min_angle_after_deg")
         if a_b is not None and a_b < 20.0:
             out.append(f"{r['id']}: min angle before {a_b:.2f}° < 20°")
@@ -53,7 +58,7 @@ def failures(rows, level):
         c = _f(r, "closed_diff_mm")
         if c is not None and c > 0.1:
             out.append(f"{r['id']}: result differs from the closed head's by {c:.3f} mm (> 0.1 mm)")
-    if level == "issue10":
+    if level != "base":
         for s, need in (("random", 0.9), ("sites", 1.0)):
             rs = [r for r in rows if r["set"] == s]
             if rs:

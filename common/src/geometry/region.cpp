@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -247,6 +248,12 @@ void validateMarkers(const TriMesh& surface, const std::vector<SurfacePoint>& ma
 // by the edge path where the section cannot be walked. Smooth samples that land on one vertex
 // are merged (two markers on one vertex are the surgeon's to fix). Throws RegionError for a
 // loop that crosses or touches itself.
+double walkLength(const std::vector<PathPoint>& walk) {
+    double length = 0;
+    for (size_t k = 1; k < walk.size(); ++k) length += (walk[k].position - walk[k - 1].position).norm();
+    return length;
+}
+
 struct CutLoop {
     std::vector<int> loop;          // closed vertex loop, first not repeated
     std::vector<size_t> segmentOf;  // marker segment of every loop vertex
@@ -300,7 +307,11 @@ CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<Ou
         const Vec3 normal = triangleNormal(surface, pointTriangle[i]) + triangleNormal(surface, pointTriangle[j]);
         std::vector<PathPoint> walk;
         std::vector<int> segment;
-        if (detail::planePath(mesh, a, b, normal, onPlane, walk)) {
+        // A plane section can run far round the model before it reaches b (a fold, the nose):
+        // between close smooth samples that is never meant, and the short edge path is.
+        const double chord = (mesh.V[static_cast<size_t>(b)] - mesh.V[static_cast<size_t>(a)]).norm();
+        if (detail::planePath(mesh, a, b, normal, onPlane, walk) &&
+            (!smooth || walkLength(walk) <= 3.0 * chord + 2.0 * h)) {
             for (const auto& p : walk) {
                 if (p.vertex >= 0) {
                     segment.push_back(p.vertex);
@@ -354,6 +365,32 @@ CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<Ou
     return out;
 }
 
+// The cut must follow the curve it was laid along: a vertex of it farther than `tolerance` from
+// every curve point means a section ran off round a fold or a thin part, and the region it
+// would enclose is not the one outlined (a leak). Throws RegionError naming the markers.
+void checkCutFollowsCurve(const EditableMesh& mesh, const CutLoop& cut, double tolerance, double mmPerUnit, size_t count) {
+    double worst = 0;
+    size_t worstAt = 0;
+    for (size_t k = 0; k < cut.loop.size(); ++k) {
+        const Vec3& x = mesh.V[static_cast<size_t>(cut.loop[k])];
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Vec3& c : cut.curve) nearest = std::min(nearest, (c - x).squaredNorm());
+        if (nearest > worst) {
+            worst = nearest;
+            worstAt = k;
+        }
+    }
+    worst = std::sqrt(worst);
+    if (worst <= tolerance) return;
+    const size_t s = cut.segmentOf[worstAt];
+    char away[64];
+    if (mmPerUnit > 0) std::snprintf(away, sizeof away, "%.0f mm", worst * mmPerUnit);
+    else std::snprintf(away, sizeof away, "%.3g model units", worst);
+    throw RegionError("The outline cannot follow the curve from " + markerName(s) + " to " + markerName((s + 1) % count) +
+                      " on this surface (it would run " + away +
+                      " away from it, round a fold or a thin part): add a marker between them or move them.");
+}
+
 // The polygon outline's paths on the surface, marker to marker (each from its marker to the
 // next, both included): the base the smooth curve is laid along.
 std::vector<std::vector<Vec3>> polygonPaths(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
@@ -384,19 +421,29 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
     if (!smooth) {
         for (size_t i = 0; i < count; ++i) points.push_back({markers[i], static_cast<int>(i)});
     } else {
-        const double spacing = options.spacing > 0 ? options.spacing : meanEdgeLength(surface);
+        const double spacing = options.spacing > 0 ? options.spacing : meanEdgeLength(surface);  // (as below)
         const TriangleBvh bvh(surface);
         try {
-            points = smoothOutlineAlong(bvh, markers, polygonPaths(surface, markers), spacing);
+            const auto paths = polygonPaths(surface, markers);
+            for (size_t i = 0; i < paths.size(); ++i) {
+                double length = 0;
+                for (size_t k = 1; k < paths[i].size(); ++k) length += (paths[i][k] - paths[i][k - 1]).norm();
+                const double chord = (markers[(i + 1) % count].position - markers[i].position).norm();
+                if (length > 2.0 * chord + 4.0 * meanEdgeLength(surface))
+                    throw RegionError("a polygon path wanders");  // not a base to lay the curve along
+            }
+            points = smoothOutlineAlong(bvh, markers, paths, spacing);
         } catch (const RegionError&) {
             points = smoothOutline(bvh, markers, spacing);  // no polygon to lay it along: project the spline alone
         }
     }
     EditableMesh mesh(surface);
-    CutLoop cut0 = cutLoop(mesh, surface, points, count, smooth, options.spacing > 0 ? options.spacing : meanEdgeLength(surface));
+    const double spacing = options.spacing > 0 ? options.spacing : meanEdgeLength(surface);
+    CutLoop cut0 = cutLoop(mesh, surface, points, count, smooth, spacing);
     std::vector<int>& loop = cut0.loop;
     const int edgePathSegments = cut0.edgePathSegments;
     std::vector<Vec3>& curve = cut0.curve;
+    if (smooth) checkCutFollowsCurve(mesh, cut0, spacing + 2.0 * meanEdgeLength(surface), options.mmPerUnit, count);
 
     // The two sides of the outline: triangles holding an outline edge forwards (left) or
     // backwards (right), grown over every edge that is not on the outline.
