@@ -31,3 +31,17 @@ if [ -f "$panel/package.json" ] && [ ! -d "$panel/node_modules/playwright-core" 
   echo "== npm install (panel tests)"
   (cd "$panel" && npm install --no-audit --no-fund --silent)
 fi
+
+# The accuracy oracle (tests/benchmarks/fem_oracle, Python): numpy and scipy; scikit-sparse
+# (CHOLMOD) makes its solves several times faster. 0.4.16 is the last release that builds against
+# Debian 12's SuiteSparse 5 (0.5 needs SuiteSparse 7).
+if ! python3 -c "import numpy, scipy, sksparse" >/dev/null 2>&1; then
+  echo "== pip install (fem oracle)"
+  if ! python3 -m pip --version >/dev/null 2>&1; then
+    sudo_cmd=""
+    [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+    DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq python3-pip python3-dev >/dev/null
+  fi
+  python3 -m pip install -q --break-system-packages numpy scipy "scikit-sparse==0.4.16" ||
+    python3 -m pip install -q --break-system-packages numpy scipy
+fi

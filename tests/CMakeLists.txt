@@ -19,6 +19,14 @@ planner_add_test_dir(common_geometry_tests ${CMAKE_CURRENT_SOURCE_DIR}/common/ge
 planner_add_test_dir(common_physics_tests ${CMAKE_CURRENT_SOURCE_DIR}/common/physics planner_common planner_test_support)
 planner_add_test_dir(wrappers_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/wrappers planner_io planner_test_support)
 add_subdirectory(host)
+# The accuracy oracle's own check (Python: numpy, scipy; scripts/install-deps.sh installs them): a
+# flat layer with a circular pocket at two refinements, the volume held and the max height converged.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME fem_oracle_quick
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/fem_oracle/run_oracle.py --quick)
+  set_tests_properties(fem_oracle_quick PROPERTIES TIMEOUT 300)
+endif()
 if(PLANNER_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
