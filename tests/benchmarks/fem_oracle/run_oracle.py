@@ -33,20 +33,24 @@ SITES = [  # name, model, units, scale, markers
     ("head-left-cheek", SHARED_HEAD, "dm", 0.5, os.path.join(ROOT, "tests/fixtures/head-left-cheek.mrk.json")),
 ]
 
-# Refinement levels of the flat check: lattice spacing and element layers through skin / fat.
-FLAT_LEVELS = [(5.0, 1, 2), (4.0, 1, 2), (3.0, 1, 3)]
+# The flat check: refinement levels (lattice spacing mm, element layers through skin / fat), the
+# pocket's radius, the margin around it and the volume. --quick: a smaller layer, two levels.
+FLAT_FULL = dict(levels=[(5.0, 1, 2), (4.0, 1, 2), (3.0, 1, 3)], radius=15.0, margin=15.0, volume_cm3=2.0)
+FLAT_QUICK = dict(levels=[(4.0, 1, 2), (3.0, 1, 2)], radius=10.0, margin=10.0, volume_cm3=1.0)
+FLAT_TOLERANCE_MM = 0.1
 
 
-def flat_check(levels, volume_cm3=2.0):
+def flat_check(levels, radius, margin, volume_cm3):
     """Returns (rows, ok). Passes when the pocket holds the volume to 1e-6 and the max height
-    changes by less than 0.15 mm between the last two levels."""
+    changes by less than FLAT_TOLERANCE_MM between the last two levels."""
     rows = []
     for h, ns, nf in levels:
-        prm = reference_model.ReferenceParams(h=h, skin_layers=ns, fat_layers=nf)
-        ref, height = flat_case.run_flat(h, volume_cm3, prm=prm)
+        prm = reference_model.ReferenceParams(h=h, skin_layers=ns, fat_layers=nf, margin=margin)
+        ref, height = flat_case.run_flat(h, volume_cm3, radius, prm=prm)
         rows.append((h, ns, nf, ref.info["nodes"], ref.info["tets"], height, ref.info["pocket_cm3"],
                      ref.info["pressure_kpa"], ref.info["newton"], ref.seconds))
-    print(f"\nflat layer, circular pocket r = 15 mm, {volume_cm3} cm3 (backend {sparse_solver.backend()})")
+    print(f"\nflat layer, circular pocket r = {radius:g} mm, margin {margin:g} mm, {volume_cm3} cm3 "
+          f"(P2 tets, sparse backend {sparse_solver.backend()})")
     print(f"{'h mm':>5} {'layers':>7} {'nodes':>6} {'tets':>6} {'max height mm':>14} {'change mm':>10} "
           f"{'pocket cm3':>11} {'p kPa':>7} {'newton':>6} {'s':>6}")
     prev = None
@@ -56,7 +60,7 @@ def flat_check(levels, volume_cm3=2.0):
               f"{r[7]:7.3f} {r[8]:6d} {r[9]:6.1f}")
         prev = r[5]
     volume_ok = all(abs(r[6] - volume_cm3) < 1e-6 * volume_cm3 for r in rows)
-    converged = abs(rows[-1][5] - rows[-2][5]) < 0.15
+    converged = abs(rows[-1][5] - rows[-2][5]) < FLAT_TOLERANCE_MM
     return rows, volume_ok and converged
 
 
@@ -81,7 +85,7 @@ def run_site(name, model, units, scale, markers, volume_cm3, ref, cli, fast_args
 
 COLUMNS = ["site", "volume_cm3", "fast_args", "max_mm", "mean_mm", "ref_max_height_mm", "fast_max_height_mm",
            "ref_pocket_cm3", "fast_injected_cm3", "ref_lift_cm3", "fast_lift_cm3", "ref_rim_slope_deg",
-           "fast_rim_slope_deg", "ref_min_height_mm", "fast_min_height_mm", "ref_pressure_kpa", "ref_nodes",
+           "fast_rim_slope_deg", "ref_rise_at_outline_mm", "ref_feather_mm", "ref_min_height_mm", "fast_min_height_mm", "ref_pressure_kpa", "ref_nodes",
            "ref_tets", "ref_newton", "ref_s", "fast_iterations", "fast_s", "fast_status"]
 
 
@@ -103,7 +107,7 @@ def write_csv(path, rows):
         for r in rows:
             cells = []
             for c in COLUMNS:
-                v = r[c]
+                v = r.get(c, float("nan"))
                 cells.append(f"{v:.4g}" if isinstance(v, (float, np.floating)) else f'"{v}"' if isinstance(v, str) else str(v))
             out.write(",".join(cells) + "\n")
 
@@ -114,18 +118,21 @@ def main():
     ap.add_argument("--cli", default=os.path.join(ROOT, "build/bin/planner-cli"))
     ap.add_argument("--csv", default=os.path.join(ROOT, "docs/benchmarks/fem-oracle.csv"))
     ap.add_argument("--volume-cm3", type=float, default=10.0)
-    ap.add_argument("--h", type=float, default=4.0, help="reference lattice spacing at the sites (mm)")
+    ap.add_argument("--h", type=float, default=6.0, help="reference lattice spacing at the sites (mm)")
     ap.add_argument("--thickness", type=float, default=10.0)
     ap.add_argument("--E-skin", type=float, default=150.0)
     ap.add_argument("--E-fat", type=float, default=2.0)
     ap.add_argument("--nu", type=float, default=0.45)
     ap.add_argument("--fast-args", action="append", default=None,
                     help='extra planner-cli flags for one fast-model variant, e.g. "--gravity off" (repeatable)')
+    ap.add_argument("--skip-flat", action="store_true", help="sites only (no flat check)")
     ap.add_argument("--sites", default="", help="comma-separated subset of site names")
     a = ap.parse_args()
     sys.stdout.reconfigure(line_buffering=True)  # progress shows when run under CTest or a pipe
     t0 = time.perf_counter()
-    _, ok = flat_check(FLAT_LEVELS[:2] if a.quick else FLAT_LEVELS)
+    ok = True
+    if not a.skip_flat:
+        _, ok = flat_check(**(FLAT_QUICK if a.quick else FLAT_FULL))
     if a.quick:
         print(f"\nflat check {'passed' if ok else 'FAILED'} in {time.perf_counter() - t0:.1f} s")
         return 0 if ok else 1

@@ -33,6 +33,16 @@ def rim_slope_deg(patch, h, band=3.0):
     return float(np.median(slope[near & ok]))
 
 
+def feathering(patch, h, fraction=0.1):
+    """(median rise at the outline, how far beyond the outline the rise stays above `fraction` of
+    its max), mm: what a feathering band outside the outline must reproduce."""
+    d = sq.distance_to_polygon(patch.Q, patch.outline2d)
+    outside = ~sq.inside_polygon(patch.Q, patch.outline2d)
+    at = d <= 0.5 * patch.h
+    far = outside & (np.nan_to_num(h) > fraction * np.nanmax(h))
+    return float(np.nanmedian(h[at])), float(d[far].max(initial=0.0))
+
+
 def lifted_volume(patch, h):
     """Integral of the height over the plane (mm^3): the volume the skin rose by."""
     Q, T = patch.Q, patch.T
@@ -56,12 +66,14 @@ def compare(patch, V_ref, F_ref, V_fast, F_fast):
     cand = sq.triangles_near(V_fast, F_fast, patch.origin, radius)
     Fc = F_fast[cand]
     d_ref = sq.distance_to_surface(x_ref, V_fast, Fc)
-    used = np.unique(Fc)
-    P = V_fast[used]
-    P = P[inside_patch(patch, P) & (np.abs((P - patch.origin) @ patch.frame[2]) < radius)]
-    d_fast = sq.distance_to_surface(P, V_ref, F_ref)
     h_ref = heights(patch, V_ref, F_ref)
     h_fast = heights(patch, V_fast, Fc)
+    used = np.unique(Fc)
+    P = V_fast[used]
+    P = P[inside_patch(patch, P)]
+    # only the fast model's skin sheet over the patch (not another part of the head behind it)
+    P = P[sq.distance_to_surface(P, patch.X, patch.T) < 2 * np.nanmax(np.abs(h_fast)) + 5.0]
+    d_fast = sq.distance_to_surface(P, V_ref, F_ref)
     return {
         "max_mm": float(max(d_ref.max(), d_fast.max())),
         "mean_mm": float(0.5 * (d_ref.mean() + d_fast.mean())),
@@ -72,5 +84,7 @@ def compare(patch, V_ref, F_ref, V_fast, F_fast):
         "ref_rim_slope_deg": rim_slope_deg(patch, h_ref),
         "fast_rim_slope_deg": rim_slope_deg(patch, h_fast),
         "fast_min_height_mm": float(np.nanmin(h_fast)),
+        "ref_rise_at_outline_mm": feathering(patch, h_ref)[0],
+        "ref_feather_mm": feathering(patch, h_ref)[1],
         "ref_min_height_mm": float(np.nanmin(h_ref)),
     }
