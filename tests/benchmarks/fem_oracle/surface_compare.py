@@ -50,15 +50,6 @@ def lifted_volume(patch, h):
     return float((np.nan_to_num(h[T]).mean(axis=1) * area).sum())
 
 
-def inside_patch(patch, P):
-    """Points P (#P x 3) whose projection lies in the patch's domain, shrunk by one lattice step."""
-    q = (P - patch.origin) @ patch.frame[:2].T
-    margin_left = sq.distance_to_polygon(q, patch.outline2d)
-    domain = np.max(sq.distance_to_polygon(patch.Q, patch.outline2d)[~sq.inside_polygon(patch.Q, patch.outline2d)],
-                    initial=0.0)
-    return sq.inside_polygon(q, patch.outline2d) | (margin_left <= domain - 2 * patch.h)
-
-
 def compare(patch, V_ref, F_ref, V_fast, F_fast):
     """(V_ref, F_ref) the reference's deformed skin; (V_fast, F_fast) the fast model's whole result (mm)."""
     x_ref = V_ref[np.unique(F_ref)]
@@ -68,11 +59,9 @@ def compare(patch, V_ref, F_ref, V_fast, F_fast):
     d_ref = sq.distance_to_surface(x_ref, V_fast, Fc)
     h_ref = heights(patch, V_ref, F_ref)
     h_fast = heights(patch, V_fast, Fc)
-    used = np.unique(Fc)
-    P = V_fast[used]
-    P = P[inside_patch(patch, P)]
-    # only the fast model's skin sheet over the patch (not another part of the head behind it)
-    P = P[sq.distance_to_surface(P, patch.X, patch.T) < 2 * np.nanmax(np.abs(h_fast)) + 5.0]
+    # the fast model's skin as sampled above each lattice point (the sheet the heights were taken
+    # on), so that no other part of the head behind the patch is counted
+    P = (patch.X + h_fast[:, None] * patch.frame[2])[~np.isnan(h_fast)]
     d_fast = sq.distance_to_surface(P, V_ref, F_ref)
     return {
         "max_mm": float(max(d_ref.max(), d_fast.max())),
