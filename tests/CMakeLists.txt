@@ -25,7 +25,7 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME fem_oracle_quick
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/fem_oracle/run_oracle.py --quick)
-  set_tests_properties(fem_oracle_quick PROPERTIES TIMEOUT 300)
+  set_tests_properties(fem_oracle_quick PROPERTIES TIMEOUT 600)  # ~20 s with CHOLMOD, ~4 min with SuperLU only
 endif()
 if(PLANNER_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
