@@ -2,7 +2,7 @@
 """Accuracy oracle: the fast model (planner-cli) against a volumetric neo-Hookean reference, per site.
 
     python3 tests/benchmarks/fem_oracle/run_oracle.py [--quick] [--cli build/bin/planner-cli]
-        [--csv docs/benchmarks/fem-oracle.csv] [--h 2.5] [--volume-cm3 10] [--fast-args "..."]
+        [--csv docs/benchmarks/fem-oracle.csv] [--h 6] [--volume-cm3 10] [--fast-args "..."] [--skip-flat]
 
 --quick runs only the oracle's own check (flat layer: refinement and volume), under a minute; it
 exits non-zero when the check fails (CTest runs it). The full run adds the sites and the table.
