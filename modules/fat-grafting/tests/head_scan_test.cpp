@@ -8,6 +8,7 @@
 #include "fake_host.h"
 #include "logic/fat_grafting_logic.h"
 #include "logic/unit_conversion.h"
+#include "planner/geometry/bvh.h"
 #include "planner/geometry/volume.h"
 #include "planner/io/mesh_io.h"
 #include "test_paths.h"
@@ -62,13 +63,23 @@ TEST(HeadScan, TenCm3IntoTheLeftCheek) {
     const double dV = units::dm3ToCm3(geometry::signedVolume(result.mesh) - geometry::signedVolume(run.input));
     EXPECT_NEAR(dV, 10.0, 0.01) << report.dump(1);
 
-    // Outside the region nothing moved, to the bit; the boundary stayed fixed.
+    // Only the patch (the region and its feathering band) left the surface; the remeshed rim may
+    // slide scan vertices along it, and nothing far from the outline moved at all.
     const Json region = report["region"];
-    int moved = 0;
-    for (Eigen::Index i = 0; i < run.input.vertexCount(); ++i)
-        if (result.mesh.V.row(i) != run.input.V.row(i)) ++moved;
-    EXPECT_GT(moved, 0);
-    EXPECT_LE(moved, region["unrefined_vertices"].get<int>());
+    const geometry::TriangleBvh surface(run.input);
+    Vec3 centre = Vec3::Zero();
+    for (const auto& m : report["markers"]) centre += Vec3(m["position_dm"][0], m["position_dm"][1], m["position_dm"][2]);
+    centre /= static_cast<double>(report["markers"].size());
+    int offSurface = 0, movedFar = 0;
+    for (Eigen::Index i = 0; i < run.input.vertexCount(); ++i) {
+        if (result.mesh.V.row(i) == run.input.V.row(i)) continue;
+        const Vec3 x = result.mesh.V.row(i).transpose();
+        if (surface.closestPoint(x).distance > 1e-6) ++offSurface;  // 0.1 µm
+        if ((x - centre).norm() > 0.5) ++movedFar;                // 5 cm
+    }
+    EXPECT_GT(offSurface, 0);
+    EXPECT_LE(offSurface, region["patch_vertices"].get<int>());
+    EXPECT_EQ(movedFar, 0);
     EXPECT_EQ(run.host.model(run.inputId).mesh.V, run.input.V);
     std::cout << "head scan, 10 cm3: " << report.dump() << "\n";
 }
