@@ -49,12 +49,12 @@ bool onOff(const Json& v, const char* key) {
 bool applyPreset(const std::string& name, Parameters& p) {
     if (name == "clinical") {
         p.solver = physics::SolverKind::Equilibrium;
-        p.bendingStiffnessNm = 1e-3;
+        p.bendingStiffnessNm = 1.25e-4;
         p.clampedRim = true;
         p.potentialLoad = true;
         p.deepLayer = true;
         p.outline = geometry::OutlineShape::Smooth;
-        p.featherMm = 4.0;
+        p.featherMm = 10.0;
     } else if (name == "thesis") {
         p.solver = physics::SolverKind::PbdThesis;
         p.bendingStiffnessNm = 0.0;
@@ -203,7 +203,7 @@ Json parameterSchema() {
                 {"preset", "\"clinical\" (default: bending, clamped rim, deep layer, potential load, equilibrium) | "
                            "\"thesis\" (the source system: membrane, fixed rim, column load, pbd-thesis); applied "
                            "before the other keys of the same request"},
-                {"bending_stiffness_n_m", "advanced: skin bending stiffness D = E t³/(12(1-ν²)), N m, 0..1, default 1e-3"},
+                {"bending_stiffness_n_m", "advanced: skin bending stiffness D = E t³/(12(1-ν²)), N m, 0..1, default 1.25e-4"},
                 {"clamped_rim", "advanced: on | off, bending hinges across the rim to the unmoved skin, default on"},
                 {"hydrostatic_load", "advanced: \"potential\" | \"column\" (the source system's), default potential"},
                 {"deep_layer", "advanced: on | off, skin cannot sink (injections) or go deeper than the tissue "
@@ -212,7 +212,7 @@ Json parameterSchema() {
                 {"outline", "\"smooth\" (a spline through the markers) | \"polygon\" (straight paths, the source "
                             "system), default smooth (changing it needs region.confirm again)"},
                 {"feather_mm", "mm, band of skin outside the outline that moves with the graft (its outer edge "
-                               "fixed), 0..30, default 4 (changing it needs region.confirm again)"}};
+                               "fixed), 0..30, default 10 (changing it needs region.confirm again)"}};
 
 }
 

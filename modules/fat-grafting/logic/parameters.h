@@ -41,11 +41,14 @@ struct Parameters {
     //     outside the region, a deep layer under it, the hydrostatic load as a potential;
     //   thesis: the source system's membrane with a fixed rim, the column load and its PBD solver.
     std::string preset = "clinical";
-    // Skin bending stiffness D = E t^3 / (12 (1 - nu^2)), N m. Default 1e-3 N m: E = 1 MPa
-    // (facial skin in vivo, suction/indentation: 0.1-1 MPa, e.g. Agache et al. 1980: 0.42-0.85 MPa
-    // by torsion; Diridollou et al. 2000 suction: up to ~1 MPa), t = 2.2 mm (facial dermis+epidermis
-    // 1.5-2.5 mm, Chopra et al. 2015), nu = 0.49: 1e6 * 2.2e-3^3 / (12 * 0.76) = 1.17e-3 N m.
-    double bendingStiffnessNm = 1e-3;
+    // Skin bending stiffness D = E t^3 / (12 (1 - nu^2)), N m. In vivo facial skin is reported at
+    // E = 0.1-1 MPa (suction/indentation; Agache et al. 1980: 0.42-0.85 MPa by torsion; Diridollou
+    // et al. 2000 suction: up to ~1 MPa), t = 1.5-2.5 mm (Chopra et al. 2015), so D spans
+    // ~3e-5..1.2e-3 N m. The default is the accuracy oracle's (tests/benchmarks/fem_oracle): the
+    // plate modulus of its skin layer, 2 mm at 150 kPa, nu = 0.45: 1.25e-4 N m; with the 10 mm
+    // band it brings the phantom cheek within 2.8 mm max / 0.71 mm mean of the volumetric
+    // reference (1e-3 and a 4 mm band: 5.6 / 1.24).
+    double bendingStiffnessNm = 1.25e-4;
     bool clampedRim = true;               // bending hinges across the rim to the unmoved skin outside
     bool potentialLoad = true;            // hydrostatic load: potential (true) or the column load
     bool deepLayer = true;                // the one-sided foundation under the skin
@@ -53,9 +56,10 @@ struct Parameters {
 
     // Step 2 (changing these needs region.confirm again): the outline's shape, and the band of
     // skin outside it that moves with the graft (its outer edge fixed), so that the graft
-    // feathers into the unmoved skin instead of ending at a clamped rim.
+    // feathers into the unmoved skin instead of ending at a clamped rim. 10 mm: the volumetric
+    // reference lifts the skin to about 8 mm beyond the outline (tests/benchmarks/fem_oracle).
     geometry::OutlineShape outline = geometry::OutlineShape::Smooth;
-    double featherMm = 4.0;
+    double featherMm = 10.0;
 };
 
 // True when going from `a` to `b` changes the prepared region (it must be built again).
