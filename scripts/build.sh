@@ -6,6 +6,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PLANNER_BUILD_DIR:-$here/build}"
 jobs="${PLANNER_JOBS:-2}"
 export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+# Paths relative to the checkout, so that another clone (CI's, a worktree) hits the same cache.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"
 if [ ! -f "$build/build.ninja" ] || [ $# -gt 0 ]; then
   cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="${PLANNER_BUILD_TYPE:-Release}" "$@" >/dev/null
 fi

@@ -2,7 +2,8 @@
 """Renders a close-up of a fat-grafting result, as a surgeon would look at it.
 
 Usage (Debian's python3 with python3-vtk9, under X or xvfb-run):
-  /usr/bin/python3 scripts/render-closeup.py OUT_DIR PNG [--mm-per-unit 50] [--angle 35] [--size 900]
+  /usr/bin/python3 scripts/render-closeup.py OUT_DIR OUT.png|OUT.jpg [--mm-per-unit 50] [--angle 35] [--size 900]
+      [--input THE_INPUT_MODEL]
 
 Reads OUT_DIR/report.json (the markers, in mm) and OUT_DIR/result.ply (the input's unit), looks
 at the outline's centre from outside along the surface normal there, tilted by --angle degrees
@@ -88,7 +89,7 @@ def main():
         ren.AddActor(edges)
         cam = ren.GetActiveCamera()
         cam.SetFocalPoint(*centre)
-        d = 3.2 * radius
+        d = 4.0 * radius
         cam.SetPosition(*[centre[k] + d * normal[k] for k in range(3)])
         cam.SetViewUp(0, 1, 0)
         cam.Azimuth(a.angle)
@@ -102,7 +103,7 @@ def main():
     win.Render()
     grab = vtk.vtkWindowToImageFilter()
     grab.SetInput(win)
-    writer = vtk.vtkPNGWriter()
+    writer = vtk.vtkJPEGWriter() if a.png.lower().endswith((".jpg", ".jpeg")) else vtk.vtkPNGWriter()
     writer.SetFileName(a.png)
     writer.SetInputConnection(grab.GetOutputPort())
     writer.Write()
