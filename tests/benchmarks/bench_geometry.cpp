@@ -174,7 +174,8 @@ BENCHMARK(BM_RemeshBandPhantomEllipse40)->Unit(benchmark::kMillisecond);
 
 // The region preparation as the module runs it on the shared head's cheek (1 unit = 50 mm):
 // the smooth outline (spline along the polygon's surface paths) cut in, the rim remeshed to
-// 1.5 mm with a 7 mm ring (4 mm feathering band + 2 edges), the band grown, the patch closed.
+// 1.5 mm with a 13 mm ring (the default 10 mm feathering band + 2 edges), the band grown, the
+// patch closed.
 // Target: the whole preparation under 0.5 s.
 void BM_SmoothRegionPreparationHeadCheek(benchmark::State& state) {
     const Fixture* f = fixture();
@@ -188,12 +189,12 @@ void BM_SmoothRegionPreparationHeadCheek(benchmark::State& state) {
     outline.mmPerUnit = 50.0;
     RemeshBandOptions remesh;
     remesh.targetEdge = 1.5 / 50.0;
-    remesh.ringWidth = 7.0 / 50.0;
+    remesh.ringWidth = 13.0 / 50.0;
     remesh.inputVertexCount = static_cast<int>(f->raw.vertexCount());
     for (auto _ : state) {
         const Region region = buildRegion(f->raw, markers, outline);
         const Region remeshed = remeshBand(region, remesh);
-        const GrownRegion grown = growRegion(remeshed, 4.0 / 50.0);
+        const GrownRegion grown = growRegion(remeshed, 10.0 / 50.0);
         benchmark::DoNotOptimize(closeRegion(grown.patch, Closing::Fan));
         state.counters["patch_vertices"] = static_cast<double>(grown.patch.vertices.size());
     }

@@ -405,6 +405,27 @@ std::vector<std::vector<Vec3>> polygonPaths(const TriMesh& surface, const std::v
     return paths;
 }
 
+// The smooth outline's points: the spline laid along the polygon's surface paths, or, where
+// there is no polygon to lay it along (its cut crosses itself, or a path wanders far round a
+// fold), the spline projected alone.
+std::vector<OutlinePoint> smoothPoints(const TriMesh& surface, const std::vector<SurfacePoint>& markers, double spacing,
+                                       double h) {
+    const TriangleBvh bvh(surface);
+    const size_t count = markers.size();
+    try {
+        const auto paths = polygonPaths(surface, markers);
+        for (size_t i = 0; i < paths.size(); ++i) {
+            double length = 0;
+            for (size_t k = 1; k < paths[i].size(); ++k) length += (paths[i][k] - paths[i][k - 1]).norm();
+            const double chord = (markers[(i + 1) % count].position - markers[i].position).norm();
+            if (length > 2.0 * chord + 4.0 * h) return smoothOutline(bvh, markers, spacing);
+        }
+        return smoothOutlineAlong(bvh, markers, paths, spacing);
+    } catch (const RegionError&) {
+        return smoothOutline(bvh, markers, spacing);
+    }
+}
+
 }  // namespace
 
 Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
@@ -417,33 +438,20 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
     validateMarkers(surface, markers);
     const size_t count = markers.size();
     const bool smooth = options.shape == OutlineShape::Smooth;
+    const double h = meanEdgeLength(surface);
+    const double spacing = options.spacing > 0 ? options.spacing : h;
     std::vector<OutlinePoint> points;
-    if (!smooth) {
-        for (size_t i = 0; i < count; ++i) points.push_back({markers[i], static_cast<int>(i)});
+    if (smooth) {
+        points = smoothPoints(surface, markers, spacing, h);
     } else {
-        const double spacing = options.spacing > 0 ? options.spacing : meanEdgeLength(surface);  // (as below)
-        const TriangleBvh bvh(surface);
-        try {
-            const auto paths = polygonPaths(surface, markers);
-            for (size_t i = 0; i < paths.size(); ++i) {
-                double length = 0;
-                for (size_t k = 1; k < paths[i].size(); ++k) length += (paths[i][k] - paths[i][k - 1]).norm();
-                const double chord = (markers[(i + 1) % count].position - markers[i].position).norm();
-                if (length > 2.0 * chord + 4.0 * meanEdgeLength(surface))
-                    throw RegionError("a polygon path wanders");  // not a base to lay the curve along
-            }
-            points = smoothOutlineAlong(bvh, markers, paths, spacing);
-        } catch (const RegionError&) {
-            points = smoothOutline(bvh, markers, spacing);  // no polygon to lay it along: project the spline alone
-        }
+        for (size_t i = 0; i < count; ++i) points.push_back({markers[i], static_cast<int>(i)});
     }
     EditableMesh mesh(surface);
-    const double spacing = options.spacing > 0 ? options.spacing : meanEdgeLength(surface);
     CutLoop cut0 = cutLoop(mesh, surface, points, count, smooth, spacing);
     std::vector<int>& loop = cut0.loop;
     const int edgePathSegments = cut0.edgePathSegments;
     std::vector<Vec3>& curve = cut0.curve;
-    if (smooth) checkCutFollowsCurve(mesh, cut0, spacing + 2.0 * meanEdgeLength(surface), options.mmPerUnit, count);
+    if (smooth) checkCutFollowsCurve(mesh, cut0, spacing + 2.0 * h, options.mmPerUnit, count);
 
     // The two sides of the outline: triangles holding an outline edge forwards (left) or
     // backwards (right), grown over every edge that is not on the outline.
