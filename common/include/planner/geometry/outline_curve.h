@@ -25,9 +25,10 @@ struct OutlinePoint {
     int segment = 0;     // the marker segment it lies on: marker `segment` -> marker `segment + 1`
 };
 
-// The spline through the markers' positions, every sample projected onto the closest point
-// of the surface (`bvh` is a tree over that surface). The markers themselves are kept as they
-// are (they already lie on the surface).
+// The spline through the markers' positions, every sample projected onto the surface near the
+// previous sample's projection (a tracked closest point, so the projected curve stays on one
+// sheet of the surface; `bvh` is a tree over that surface). The markers themselves are kept as
+// they are (they already lie on the surface). The fallback of smoothOutlineAlong.
 PLANNER_API std::vector<OutlinePoint> smoothOutline(const TriangleBvh& bvh, const std::vector<SurfacePoint>& markers,
                                                     double spacing);
 

@@ -71,10 +71,12 @@ struct RegionOptions {
 // itself, an outline that does not separate the surface (around a handle or tube).
 //
 // With options (the module's way):
-// - Smooth outline: the spline is sampled at `spacing`, the samples are projected onto the
-//   surface and joined as above (consecutive samples that land on one vertex are merged), so
-//   the boundary is smooth and has no corner at the markers; crossings are found on the cut
-//   itself (two paths sharing a vertex), so a simple loop over a fold is accepted.
+// - Smooth outline: the spline is sampled at `spacing` and laid along the polygon outline's own
+//   surface paths (outline_curve.h), and the samples are joined as above (consecutive samples
+//   on one vertex merged, the edge path where a section runs far round between two of them),
+//   so the boundary is smooth and has no corner at the markers; crossings are found on the cut
+//   itself (two paths sharing a vertex), so a simple loop over a fold is accepted; a cut that
+//   strays from its curve (round a fold or a thin part) is refused naming the two markers.
 // - An inside that touches an open edge of the scan (a hole, or the border of a face-only
 //   scan) while the outside does too is refused: the region would contain a hole, and no
 //   volume of a region with a hole is meaningful.
