@@ -6,10 +6,16 @@
 namespace planner::physics {
 namespace {
 
-// cot of the angle between a and b.
+// cot of the angle between a and b, limited to that of a 1° angle: a scan's sliver (a remeshed
+// zone keeps the scan's own at its open border; 2.5e-6° was seen) would otherwise give a hinge a
+// stiffness ~1e14 times its neighbours' and stall Newton (860-1063 steps into the time limit on
+// the shared head's face-only temple; 9 steps with the limit). Hinges of triangles with all
+// angles above 1° are unchanged.
+constexpr double kMaxCotangent = 57.28996163075943;  // cot(1°)
 double cotangent(const Vec3& a, const Vec3& b) {
     const double s = a.cross(b).norm();
-    return s > 1e-300 ? a.dot(b) / s : 0.0;
+    if (!(s > 1e-300)) return 0.0;
+    return std::clamp(a.dot(b) / s, -kMaxCotangent, kMaxCotangent);
 }
 
 }  // namespace
@@ -41,7 +47,8 @@ std::vector<BendingHinge> bendingHinges(const Vertices& X, const Triangles& F) {
         // Bergou's 3 / (A0 + A1) over 3: then the sum converges to the plate's int |Laplace u|^2
         // (measured on a clamped bump over a flat disc, 7..40 rings: 0.75 x 0.745, 0.826, 0.885,
         // 0.906 with 3 / (4 (A0 + A1)); the deficit ~ 1/rings is the rim's missing half-hinges).
-        h.weight = 1.0 / (A0 + A1);
+        // (floored at the area of two 1° triangles on the hinge edge, for the same reason)
+        h.weight = 1.0 / std::max(A0 + A1, e0.squaredNorm() / kMaxCotangent);
         hinges.push_back(h);
     }
     return hinges;

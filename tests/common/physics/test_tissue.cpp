@@ -197,3 +197,23 @@ TEST(TissueEquilibrium, AnUnreferencedVertexMustBeFixed) {
     p.fixed.pop_back();  // the last outside vertex is now free, and nothing holds it
     EXPECT_EQ(solveInjection(p, SolverKind::Equilibrium, {}).status, SolveStatus::InvalidInput);
 }
+
+// A scan's sliver next to a hinge must not make that hinge ~1e14 times stiffer than its
+// neighbours (it stalled Newton on an open scan): cotangents are limited to cot(1°), the
+// weight's area floored at two 1° triangles on the hinge edge.
+TEST(Bending, ASliverGivesABoundedHinge) {
+    Vertices X(4, 3);
+    X << 0, 0, 0,  //
+        1, 0, 0,   //
+        0.5, 0.5, 0,  // a good triangle above the edge 0-1
+        0.5, -1e-8, 0;  // a sliver below it (angles ~2e-6 degrees at 0 and 1)
+    Triangles F(2, 3);
+    F << 0, 1, 2,  //
+        1, 0, 3;
+    const auto hinges = bendingHinges(X, F);
+    ASSERT_EQ(hinges.size(), 1u);
+    const double cot1 = 1.0 / std::tan(M_PI / 180.0);
+    for (double k : hinges[0].k) EXPECT_LE(std::abs(k), 2 * cot1 + 1e-9);
+    EXPECT_LE(hinges[0].weight, cot1 + 1e-9);  // |e0| = 1
+    EXPECT_GT(hinges[0].weight, 0.0);
+}
