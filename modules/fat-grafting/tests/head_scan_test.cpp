@@ -81,7 +81,9 @@ TEST(HeadScan, TenCm3IntoTheLeftCheek) {
     EXPECT_LE(offSurface, region["patch_vertices"].get<int>());
     EXPECT_EQ(movedFar, 0);
     EXPECT_EQ(run.host.model(run.inputId).mesh.V, run.input.V);
-    std::cout << "head scan, 10 cm3: " << report.dump() << "\n";
+    Json shown = report;
+    shown["region"].erase("outline_loop_mm");  // ~120 points: not for a log
+    std::cout << "head scan, 10 cm3: " << shown.dump() << "\n";
 }
 
 TEST(HeadScan, ExportGoesBackToTheFileUnit) {
