@@ -45,6 +45,33 @@ def face_normals(V, F):
     return n / np.where(ln > 0, ln, 1)
 
 
+def densify_closed(P, spacing_mm=0.25):
+    """A closed polyline #P x 3 with points <= spacing_mm apart (the wall must have no gap)."""
+    nxt = np.roll(P, -1, axis=0)
+    out = []
+    for p, q in zip(P, nxt):
+        k = max(1, int(np.ceil(np.linalg.norm(q - p) / spacing_mm)))
+        out.append(p + np.outer(np.arange(k) / k, q - p))
+    return np.vstack(out)
+
+
+def max_turn_deg(P, step_mm=1.0):
+    """Largest turn (degrees) between successive chords of a closed polyline resampled every
+    step_mm of arc length: a corner shows whatever the sampling, a smooth curve of radius R
+    turns by about step/R rad."""
+    seg = np.linalg.norm(np.roll(P, -1, axis=0) - P, axis=1)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    total = s[-1]
+    n = max(8, int(total / step_mm))
+    t = np.linspace(0.0, total, n, endpoint=False)
+    Q = np.vstack([P, P[:1]])
+    R = np.c_[[np.interp(t, s, Q[:, k]) for k in range(3)]].T
+    d = np.roll(R, -1, axis=0) - R
+    d /= np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-12)
+    cos = np.einsum("ij,ij->i", d, np.roll(d, -1, axis=0))
+    return float(np.degrees(np.arccos(np.clip(cos, -1, 1))).max())
+
+
 # Half-width of the wall along the curve: wider than the fine faces (<= 1 mm, centre within 0.67 mm
 # of any of its points) and than the curve's straight steps across the coarse scan's creases.
 WALL_MM = 1.5
@@ -62,8 +89,11 @@ class Outline:
     whose centres project into the curve on its mean plane, in pieces that reach the curve.
     `method` says which was used."""
 
-    def __init__(self, mesh_mm, markers_mm):
-        self.curve, self.snapped = surface_curve(mesh_mm, markers_mm)
+    def __init__(self, mesh_mm, markers_mm, curve=None):
+        if curve is None:
+            self.curve, self.snapped = surface_curve(mesh_mm, markers_mm)
+        else:  # a given closed polyline (the module's outline), densified to the same spacing
+            self.curve, self.snapped = densify_closed(np.asarray(curve, float)), None
         self.curve_tree = cKDTree(self.curve)
         c0 = self.curve.mean(0)
         r = np.linalg.norm(self.curve - c0, axis=1).max()
@@ -180,11 +210,23 @@ def measure(case, inp_mm, outline, out_dir):
         bnd = uniq[cnt == 1]
         if len(bnd):
             bp = np.vstack([Rb[bnd[:, 0]], 0.5 * (Rb[bnd[:, 0]] + Rb[bnd[:, 1]])])
+    # The smooth curve the module says its outline follows (report: region.outline_curve_mm): it
+    # must lie on the input surface, pass through the markers and be smooth; the region boundary
+    # must follow it. Its distance from the harness's own spline is a second reading.
+    curve_mm = report.get("region", {}).get("outline_curve_mm")
+    target = outline
+    if curve_mm:
+        C = densify_closed(np.asarray(curve_mm, float))
+        target = Outline(inp_mm, None, curve=C)
+        m["curve_off_surface_mm"] = float(trimesh.proximity.closest_point(inp_mm, C)[1].max())
+        m["curve_to_markers_mm"] = float(cKDTree(C).query(outline.snapped)[0].max())
+        m["curve_turn_max_deg"] = max_turn_deg(C, step_mm=1.0)
+        m["curve_vs_spline_mm"] = float(outline.distance(C).max())
     if len(bnd):
-        db = outline.distance(bp)
+        db = target.distance(bp)
         m["bnd_to_curve_max_mm"] = float(db.max())
         m["bnd_to_curve_mean_mm"] = float(db.mean())
-        m["curve_to_bnd_max_mm"] = float(cKDTree(bp).query(outline.curve)[0].max())
+        m["curve_to_bnd_max_mm"] = float(cKDTree(bp).query(target.curve)[0].max())
 
     disp = np.linalg.norm(Vr - Pb, axis=1)
     # How far each result vertex is off the input surface: a remeshed rim may slide the scan's
@@ -194,8 +236,14 @@ def measure(case, inp_mm, outline, out_dir):
     if len(cand):
         off[cand] = trimesh.proximity.closest_point(inp_mm, Vr[cand])[1]
     feather = float(report.get("region", {}).get("feather_mm", 0.0))
-    dist = outline.distance(Pb)
-    ins = outline.inside(Pb)
+    # A leak is measured against the outline the module declares (its loop): between markers over
+    # an eye, the nose or an ear the harness's spline (closest-point projection) and the module's
+    # (laid along the surface paths between the markers) differ by several mm, and either is a
+    # fair reading of the markers. How far the module's outline is from the harness's spline, and
+    # that it passes through the markers, are measured on their own (outline_* columns).
+    own = Outline(inp_mm, None, curve=np.asarray(loop_mm, float)) if loop_mm else outline
+    dist = own.distance(Pb)
+    ins = own.inside(Pb)
     moved = off > 0.05
     # the feathering band (skin outside the outline that moves with the graft, report's
     # feather_mm) belongs to the result; a leak is beyond it
@@ -217,7 +265,8 @@ def measure(case, inp_mm, outline, out_dir):
     used[np.asarray(ra.faces).ravel()] = True
     region_v = np.zeros(len(Vr), bool)
     region_v[np.flatnonzero(matched)[used[j[matched]]]] = True
-    sel = region_v[Fr].any(1) | outline.inside(cen_b) | (outline.distance(cen_b) < 2.0)
+    # (the module's own loop says where the region is; without it, the closed model's vertices)
+    sel = own.inside(cen_b) | (own.distance(cen_b) < 2.0) if loop_mm else region_v[Fr].any(1)
     m["min_angle_before_deg"] = float(min_angles_deg(Pb, Fr[sel]).min()) if sel.any() else np.nan
     m["min_angle_after_deg"] = float(min_angles_deg(Vr, Fr[sel]).min()) if sel.any() else np.nan
 

@@ -30,6 +30,16 @@ double meanEdgeLength(const TriMesh& m) {
     return m.F.rows() > 0 ? sum / (3.0 * static_cast<double>(m.F.rows())) : 0.0;
 }
 
+// The edge length where the outline is: the mean over the markers' triangles. The whole
+// mesh's mean would make the outline depend on parts of the scan far away (an open copy of a
+// head, cut to the face, would cut its cheeks differently from the whole head).
+double outlineEdgeLength(const TriMesh& m, const std::vector<SurfacePoint>& markers) {
+    double sum = 0;
+    for (const auto& p : markers)
+        for (int k = 0; k < 3; ++k) sum += (m.V.row(m.F(p.triangle, k)) - m.V.row(m.F(p.triangle, (k + 1) % 3))).norm();
+    return markers.empty() ? meanEdgeLength(m) : sum / (3.0 * static_cast<double>(markers.size()));
+}
+
 Vec3 barycentricIn(const EditableMesh& mesh, int t, const Vec3& p) {
     const auto& f = mesh.F[static_cast<size_t>(t)];
     const Vec3 a = mesh.V[static_cast<size_t>(f[0])], b = mesh.V[static_cast<size_t>(f[1])],
@@ -221,6 +231,31 @@ void pruneExcursions(const EditableMesh& mesh, std::vector<int>& loop, std::vect
     }
 }
 
+// Where a sample lands next to a vertex that the section to it went through, the cut steps
+// past the sample and back (u -> v -> w with v beyond w): a spike of one sliver triangle
+// (u, v, w), the outline reversing by more than 90 degrees. The edge u-w is the outline there.
+void pruneSpikes(const EditableMesh& mesh, std::vector<int>& loop, std::vector<size_t>& segmentOf) {
+    for (size_t k = 0; k < loop.size() && loop.size() > 3;) {
+        const size_t n = loop.size();
+        const int u = loop[(k + n - 1) % n], v = loop[k], w = loop[(k + 1) % n];
+        const Vec3 in = mesh.V[static_cast<size_t>(v)] - mesh.V[static_cast<size_t>(u)];
+        const Vec3 out = mesh.V[static_cast<size_t>(w)] - mesh.V[static_cast<size_t>(v)];
+        bool spike = false;
+        if (u != w && in.dot(out) < 0)
+            for (int t : mesh.trianglesWithEdge(u, w)) {
+                const auto& f = mesh.F[static_cast<size_t>(t)];
+                spike = spike || f[0] == v || f[1] == v || f[2] == v;
+            }
+        if (!spike) {
+            ++k;
+            continue;
+        }
+        loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(k));
+        segmentOf.erase(segmentOf.begin() + static_cast<std::ptrdiff_t>(k));
+        if (k > 0) --k;  // the turn at u changed
+    }
+}
+
 void validateMarkers(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
     const size_t count = markers.size();
     if (count < 3)
@@ -262,8 +297,7 @@ struct CutLoop {
 };
 
 CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<OutlinePoint>& points, size_t count,
-                bool smooth, double spacing) {
-    const double h = meanEdgeLength(surface);
+                bool smooth, double spacing, double h) {
 
     // Every outline point becomes a vertex. Smooth samples that land on one vertex are merged;
     // two markers on one vertex are the surgeon's to fix.
@@ -342,7 +376,10 @@ CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<Ou
             segmentOf.push_back(static_cast<size_t>(pointSegment[i]));
         }
     }
-    if (smooth) pruneExcursions(mesh, loop, segmentOf, 2.0 * spacing + 2.0 * h);
+    if (smooth) {
+        pruneExcursions(mesh, loop, segmentOf, 2.0 * spacing + 2.0 * h);
+        pruneSpikes(mesh, loop, segmentOf);
+    }
     {
         std::map<int, size_t> seen;
         for (size_t k = 0; k < loop.size(); ++k) {
@@ -393,11 +430,11 @@ void checkCutFollowsCurve(const EditableMesh& mesh, const CutLoop& cut, double t
 
 // The polygon outline's paths on the surface, marker to marker (each from its marker to the
 // next, both included): the base the smooth curve is laid along.
-std::vector<std::vector<Vec3>> polygonPaths(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
+std::vector<std::vector<Vec3>> polygonPaths(const TriMesh& surface, const std::vector<SurfacePoint>& markers, double h) {
     EditableMesh scratch(surface);
     std::vector<OutlinePoint> corners;
     for (size_t i = 0; i < markers.size(); ++i) corners.push_back({markers[i], static_cast<int>(i)});
-    const CutLoop polygon = cutLoop(scratch, surface, corners, markers.size(), false, 0.0);
+    const CutLoop polygon = cutLoop(scratch, surface, corners, markers.size(), false, 0.0, h);
     std::vector<std::vector<Vec3>> paths(markers.size());
     for (size_t k = 0; k < polygon.loop.size(); ++k)
         paths[polygon.segmentOf[k]].push_back(scratch.V[static_cast<size_t>(polygon.loop[k])]);
@@ -413,7 +450,7 @@ std::vector<OutlinePoint> smoothPoints(const TriMesh& surface, const std::vector
     const TriangleBvh bvh(surface);
     const size_t count = markers.size();
     try {
-        const auto paths = polygonPaths(surface, markers);
+        const auto paths = polygonPaths(surface, markers, h);
         for (size_t i = 0; i < paths.size(); ++i) {
             double length = 0;
             for (size_t k = 1; k < paths[i].size(); ++k) length += (paths[i][k] - paths[i][k - 1]).norm();
@@ -438,7 +475,7 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
     validateMarkers(surface, markers);
     const size_t count = markers.size();
     const bool smooth = options.shape == OutlineShape::Smooth;
-    const double h = meanEdgeLength(surface);
+    const double h = outlineEdgeLength(surface, markers);
     const double spacing = options.spacing > 0 ? options.spacing : h;
     std::vector<OutlinePoint> points;
     if (smooth) {
@@ -447,7 +484,7 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
         for (size_t i = 0; i < count; ++i) points.push_back({markers[i], static_cast<int>(i)});
     }
     EditableMesh mesh(surface);
-    CutLoop cut0 = cutLoop(mesh, surface, points, count, smooth, spacing);
+    CutLoop cut0 = cutLoop(mesh, surface, points, count, smooth, spacing, h);
     std::vector<int>& loop = cut0.loop;
     const int edgePathSegments = cut0.edgePathSegments;
     std::vector<Vec3>& curve = cut0.curve;

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "band_mesh.h"
+#include "closest_point_on_triangle.h"
 #include "outline_polyline.h"
 #include "planner/geometry/bvh.h"
 
@@ -20,7 +21,11 @@
 // zone too) but changes only the zone's triangles. Constraints:
 // - fixed vertices: on the zone's border or an open boundary of the scan, the scan's vertices
 //   on the outline and the outline's corners; never moved or removed;
-// - the scan's vertices (index < inputVertexCount) are never removed;
+// - the scan's vertices (index < inputVertexCount) keep their index and are removed only inside
+//   the band (region + ring), where a crumpled patch of the scan would otherwise keep its
+//   slivers: a removed one stays in the vertex list, unreferenced, at its place, and the surface
+//   that replaces it passes within the outline tolerance of it;
+// - the scan's vertices on a crease or fold move nowhere (they may be removed as above);
 // - outline edges are split and collapsed only along the outline, never flipped; outline
 //   vertices move only along the input outline polyline (arc-length parameter s);
 // - every new or moved vertex off the outline is projected onto the input zone's triangles;
@@ -39,6 +44,7 @@ constexpr double kCornerAngle = 20.0 * kPi / 180.0;    // an outline turn this s
 constexpr double kSmoothFloor = 10.0 * kPi / 180.0;    // remeshing passes never go below this...
 constexpr int kRemeshIterations = 5;
 constexpr int kQualityRounds = 8;
+constexpr char kPinned = 1, kStill = 2;
 
 using Tri = std::array<int, 3>;
 
@@ -69,6 +75,7 @@ private:
     // of them is degenerate or turned over.
     double evaluate(const std::vector<Tri>& tris, int moved, const Vec3& p) const;
     double fanMin(int v) const;
+    double distanceTo(const std::vector<Tri>& tris, const Vec3& p) const;
     std::vector<Tri> fan(int v) const;
     // Operations; each checks its own validity and returns whether it was done.
     bool trySplit(int a, int b);
@@ -105,6 +112,7 @@ private:
     double tolerance_;
     double ringStart_ = 0, zoneRadius_ = 0, borderEdge_ = 0, gradeEnd_ = 0;
     // Per vertex.
+    // fixed_: kPinned never moves nor goes, kStill (a scan vertex on a crease or fold) never moves.
     std::vector<char> fixed_, onLoop_, openBoundary_, corner_;  // corners do not slide (but may be collapsed)
     std::vector<int> next_, prev_;
     std::vector<double> s_, dist_, target_;
@@ -230,7 +238,7 @@ void Remesher::buildZone() {
             const auto tris = m_.trianglesWithEdge(a, b);
             bool ok = tris.size() == 2;
             for (int u : tris) ok = ok && m_.zone[static_cast<size_t>(u)];
-            if (!ok) fixed_[static_cast<size_t>(a)] = fixed_[static_cast<size_t>(b)] = 1;
+            if (!ok) fixed_[static_cast<size_t>(a)] = fixed_[static_cast<size_t>(b)] = kPinned;
             if (tris.size() == 1) openBoundary_[static_cast<size_t>(a)] = openBoundary_[static_cast<size_t>(b)] = 1;
         }
     }
@@ -255,7 +263,7 @@ void Remesher::buildZone() {
             const auto i = static_cast<size_t>(v);
             if (fixed_[i]) continue;
             for (int u : m_.vt[i])
-                if (m_.normal(u).dot(refN_[i]) < creaseCos) fixed_[i] = 1;
+                if (m_.normal(u).dot(refN_[i]) < creaseCos) fixed_[i] = kStill;
         }
     // Where the scan folds onto itself (neighbouring triangles facing apart), the ring around
     // the fold stays too: closest points there may land on the other layer.
@@ -265,7 +273,8 @@ void Remesher::buildZone() {
             for (int u : m_.vt[static_cast<size_t>(v)])
                 if (m_.normal(u).dot(m_.normal(t)) < 0) folded.push_back(v);
     for (int v : folded)
-        for (int x : m_.neighbours(v)) fixed_[static_cast<size_t>(x)] = 1;
+        for (int x : m_.neighbours(v))
+            if (!fixed_[static_cast<size_t>(x)]) fixed_[static_cast<size_t>(x)] = kStill;
     for (int t : queue)
         for (int v : F[static_cast<size_t>(t)]) updateVertex(v);
 }
@@ -355,6 +364,18 @@ double Remesher::evaluate(const std::vector<Tri>& tris, int moved, const Vec3& p
     return worst;
 }
 
+double Remesher::distanceTo(const std::vector<Tri>& tris, const Vec3& p) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Tri& f : tris) {
+        const Vec3& a = m_.V[static_cast<size_t>(f[0])];
+        const Vec3& b = m_.V[static_cast<size_t>(f[1])];
+        const Vec3& c = m_.V[static_cast<size_t>(f[2])];
+        const Vec3 w = detail::closestPointBarycentric(p, a, b, c);
+        best = std::min(best, (p - (w[0] * a + w[1] * b + w[2] * c)).norm());
+    }
+    return best;
+}
+
 std::vector<Tri> Remesher::fan(int v) const {
     std::vector<Tri> out;
     for (int t : m_.vt[static_cast<size_t>(v)]) out.push_back(m_.F[static_cast<size_t>(t)]);
@@ -432,7 +453,8 @@ bool Remesher::trySplit(int a, int b) {
 
 bool Remesher::tryCollapse(int from, int to, double maxLengthFactor, double floor) {
     const auto fi = static_cast<size_t>(from);
-    if (from < nIn_ || fixed_[fi] || m_.gone[fi]) return false;
+    if (fixed_[fi] == kPinned || m_.gone[fi] || openBoundary_[fi]) return false;
+    if (from < nIn_ && !(target_[fi] <= 1.0001 * h_)) return false;  // a scan vertex goes only in the band
     std::vector<int> tris;
     if (!zoneEdge(from, to, tris)) return false;
     if (onLoop_[fi]) {
@@ -462,6 +484,7 @@ bool Remesher::tryCollapse(int from, int to, double maxLengthFactor, double floo
     const double after = evaluate(changed, -1, Vec3::Zero());
     if (after < 0) return false;
     if (floor >= 0 ? after < std::min(floor, kPi) : after < std::min(before, kSmoothFloor)) return false;
+    if (from < nIn_ && distanceTo(changed, m_.V[fi]) > tolerance_) return false;  // the scan's shape stays
     m_.collapse(from, to);
     if (onLoop_[fi]) {
         const int p = prev_[fi], n = next_[fi];
@@ -642,9 +665,18 @@ bool Remesher::tryImprove(int v) {
     return moved;
 }
 
+// Positions in lexicographic order: the passes visit edges and vertices by where they are, not
+// by their numbers, so that the same surface numbered differently (an open copy of a scan, with
+// its triangles renumbered) is remeshed alike.
+bool before(const Vec3& a, const Vec3& b) {
+    if (a.x() != b.x()) return a.x() < b.x();
+    if (a.y() != b.y()) return a.y() < b.y();
+    return a.z() < b.z();
+}
+
 std::vector<std::pair<int, int>> Remesher::zoneEdges() const {
     // Each interior edge once, from the triangle that runs along it from the lower index (the
-    // other runs the other way); in triangle order, which keeps the passes deterministic.
+    // other runs the other way); in the order of their midpoints (see before()).
     std::vector<std::pair<int, int>> edges;
     edges.reserve(3 * zoneRows_.size());
     auto add = [&](size_t t) {
@@ -656,6 +688,12 @@ std::vector<std::pair<int, int>> Remesher::zoneEdges() const {
     };
     for (int t : zoneRows_) add(static_cast<size_t>(t));
     for (size_t t = static_cast<size_t>(nFIn_); t < m_.F.size(); ++t) add(t);
+    std::vector<std::pair<Vec3, std::pair<int, int>>> keyed;
+    keyed.reserve(edges.size());
+    for (const auto& e : edges)
+        keyed.push_back({m_.V[static_cast<size_t>(e.first)] + m_.V[static_cast<size_t>(e.second)], e});
+    std::sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return before(x.first, y.first); });
+    for (size_t k = 0; k < edges.size(); ++k) edges[k] = keyed[k].second;
     return edges;
 }
 
@@ -694,12 +732,15 @@ int Remesher::flipPass(bool valenceMode) {
 }
 
 void Remesher::smoothPass() {
+    std::vector<int> order;
     for (int v = 0; v < m_.vertexCount(); ++v) {
         const auto i = static_cast<size_t>(v);
         if (m_.gone[i] || fixed_[i] || m_.vt[i].empty()) continue;
-        if (!m_.zone[static_cast<size_t>(m_.vt[i][0])]) continue;
-        trySmooth(v);
+        if (m_.zone[static_cast<size_t>(m_.vt[i][0])]) order.push_back(v);
     }
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return before(m_.V[static_cast<size_t>(a)], m_.V[static_cast<size_t>(b)]); });
+    for (int v : order) trySmooth(v);
 }
 
 bool Remesher::lengthBad(int t) const {
@@ -816,6 +857,8 @@ Region Remesher::assemble(RemeshBandStats* stats) const {
 
     Region out;
     out.edgePathSegments = region_.edgePathSegments;
+    out.curve = region_.curve;
+    out.spanningArea = region_.spanningArea;
     out.surface.V.resize(count, 3);
     for (size_t v = 0; v < m_.V.size(); ++v)
         if (index[v] >= 0) out.surface.V.row(index[v]) = m_.V[v].transpose();
@@ -856,7 +899,7 @@ Region Remesher::assemble(RemeshBandStats* stats) const {
     if (stats != nullptr) {
         RemeshBandStats st;
         st.iterations = iterations_;
-        st.minAngleDeg = st.transitionMinAngleDeg = 180.0;
+        st.minAngleDeg = st.transitionMinAngleDeg = st.insideMinAngleDeg = 180.0;
         st.minEdge = std::numeric_limits<double>::infinity();
         st.maxEdge = 0.0;
         const double goal = o_.minAngleDeg;
@@ -873,6 +916,7 @@ Region Remesher::assemble(RemeshBandStats* stats) const {
                 continue;
             }
             st.minAngleDeg = std::min(st.minAngleDeg, angle);
+            if (m_.inside[t]) st.insideMinAngleDeg = std::min(st.insideMinAngleDeg, angle);
             if (angle < goal) ++st.badTriangles;
             for (int k = 0; k < 3; ++k) {
                 const double l = m_.length(f[k], f[(k + 1) % 3]);
@@ -885,17 +929,32 @@ Region Remesher::assemble(RemeshBandStats* stats) const {
             st.outlineDeviation = std::max({st.outlineDeviation, poly_.distance(m_.V[static_cast<size_t>(a)]),
                                             poly_.chordDeviation(s_[static_cast<size_t>(a)], s_[static_cast<size_t>(b)])});
         }
+        if (std::getenv("PLANNER_REMESH_DEBUG") != nullptr)
+            std::fprintf(stderr, "remeshBand stats: min angle %.2f (inside %.2f, grading %.2f), %d below goal, edges %.3f..%.3f h\n",
+                         st.minAngleDeg, st.insideMinAngleDeg, st.transitionMinAngleDeg, st.badTriangles, st.minEdge / h_,
+                         st.maxEdge / h_);
         *stats = st;
     }
     return out;
 }
 
 void Remesher::debugReport() const {
+    for (size_t i = 0; i < region_.boundaryLoop.size(); ++i) {
+        const int v = region_.boundaryLoop[i];
+        if (!corner_[static_cast<size_t>(v)]) continue;
+        for (int k = -3; k <= 3; ++k) {
+            const size_t j = (i + region_.boundaryLoop.size() + static_cast<size_t>(k)) % region_.boundaryLoop.size();
+            const Vec3 p = region_.surface.V.row(region_.boundaryLoop[j]).transpose();
+            std::fprintf(stderr, "corner %d: %+d v%d turn %.1f at (%.3f %.3f %.3f) mm\n", v, k, region_.boundaryLoop[j],
+                         poly_.turnAngle(static_cast<int>(j)) * 180 / kPi, 100 * p.x(), 100 * p.y(), 100 * p.z());
+        }
+    }
     auto describe = [&](int v) {
         const auto i = static_cast<size_t>(v);
-        std::fprintf(stderr, "  v%d %s%s%s%s dist %.3f target %.3f\n", v, v < nIn_ ? "scan " : "appended ",
-                     onLoop_[i] ? "loop " : "", fixed_[i] ? "fixed " : "", openBoundary_[i] ? "open " : "", dist_[i] / h_,
-                     target_[i] / h_);
+        std::fprintf(stderr, "  v%d %s%s%s%s%s dist %.3f target %.3f at (%.4f %.4f %.4f)\n", v, v < nIn_ ? "scan " : "appended ",
+                     onLoop_[i] ? "loop " : "", corner_[i] ? "corner " : "",
+                     fixed_[i] == kPinned ? "pinned " : fixed_[i] ? "still " : "", openBoundary_[i] ? "open " : "",
+                     dist_[i] / h_, target_[i] / h_, m_.V[i].x(), m_.V[i].y(), m_.V[i].z());
     };
     forZoneRows([&](int t) {
         const Tri& f = m_.F[static_cast<size_t>(t)];

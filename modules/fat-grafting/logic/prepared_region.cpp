@@ -4,6 +4,7 @@
 
 #include "logic/unit_conversion.h"
 #include "planner/geometry/grow_region.h"
+#include "planner/geometry/min_angle.h"
 #include "planner/geometry/remesh_band.h"
 #include "planner/geometry/snap_to_surface.h"
 #include "planner/geometry/volume.h"
@@ -104,7 +105,12 @@ Json regionStats(const PreparedRegion& p) {
         const Vec3 x = p.region.surface.V.row(v).transpose();
         loop.push_back({units::dmToMm(x.x()), units::dmToMm(x.y()), units::dmToMm(x.z())});
     }
+    // The curve it was laid along (the spline through the markers, on the surface; the markers
+    // themselves for the polygon outline): what the loop is to follow.
+    Json curve = Json::array();
+    for (const Vec3& x : p.region.curve) curve.push_back({units::dmToMm(x.x()), units::dmToMm(x.y()), units::dmToMm(x.z())});
     return Json{{"outline_loop_mm", loop},
+                {"outline_curve_mm", curve},
                 {"model_id", p.modelId},
                 {"area_cm2", p.areaCm2},
                 {"vertices", p.region.vertices.size()},
@@ -123,6 +129,8 @@ Json regionStats(const PreparedRegion& p) {
                 {"outline", p.outline == geometry::OutlineShape::Smooth ? "smooth" : "polygon"},
                 {"feather_mm", p.featherMm},
                 {"min_angle_deg", p.rimMinAngleDeg},
+                {"region_min_angle_deg", geometry::minAngleDegrees(p.region.surface.V, p.region.surface.F, p.region.triangles)},
+                {"patch_min_angle_deg", geometry::minAngleDegrees(p.patch.surface.V, p.patch.surface.F, p.patch.triangles)},
                 {"patch_vertices", p.patch.vertices.size()},
                 {"patch_area_cm2", units::dm2ToCm2(p.patch.area)}};
 }

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "logic/unit_conversion.h"
+#include "planner/geometry/min_angle.h"
 #include "planner/geometry/volume.h"
 
 namespace planner::fat_grafting {
@@ -107,6 +108,10 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
     r.report["volume_after_cm3"] = units::m3ToCm3(afterM3);
     r.report["injected_cm3"] = units::m3ToCm3(afterM3 - setup.v0M3) + prepared.refinementVolumeCm3;
     r.report["max_displacement_mm"] = maxMoveMm;
+    // The rim's quality after the run: slivers that the simulation stretched show as a jagged rim.
+    r.report["min_angle_after_deg"] = {
+        {"region", geometry::minAngleDegrees(r.meshDm.V, r.meshDm.F, prepared.region.triangles)},
+        {"patch", geometry::minAngleDegrees(r.meshDm.V, r.meshDm.F, prepared.patch.triangles)}};
     {
         // How far the springs stretched: the median and the 90 % quantile describe the tissue,
         // the maximum is usually one of the short edges along the boundary cut.

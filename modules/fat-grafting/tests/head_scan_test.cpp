@@ -82,7 +82,8 @@ TEST(HeadScan, TenCm3IntoTheLeftCheek) {
     EXPECT_EQ(movedFar, 0);
     EXPECT_EQ(run.host.model(run.inputId).mesh.V, run.input.V);
     Json shown = report;
-    shown["region"].erase("outline_loop_mm");  // ~120 points: not for a log
+    shown["region"].erase("outline_loop_mm");  // ~120 points each: not for a log
+    shown["region"].erase("outline_curve_mm");
     std::cout << "head scan, 10 cm3: " << shown.dump() << "\n";
 }
 

@@ -61,10 +61,11 @@ Vec3 vertex(const TriMesh& m, int v) { return m.V.row(v).transpose(); }
 
 struct Measured {
     double minAngle = 180, minEdge = 1e300, maxEdge = 0, transitionMinAngle = 180, outlineDeviation = 0;
-    // Band edges shorter than 0.5 h between two scan vertices (never removed): the scan was finer there.
+    // Band edges shorter than 0.5 h between two scan vertices (kept: removing one would move the surface).
     int shortScanEdges = 0;
     double hausdorff = 0;  // input vs output surface
     double shortestScanEdge = 1e300;
+    int unusedScanVertices = 0;  // scan vertices the band's remeshing took out of the triangles
 };
 
 // Every property of the brief, measured independently of the remesher's own statistics.
@@ -77,6 +78,8 @@ void expectRemeshed(const Region& in, const Region& out, const RemeshBandOptions
 
     // The output is a Region: one patch, its boundary is the loop, oriented alike, fixed = loop.
     {
+        EXPECT_EQ(out.curve, in.curve);
+        EXPECT_EQ(out.spanningArea, in.spanningArea);
         const TriMesh patch = testing::regionPatch(out);
         int components = 0;
         connectedComponents(patch, &components);
@@ -132,7 +135,23 @@ void expectRemeshed(const Region& in, const Region& out, const RemeshBandOptions
             const Vec3 a = vertex(T, T.F(t, 0)), b = vertex(T, T.F(t, 1)), c = vertex(T, T.F(t, 2));
             EXPECT_GT((b - a).cross(c - a).norm(), 1e-10 * h * h);
         }
-        for (size_t v = 0; v < used.size(); ++v) EXPECT_TRUE(used[v]) << "vertex " << v << " is not used";
+        // A scan vertex may leave the triangles inside the band (it keeps its index; the
+        // Hausdorff bound below says the surface still passes by it); an appended one never.
+        int unusedScan = 0;
+        std::vector<char> inRegion(static_cast<size_t>(S.V.rows()), 0);
+        for (int t : in.triangles)
+            for (int k = 0; k < 3; ++k) inRegion[static_cast<size_t>(S.F(t, k))] = 1;
+        for (size_t v = 0; v < used.size(); ++v) {
+            if (used[v]) continue;
+            if (static_cast<int>(v) < scanVertices) {
+                ++unusedScan;
+                EXPECT_TRUE(inRegion[v] || polylineDistance(vertex(T, static_cast<int>(v)), polyIn) <= o.ringWidth + 2.0 * h)
+                    << "scan vertex " << v << " left the triangles outside the band";
+            } else {
+                ADD_FAILURE() << "appended vertex " << v << " is not used";
+            }
+        }
+        m.unusedScanVertices = unusedScan;
     }
 
     // Quality of the region and the ring; the transition zone is the rest of what changed.
@@ -265,9 +284,10 @@ void expectQuality(const Measured& m, const RemeshBandOptions& o, double transit
 
 void print(const char* name, const Measured& m, const RemeshBandStats& s, double h) {
     std::printf("%-22s min angle %.2f deg, edges [%.3f, %.3f] h, transition min angle %.2f deg, outline deviation "
-                "%.4f h, Hausdorff %.4f h, bad %d, zone triangles %d, iterations %d, short scan-scan edges %d (shortest %.3f h)\n",
+                "%.4f h, Hausdorff %.4f h, bad %d, zone triangles %d, iterations %d, short scan-scan edges %d (shortest %.3f h), scan vertices taken out %d\n",
                 name, m.minAngle, m.minEdge / h, m.maxEdge / h, m.transitionMinAngle, m.outlineDeviation / h, m.hausdorff / h,
-                s.badTriangles, s.zoneTriangles, s.iterations, m.shortScanEdges, m.shortScanEdges ? m.shortestScanEdge / h : 0.0);
+                s.badTriangles, s.zoneTriangles, s.iterations, m.shortScanEdges, m.shortScanEdges ? m.shortestScanEdge / h : 0.0,
+                m.unusedScanVertices);
 }
 
 // The phantom head (mm) and its left-cheek markers.

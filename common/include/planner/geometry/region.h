@@ -58,7 +58,8 @@ struct RegionOptions {
 //   is refined. The section is walked triangle to triangle from A towards B, and every crossed
 //   edge is split at the crossing, so the cut is conforming (no hanging vertex) and the surface
 //   is unchanged as a set of points. Vertices within 5% of the mean edge length of the plane
-//   count as on it (the path goes through them instead of leaving slivers).
+//   count as on it (the path goes through them instead of leaving slivers); the mean is taken
+//   over the markers' triangles, so that parts of the scan far away do not change the outline.
 // - Where the section cannot be walked to B (an open boundary, a non-manifold edge, a branch
 //   that misses B on a very irregular surface) that one segment falls back to the Dijkstra edge
 //   path; edgePathSegments counts them.

@@ -20,6 +20,7 @@ struct RemeshBandStats {
     // Over the region and the ring (outside triangles whose centroid is within ringWidth of the
     // outline polyline, Euclidean; that contains the ring along the surface).
     double minAngleDeg = 0;
+    double insideMinAngleDeg = 0;      // the region's own triangles only
     double minEdge = 0;
     double maxEdge = 0;
     int iterations = 0;
@@ -31,9 +32,10 @@ struct RemeshBandStats {
 
 // Input: a Region as buildRegion returns it (surface with the outline cut in as a closed vertex
 // loop `boundaryLoop`, `triangles` the inside). Output: the same kind of Region (same field
-// semantics as region.h, except that the scan's vertices inside the remeshed zone may have moved
-// along the surface) whose region triangles and ring triangles (outside the outline, within
-// ringWidth of it) are remeshed to edges of about targetEdge and angles of at least minAngleDeg.
+// semantics as region.h, `curve` and `spanningArea` carried over, except that the scan's
+// vertices inside the remeshed zone may have moved along the surface or left the triangles)
+// whose region triangles and ring triangles (outside the outline, within ringWidth of it) are
+// remeshed to edges of about targetEdge and angles of at least minAngleDeg.
 //
 // The remeshed zone = the region + the outside triangles of the input whose vertices are all
 // within ringWidth + a grading margin (3 targetEdge + 2 input edges near the outline) of the
@@ -43,12 +45,15 @@ struct RemeshBandStats {
 // - Outside the zone nothing changes: vertices keep index and position (bitwise), triangles
 //   their vertices, and their rows too when the zone does not end with fewer triangles than it
 //   started with (a dead row takes a new triangle; otherwise later rows shift).
-// - Scan vertices (index < inputVertexCount) are never removed and keep their index. In the band
-//   (region + ring + 1.5 targetEdge) they may slide along the surface (those on the outline along
-//   the outline); in the grading margin, on a crease of the input (a triangle of the fan more
-//   than 30 degrees from the vertex's mean normal) or next to a fold of the input (neighbouring
-//   triangles facing apart) they stay. Where the scan is finer than targetEdge / 2, an edge
-//   between two scan vertices may therefore stay shorter than targetEdge / 2.
+// - Scan vertices (index < inputVertexCount) keep their index. In the band (region + ring + 1.5
+//   targetEdge) they may slide along the surface (those on the outline along the outline), and
+//   be taken out of the triangles by an edge collapse when the surface that replaces them passes
+//   within 5% of targetEdge of them (they stay in V, unreferenced, where they were: the
+//   result's vertex i is still the scan's vertex i). In the grading margin, on a crease of the
+//   input (a triangle of the fan more than 30 degrees from the vertex's mean normal) or next to a
+//   fold of the input (neighbouring triangles facing apart) they do not move. Where the scan is
+//   finer than targetEdge / 2 or folds (a nostril's rim), an edge between two scan vertices may
+//   therefore stay shorter than targetEdge / 2, and its triangles below minAngleDeg.
 // - Appended vertices (the cut's and the remesher's) are created, moved and removed freely, and
 //   renumbered compactly, in their old order, after the scan's vertices.
 // - The outline stays a closed edge loop between the region and the rest, oriented as the input
