@@ -9,6 +9,7 @@ From DIR/region-before.ply, region-after.ply (the closed model, metres), region.
   disp_over_cap        max displacement / (2 |dV| / skin area), the height of a uniform cap
   overhang_vertices    free vertices whose projection onto the plane of the rim (normal: mean skin
                        normal) lies outside the rim polygon although it lay inside at rest
+  overhang_max_mm      how far the farthest of them lies outside the rim polygon (in that plane)
 Skin = closed-model triangles not touching the fan centre (a fixed vertex with only fixed
 neighbours); for the double layer, triangles with a free vertex."""
 import json, struct, sys
@@ -81,12 +82,21 @@ def metrics(d):
     poly = P2(R)
     inside = contains(poly, P2(x[free]))
     rim_ok = contains(poly, P2(X[free]))
-    overhang = int((~inside & rim_ok).sum())
+    over = ~inside & rim_ok
+    overhang = int(over.sum())
+    def outside_by(pts):  # distance to the rim polygon's edges
+        best = np.full(len(pts), np.inf)
+        for k in range(len(poly)):
+            a, b = poly[k], poly[(k + 1) % len(poly)]
+            t = np.clip(((pts - a) @ (b - a)) / max((b - a) @ (b - a), 1e-300), 0, 1)
+            best = np.minimum(best, np.linalg.norm(pts - (a + np.outer(t, b - a)), axis=1))
+        return best
+    overhang_mm = float(1e3 * outside_by(P2(x[free][over])).max()) if overhang else 0.0
     return dict(status=rep['status'], newton=rep['iterations'], seconds=round(rep['seconds'], 3),
                 slope3mm_deg=round(slope, 1), max_inward_mm=round(1e3 * inward.max(), 3),
                 inward_count=int((inward > 1e-4).sum()),
                 max_disp_mm=round(1e3 * maxdisp, 2), cap_mm=round(1e3 * cap, 2), disp_over_cap=round(maxdisp / cap, 2),
-                overhang_vertices=overhang, free=len(free))
+                overhang_vertices=overhang, overhang_max_mm=round(overhang_mm, 3), free=len(free))
 
 if __name__ == '__main__':
     for d in sys.argv[1:]:

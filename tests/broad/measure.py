@@ -216,9 +216,11 @@ def measure(case, inp_mm, outline, out_dir):
     curve_mm = report.get("region", {}).get("outline_curve_mm")
     target = outline
     if curve_mm:
-        C = densify_closed(np.asarray(curve_mm, float))
+        raw = np.asarray(curve_mm, float)
+        C = densify_closed(raw)
         target = Outline(inp_mm, None, curve=C)
-        m["curve_off_surface_mm"] = float(trimesh.proximity.closest_point(inp_mm, C)[1].max())
+        # the samples themselves (the chords between them cut under a curved surface)
+        m["curve_off_surface_mm"] = float(trimesh.proximity.closest_point(inp_mm, raw)[1].max())
         m["curve_to_markers_mm"] = float(cKDTree(C).query(outline.snapped)[0].max())
         m["curve_turn_max_deg"] = max_turn_deg(C, step_mm=1.0)
         m["curve_vs_spline_mm"] = float(outline.distance(C).max())

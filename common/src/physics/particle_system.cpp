@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "planner/physics/bending_constraint.h"
 #include "planner/physics/collisions.h"
 #include "planner/physics/constraints.h"
 #include "planner/physics/hydrostatic.h"
@@ -22,6 +23,7 @@ const char* passName(Pass pass) {
         case Pass::ParticleTriangle: return "particle-triangle";
         case Pass::Planes: return "planes";
         case Pass::Distance: return "distance";
+        case Pass::Bending: return "bending";
         case Pass::Volume: return "volume";
         case Pass::UpdateVelocities: return "update-velocities";
     }
@@ -48,6 +50,12 @@ int ParticleSystem::addMesh(ParticleMesh m) {
     }
     if (m.restLength.size() != Eigen::Index(m.edges.size()))
         throw std::invalid_argument("ParticleMesh: restLength must have one entry per edge");
+    for (const auto& h : m.hinges)
+        for (int v : h.v)
+            if (v < 0 || v >= n) throw std::invalid_argument("ParticleMesh: a hinge refers to a particle that does not exist");
+    if (!m.hinges.empty() && m.bendingRest.rows() == 0) m.bendingRest = m.x;
+    if (!m.hinges.empty() && m.bendingRest.rows() != n)
+        throw std::invalid_argument("ParticleMesh: bendingRest must have one row per particle");
     if (!m.x.allFinite() || !m.invMass.allFinite() || (m.invMass.array() < 0).any())
         throw std::invalid_argument("ParticleMesh: positions and inverse masses must be finite, masses >= 0");
     meshes_.push_back(std::move(m));
@@ -57,6 +65,7 @@ int ParticleSystem::addMesh(ParticleMesh m) {
     lambdaEdges_.emplace_back(Eigen::VectorXd::Zero(Eigen::Index(added.edges.size())));
     areas_.push_back(vertexAreas(added.x, added.F));
     lambdaVolume_.push_back(0.0);
+    lambdaBending_.emplace_back(Vertices::Zero(Eigen::Index(added.hinges.size()), 3));
     return int(meshes_.size()) - 1;
 }
 
@@ -78,11 +87,13 @@ void ParticleSystem::addPlane(const Plane& plane) {
 
 std::vector<Pass> ParticleSystem::pipeline() const {
     const bool haveParticles = particles_.x.rows() > 0;
-    bool anyHydro = false, anyClosed = false, anyEdges = false, anyMeshPlanes = false, anyMeshCollider = false;
+    bool anyHydro = false, anyClosed = false, anyEdges = false, anyHinges = false, anyMeshPlanes = false,
+         anyMeshCollider = false;
     for (const auto& m : meshes_) {
         anyHydro |= m.closed && m.fluidDensity != 0.0 && settings_.gravity.squaredNorm() > 0.0;
         anyClosed |= m.closed;
         anyEdges |= !m.edges.empty();
+        anyHinges |= !m.hinges.empty();
         anyMeshPlanes |= m.collidesWithPlanes;
         anyMeshCollider |= m.collidesWithParticles && m.F.rows() > 0;
     }
@@ -94,6 +105,7 @@ std::vector<Pass> ParticleSystem::pipeline() const {
     if (haveParticles && anyMeshCollider) passes.push_back(Pass::ParticleTriangle);
     if (!planes_.empty() && (haveParticles || anyMeshPlanes)) passes.push_back(Pass::Planes);
     if (anyEdges) passes.push_back(Pass::Distance);
+    if (anyHinges) passes.push_back(Pass::Bending);
     if (anyClosed) passes.push_back(Pass::Volume);
     passes.push_back(Pass::UpdateVelocities);
     return passes;
@@ -128,6 +140,33 @@ void ParticleSystem::projectMeshConstraints(size_t mi, bool xpbd, double dt) {
             p.row(j) += d2.transpose();
         }
     }
+    if (!m.hinges.empty()) {
+        const double alphaTilde = m.bendingCompliance / (dt * dt);
+        Vertices& lam = lambdaBending_[mi];
+        std::array<Vec3, 4> x, X, dp;
+        std::array<double, 4> w;
+        for (size_t e = 0; e < m.hinges.size(); ++e) {
+            const BendingHinge& h = m.hinges[e];
+            for (size_t j = 0; j < 4; ++j) {
+                x[j] = p.row(h.v[j]).transpose();
+                X[j] = m.bendingRest.row(h.v[j]).transpose();
+                w[j] = m.invMass(h.v[j]);
+            }
+            bool ok;
+            if (xpbd) {
+                Vec3 dl;
+                ok = projectBendingXpbd(h, x, X, w, alphaTilde, lam.row(Eigen::Index(e)).transpose(), dp, dl);
+                if (ok) lam.row(Eigen::Index(e)) += dl.transpose();
+            } else {
+                ok = projectBendingPbd(h, x, X, w, m.bendingStiffness, dp);
+            }
+            if (!ok) continue;
+            for (size_t j = 0; j < 4; ++j) {
+                clampCorrection(dp[j], maxC);
+                p.row(h.v[j]) += dp[j].transpose();
+            }
+        }
+    }
     if (m.closed) {
         const Vec3 origin = m.x.row(0);
         const double C = volumeConstraint(p, m.F, m.targetVolume, gradScratch_, origin);
@@ -151,6 +190,7 @@ void ParticleSystem::stabilise(int passes) {
     for (int k = 0; k < passes; ++k) {
         for (size_t m = 0; m < meshes_.size(); ++m) {
             std::fill(lambdaEdges_[m].data(), lambdaEdges_[m].data() + lambdaEdges_[m].size(), 0.0);
+            lambdaBending_[m].setZero();
             lambdaVolume_[m] = 0.0;
             projectMeshConstraints(m, false, settings_.dt);
         }
@@ -183,6 +223,7 @@ StepStats ParticleSystem::step() {
         }
         predicted_[mi] = m.x + dt * m.v;
         lambdaEdges_[mi].setZero();
+        lambdaBending_[mi].setZero();
         lambdaVolume_[mi] = 0.0;
     }
     Particles& P = particles_;

@@ -9,10 +9,13 @@
 namespace planner::physics::detail {
 
 SolveResult solvePbd(const InjectionProblem& full, bool xpbd, const SolveOptions& o) {
-    // The source system's model: no bending, no deep layer, the column load (see injection.h).
+    // The source system's model (PbdThesis): no bending, no deep layer, the column load (see
+    // injection.h). XPBD keeps the skin's bending (a constraint per hinge, compliance 1/D), so its
+    // equilibrium is the equilibrium solver's for the same energy with the column load and
+    // without the deep layer.
     InjectionProblem pb = full;
     pb.hydrostaticModel = HydrostaticModel::Column;
-    pb.bendingTriangles.resize(0, 3);
+    if (!xpbd) pb.bendingTriangles.resize(0, 3);
     pb.deepLayerNormals.resize(0, 3);
     const PreparedProblem P = prepare(pb);
     Watch watch(o);
@@ -34,6 +37,11 @@ SolveResult solvePbd(const InjectionProblem& full, bool xpbd, const SolveOptions
     m.fluidDensity = pb.density;
     m.collidesWithParticles = false;
     m.collidesWithPlanes = false;
+    if (pb.bendingStiffness > 0.0) {
+        m.hinges = P.hinges;
+        m.bendingRest = pb.closed.V;
+        m.bendingCompliance = 1.0 / pb.bendingStiffness;
+    }
 
     StepSettings s;
     double meanMass = 0.0;

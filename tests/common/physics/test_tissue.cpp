@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include "planner/physics/bending.h"
+#include "planner/physics/bending_constraint.h"
 #include "planner/physics/hydrostatic.h"
 #include "planner/physics/injection.h"
 #include "planner/physics/test_shapes.h"
@@ -216,4 +218,74 @@ TEST(Bending, ASliverGivesABoundedHinge) {
     for (double k : hinges[0].k) EXPECT_LE(std::abs(k), 2 * cot1 + 1e-9);
     EXPECT_LE(hinges[0].weight, cot1 + 1e-9);  // |e0| = 1
     EXPECT_GT(hinges[0].weight, 0.0);
+}
+
+// The hinge as a constraint: its energy 1/(2 alpha) |C|^2 is the hinge's bending energy with
+// D = 1/alpha, and one projection meets the (linear) constraint: hard XPBD and PBD with s = 1.
+TEST(BendingConstraint, EnergyIsTheHingesAndOneProjectionMeetsIt) {
+    DiscProblemOptions d;
+    d.rings = 6;
+    const InjectionProblem p = makeDiscProblem(d);
+    const Vertices& X = p.closed.V;
+    const auto hinges = bendingHinges(X, patchOf(p, d.rings));
+    ASSERT_FALSE(hinges.empty());
+    const Vertices x = wobble(X, 2e-4);
+    const double D = 3e-4;
+    int checked = 0;
+    for (size_t e = 0; e < hinges.size(); e += 7, ++checked) {
+        const BendingHinge& h = hinges[e];
+        std::array<Vec3, 4> xs, Xs, dp;
+        const std::array<double, 4> w = {1.0, 2.0, 0.5, 1.5};
+        for (size_t j = 0; j < 4; ++j) xs[j] = x.row(h.v[j]).transpose(), Xs[j] = X.row(h.v[j]).transpose();
+        Vec3 C = Vec3::Zero();
+        for (size_t j = 0; j < 4; ++j) C += std::sqrt(h.weight) * h.k[j] * (xs[j] - Xs[j]);
+        EXPECT_NEAR(0.5 * D * C.squaredNorm(), bendingEnergy({h}, X, x, D, nullptr), 1e-12 * (1 + C.squaredNorm() * D));
+        Vec3 dl;
+        ASSERT_TRUE(projectBendingXpbd(h, xs, Xs, w, 0.0, Vec3::Zero(), dp, dl));
+        std::array<Vec3, 4> moved = xs;
+        for (size_t j = 0; j < 4; ++j) moved[j] += dp[j];
+        EXPECT_NEAR(bendingEnergy({h}, X, [&] {
+                        Vertices y = x;
+                        for (size_t j = 0; j < 4; ++j) y.row(h.v[j]) = moved[j].transpose();
+                        return y;
+                    }(), D, nullptr), 0.0, 1e-12 * bendingEnergy({h}, X, x, D, nullptr) + 1e-30);
+        std::array<Vec3, 4> dpPbd;
+        ASSERT_TRUE(projectBendingPbd(h, xs, Xs, w, 1.0, dpPbd));
+        for (size_t j = 0; j < 4; ++j) EXPECT_LT((dpPbd[j] - dp[j]).norm(), 1e-12 * (1 + dp[j].norm()));
+        // a fixed vertex (w = 0) is not moved
+        const std::array<double, 4> pinned = {0.0, 1.0, 1.0, 1.0};
+        ASSERT_TRUE(projectBendingXpbd(h, xs, Xs, pinned, 0.0, Vec3::Zero(), dp, dl));
+        EXPECT_EQ(dp[0].norm(), 0.0);
+    }
+    EXPECT_GT(checked, 5);
+}
+
+// XPBD with the hinges as constraints reaches the equilibrium solver's shape for the same energy
+// (springs, gravity, bending, the volume; no hydrostatic load, no deep layer, which XPBD lacks).
+TEST(BendingConstraint, XpbdWithBendingAgreesWithEquilibrium) {
+    InjectionProblem p = tissueDisc(1e-6);
+    p.density = 0.0;
+    p.deepLayerNormals.resize(0, 3);
+    const SolveResult eq = solveInjection(p, SolverKind::Equilibrium, {});
+    ASSERT_EQ(eq.status, SolveStatus::Converged) << eq.message;
+    SolveOptions o;
+    // XPBD's fixed point is biased by O(dt^2): measured on the exact energy its residual levels
+    // off near 8e-4 (the shape then within 1e-4 of the equilibrium's, after ~15000 steps); the
+    // stop at 1e-3 comes after ~100 steps, within 0.5 % of it.
+    o.timeStep = 2e-4;
+    o.tolerance = 1e-3;
+    o.maxIterations = 200000;
+    const SolveResult xp = solveInjection(p, SolverKind::Xpbd, o);
+    EXPECT_EQ(xp.status, SolveStatus::Converged) << xp.message << " residual " << xp.residual;
+    double peak = 0.0;
+    for (Eigen::Index i = 0; i < p.closed.V.rows(); ++i) peak = std::max(peak, (eq.x.row(i) - p.closed.V.row(i)).norm());
+    const double rms = std::sqrt((xp.x - eq.x).rowwise().squaredNorm().mean());
+    EXPECT_LT(rms, 1e-2 * peak) << "rms " << rms << " of " << peak;
+    // and the bending mattered: without it the equilibrium is another shape
+    InjectionProblem slack = p;
+    slack.bendingStiffness = 0.0;
+    const SolveResult membrane = solveInjection(slack, SolverKind::Equilibrium, {});
+    ASSERT_EQ(membrane.status, SolveStatus::Converged);
+    EXPECT_GT(std::sqrt((membrane.x - eq.x).rowwise().squaredNorm().mean()), 10.0 * rms);
+    std::cout << "xpbd with bending: " << xp.iterations << " steps, rms " << rms << " m of " << peak << " m\n";
 }

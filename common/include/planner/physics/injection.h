@@ -26,9 +26,10 @@ enum class HydrostaticModel {
 //   subject to  V(x) = targetVolume,  x_i = X_i for fixed i.
 // closed.V may hold vertices that no triangle of closed.F uses (e.g. the ring of unmoved skin
 // outside the region that clamps the bending hinges): they must be fixed; their mass may be 0.
-// The PBD solvers (pbd-thesis, xpbd) solve the source system's model only: springs, gravity, the
-// column load and the volume; they ignore bending and the deep layer and always use the column
-// load (their residual is measured on that model).
+// The PBD solvers always use the column load and ignore the deep layer (their residual is
+// measured on that model): pbd-thesis solves the source system's model (springs, gravity, the
+// column load, the volume; no bending), xpbd adds the bending as one constraint per hinge
+// (bending_constraint.h, compliance 1/bendingStiffness).
 struct InjectionProblem {
     TriMesh closed;                   // closed, outward-oriented, metres (#V x 3, #F x 3)
     std::vector<int> fixed;           // vertex indices that never move

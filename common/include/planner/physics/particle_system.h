@@ -10,6 +10,7 @@
 
 #include "planner/export.h"
 #include "planner/mesh.h"
+#include "planner/physics/bending.h"
 
 namespace planner::physics {
 
@@ -27,6 +28,10 @@ struct ParticleMesh {
     double volumeStiffness = 1.0;           // PBD factor
     double volumeCompliance = 0.0;          // XPBD alpha (m^3 per Pa-ish unit); 0 = hard
     double fluidDensity = 0.0;              // kg/m^3 inside (hydrostatic pressure); 0 = none
+    std::vector<BendingHinge> hinges;       // bending constraints (bending_constraint.h); empty = none
+    Vertices bendingRest;                   // #V x 3 the hinges' rest shape (x at addMesh when empty)
+    double bendingStiffness = 1.0;          // PBD factor in [0,1]
+    double bendingCompliance = 0.0;         // XPBD alpha = 1/D, 1/(N m); 0 = hard
     bool collidesWithParticles = true;      // particle-triangle collisions against its triangles
     bool collidesWithPlanes = true;
 };
@@ -57,7 +62,7 @@ struct StepSettings {
 
 enum class Pass {
     ExternalForces, HydrostaticPressure, Predict, CollisionGrid, ParticleParticle, ParticleTriangle,
-    Planes, Distance, Volume, UpdateVelocities
+    Planes, Distance, Bending, Volume, UpdateVelocities
 };
 PLANNER_API const char* passName(Pass pass);
 
@@ -99,6 +104,7 @@ private:
     // Per-step scratch (kept to avoid allocation in the loop).
     std::vector<Vertices> predicted_, hydro_;
     std::vector<Eigen::VectorXd> lambdaEdges_, areas_;
+    std::vector<Vertices> lambdaBending_;  // #hinges x 3 per mesh
     std::vector<double> lambdaVolume_;
     Vertices particlePredicted_;
     std::vector<std::array<int, 2>> particlePairs_;      // (particle, particle)
