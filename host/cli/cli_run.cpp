@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "cli_args.h"
 #include "planner/host/blocking_queue.h"
 #include "planner/host/module_instance.h"
 #include "planner/host/module_library.h"
@@ -25,17 +26,11 @@ Json readScript(const std::string& path) {
     return script;
 }
 
-// --key value pairs; a --key followed by another --key (or nothing) is "true".
 Json parseFlags(const Args& args) {
+    const FlagParse parsed = parseFlagArgs(args);
+    if (!parsed.ok) throw UsageError(parsed.error);
     Json flags = Json::object();
-    for (size_t i = 0; i < args.size(); ++i) {
-        if (args[i].rfind("--", 0) != 0) throw std::runtime_error("unexpected argument '" + args[i] + "'");
-        const std::string key = args[i].substr(2);
-        if (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0)
-            flags[key] = args[++i];
-        else
-            flags[key] = "true";
-    }
+    for (const auto& [name, value] : parsed.flags) flags[name] = value;
     return flags;
 }
 
@@ -60,7 +55,7 @@ std::shared_ptr<host::ModuleLibrary> openModule(const std::string& id) {
 int run(const Args& args) {
     if (args.empty()) {
         std::cerr << "usage: planner-cli run SCRIPT.json | planner-cli run MODULE --flag value ...\n";
-        return 2;
+        return kExitUsage;
     }
     const bool isScript = std::filesystem::path(args[0]).extension() == ".json" && std::filesystem::exists(args[0]);
     Json script = isScript ? readScript(args[0]) : Json{{"module", args[0]}};
@@ -79,8 +74,11 @@ int run(const Args& args) {
         const Args flagArgs(args.begin() + 1, args.end());
         const host::CallResult plan = module.call("cli.plan", Json{{"flags", parseFlags(flagArgs)}});
         if (!plan.ok) {
-            std::cerr << "planner-cli: " << plan.value.value("error", "the module cannot run headless") << "\n";
-            return 1;
+            // The module read the flags and refused them: a usage error.
+            const Json error = plan.value.is_object() ? plan.value.value("error", Json()) : Json();
+            std::cerr << "planner-cli: " << (error.is_string() ? error.get<std::string>() : "the module cannot run headless")
+                      << "\n";
+            return kExitUsage;
         }
         script["steps"] = plan.value.is_object() ? plan.value.value("steps", Json::array()) : plan.value;
     }
@@ -89,9 +87,16 @@ int run(const Args& args) {
         runner.run(script["steps"], [](const Json& printed) { std::cout << printed.dump(2) << std::endl; });
     if (!outcome.ok) {
         std::cerr << "planner-cli: " << outcome.message << "\n";
-        return 1;
+        return outcome.exitCode != 0 ? outcome.exitCode : kExitRefused;
     }
-    return 0;
+    if (outcome.exitCode != 0) {
+        std::cerr << "planner-cli: "
+                  << (outcome.exitReason.empty() ? "the module reported exit code " + std::to_string(outcome.exitCode)
+                                                 : outcome.exitReason)
+                  << "\n";
+        return outcome.exitCode;
+    }
+    return kExitOk;
 }
 
 }  // namespace planner::cli

@@ -1,5 +1,7 @@
 // planner-cli: drive modules without a window (automated module tests, batch jobs, CI).
 #include <iostream>
+#include <new>
+#include <stdexcept>
 
 #include "cli.h"
 
@@ -23,15 +25,35 @@ int main(int argc, char** argv) {
         return args.empty() ? 2 : 0;
     }
     const planner::cli::Args rest(args.begin() + 1, args.end());
+    // The one error boundary of a command: our errors are messages for the user; anything else
+    // (a JSON library's type error, bad_alloc, ...) is a bug, reported as such with its detail.
+    using namespace planner::cli;
     try {
-        if (args[0] == "modules") return planner::cli::listModules(rest);
-        if (args[0] == "probe") return planner::cli::probeLibrary(rest);
-        if (args[0] == "run") return planner::cli::run(rest);
-    } catch (const std::exception& e) {
+        if (args[0] == "modules") return listModules(rest);
+        if (args[0] == "probe") return probeLibrary(rest);
+        if (args[0] == "run") return run(rest);
+    } catch (const UsageError& e) {
         std::cerr << "planner-cli: " << e.what() << "\n";
-        return 1;
+        return kExitUsage;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "[error] planner-cli " << args[0] << ": out of memory (std::bad_alloc)\n"
+                  << "planner-cli: internal error in '" << args[0] << "': out of memory\n";
+        return kExitInternal;
+    } catch (const std::runtime_error& e) {
+        std::cerr << "planner-cli: " << e.what() << "\n";
+        return kExitRefused;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "planner-cli: " << e.what() << "\n";
+        return kExitRefused;
+    } catch (const std::exception& e) {
+        std::cerr << "[error] planner-cli " << args[0] << ": " << e.what() << "\n"
+                  << "planner-cli: internal error in '" << args[0] << "' (details above)\n";
+        return kExitInternal;
+    } catch (...) {
+        std::cerr << "planner-cli: internal error in '" << args[0] << "'\n";
+        return kExitInternal;
     }
     std::cerr << "planner-cli: unknown command '" << args[0] << "'\n";
     usage();
-    return 2;
+    return kExitUsage;
 }

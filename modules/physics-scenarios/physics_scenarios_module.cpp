@@ -1,6 +1,7 @@
 // The "physics-scenarios" module: the source system's example scenes through the module ABI.
 #include <string>
 
+#include "planner/parse_number.h"
 #include "planner/sdk/module.h"
 #include "scenario_models.h"
 #include "scenario_runner.h"
@@ -91,14 +92,21 @@ private:
     }
 
     static Json plan(const Json& flags) {
-        const std::string scenario = flags.value("scenario", "");
+        for (auto it = flags.begin(); it != flags.end(); ++it)
+            if (it.key() != "scenario" && it.key() != "steps")
+                throw CommandError("unknown flag --" + it.key() + " (physics-scenarios takes --scenario and --steps)");
+        const Json name = flags.value("scenario", Json());
+        const std::string scenario = name.is_string() ? name.get<std::string>() : "";
         if (scenario.empty()) throw CommandError("--scenario is required (particle-box, falling-ball or cloths-and-balls)");
-        int steps = 300;
+        long long steps = 300;
         if (flags.contains("steps")) {
+            // Whole, decimal and in the range scenario.run accepts: "2.9", "10abc" and "1e12" are refused.
             try {
-                steps = std::stoi(flags["steps"].get<std::string>());
-            } catch (const std::exception&) {
-                throw CommandError("--steps must be a whole number");
+                steps = planner::parseInteger(flags["steps"].is_string() ? flags["steps"].get<std::string>()
+                                                                         : flags["steps"].dump(),
+                                              "--steps", 1, 1000000);
+            } catch (const planner::NumberError& e) {
+                throw CommandError(e.what());
             }
         }
         return Json{{"steps", Json::array({

@@ -20,7 +20,7 @@ set(PLANNER_MODULE_OUTPUT_DIR ${PLANNER_FIXTURE_MODULE_DIR})
 planner_add_module(echo SOURCES fixtures/echo_module.cpp TARGET fixture_echo)
 list(APPEND _fixture_targets fixture_echo)
 
-planner_add_test_dir(host_core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core planner_host_core planner_test_support)
+planner_add_test_dir(host_core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core planner_host_core planner_cli_args planner_test_support)
 get_property(_all_modules GLOBAL PROPERTY PLANNER_MODULE_TARGETS)
 add_dependencies(host_core_tests ${_fixture_targets} ${_all_modules} planner-cli planner-module-probe)
 target_compile_definitions(host_core_tests PRIVATE

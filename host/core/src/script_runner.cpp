@@ -9,6 +9,25 @@
 #include "planner/units.h"
 
 namespace planner::host {
+namespace {
+
+// A module's "exit_code"/"exit_reason" in `value`, kept when it is the highest so far.
+void takeExitCode(const Json& value, ScriptOutcome& outcome) {
+    if (!value.is_object() || !value.contains("exit_code") || !value["exit_code"].is_number_integer()) return;
+    const long long code = value["exit_code"].get<long long>();
+    if (code < 1 || code > 125 || code <= outcome.exitCode) return;
+    outcome.exitCode = static_cast<int>(code);
+    const Json reason = value.value("exit_reason", Json());
+    outcome.exitReason = reason.is_string() ? reason.get<std::string>() : std::string();
+}
+
+// Library exceptions (JSON type errors, bad_alloc, ...) are not a message for a person.
+std::string messageOf(const std::exception& e, const std::string& where) {
+    if (dynamic_cast<const std::runtime_error*>(&e) || dynamic_cast<const std::invalid_argument*>(&e)) return e.what();
+    return "internal error in " + where + " (" + e.what() + ")";
+}
+
+}  // namespace
 
 std::string loadModelFile(ModelStore& store, const std::string& path, const std::string& unit, double scale) {
     const auto parsedUnit = parseLengthUnit(unit.empty() ? "dm" : unit);
@@ -75,6 +94,7 @@ bool ScriptRunner::waitFor(const Json& s, ScriptOutcome& outcome) {
             for (const auto& bad : failOn) {
                 if (bad.is_string() && event.value("type", "") == bad.get<std::string>()) {
                     outcome.message = event.value("message", "the module reported " + bad.get<std::string>());
+                    takeExitCode(event, outcome);
                     return false;
                 }
             }
@@ -93,6 +113,11 @@ bool ScriptRunner::step(const Json& s, ScriptOutcome& outcome, const std::functi
         outcome.message = "a script step must be a JSON object";
         return false;
     }
+    for (const char* key : {"load_model", "call", "wait_for", "as"})
+        if (s.contains(key) && !s[key].is_string()) {
+            outcome.message = std::string("a script step's \"") + key + "\" must be a string: " + s.dump();
+            return false;
+        }
     if (s.contains("load_model")) {
         try {
             const Json resolved = substitute(s);
@@ -101,7 +126,7 @@ bool ScriptRunner::step(const Json& s, ScriptOutcome& outcome, const std::functi
             vars_[s.value("as", "model")] = id;
             return true;
         } catch (const std::exception& e) {
-            outcome.message = e.what();
+            outcome.message = messageOf(e, "load_model");
             return false;
         }
     }
@@ -116,6 +141,7 @@ bool ScriptRunner::step(const Json& s, ScriptOutcome& outcome, const std::functi
             return false;
         }
         if (s.contains("as")) vars_[s["as"].get<std::string>()] = result.value;
+        takeExitCode(result.value, outcome);
         if (s.value("print", false)) {
             outcome.printed.push_back(result.value);
             if (print) print(result.value);
@@ -134,7 +160,10 @@ ScriptOutcome ScriptRunner::run(const Json& steps, const std::function<void(cons
         return outcome;
     }
     for (const auto& s : steps)
-        if (!step(s, outcome, print)) return outcome;
+        if (!step(s, outcome, print)) {
+            if (outcome.exitCode == 0) outcome.exitCode = 1;
+            return outcome;
+        }
     outcome.ok = true;
     return outcome;
 }

@@ -1,12 +1,10 @@
 #include "logic/export_writer.h"
 
-#include <stdlib.h>
-#include <sys/stat.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
+#include "logic/export_folder.h"
 #include "logic/unit_conversion.h"
 #include "planner/geometry/markups.h"
 #include "planner/io/mesh_io.h"
@@ -21,13 +19,6 @@ void writeText(const fs::path& path, const std::string& text) {
     out << text;
     out.close();
     if (!out) throw ExportError("cannot write " + path.string());
-}
-
-bool isPreviousExport(const fs::path& dir) {
-    std::ifstream in(dir / "report.json");
-    if (!in) return false;
-    const Json report = Json::parse(in, nullptr, false);
-    return report.is_object() && report.value("module", "") == "fat-grafting";
 }
 
 void sourceUnit(const Json& source, LengthUnit& unit, double& scale) {
@@ -54,39 +45,18 @@ TriMesh metresToDm(const TriMesh& m) {
     return dm;
 }
 
-fs::path makeTempDir(const fs::path& dir) {
-    std::string pattern = dir.string() + ".tmp-XXXXXX";
-    std::vector<char> buf(pattern.begin(), pattern.end());
-    buf.push_back('\0');
-    if (mkdtemp(buf.data()) == nullptr) throw ExportError("cannot create a folder beside " + dir.string());
-    // mkdtemp makes it private (0700); the export is an ordinary folder.
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    std::error_code ec;
-    fs::permissions(buf.data(), static_cast<fs::perms>(0777 & ~mask), ec);
-    return fs::path(buf.data());
-}
-
 }  // namespace
 
 Json writeExport(const std::string& dirText, const SimulationResult& result, const std::vector<Marker>& markers,
-                 const Json& inputSource) {
+                 const Json& inputSource, bool force) {
     if (dirText.empty()) throw ExportError("export needs an output folder (\"out\")");
     if (!result.ok || result.meshDm.empty()) throw ExportError("there is no result to export");
     const fs::path dir = fs::absolute(fs::path(dirText)).lexically_normal();
-    std::error_code ec;
-    if (fs::exists(dir, ec)) {
-        if (!fs::is_directory(dir, ec)) throw ExportError(dir.string() + " exists and is not a folder");
-        if (!fs::is_empty(dir, ec) && !isPreviousExport(dir))
-            throw ExportError(dir.string() + " is not empty and holds no previous fat-grafting export: not overwriting it");
-    }
-    if (dir.has_parent_path()) {
-        fs::create_directories(dir.parent_path(), ec);
-        if (ec) throw ExportError("cannot create " + dir.parent_path().string() + ": " + ec.message());
-    }
+    export_folder::checkTarget(dir, force);
 
-    const fs::path tmp = makeTempDir(dir);
+    const fs::path tmp = export_folder::makeTemporary(dir);
     std::vector<std::string> files;
+    std::error_code ec;
     try {
         LengthUnit unit;
         double scale;
@@ -105,23 +75,29 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
         Json report = result.report;
         report["result_unit"] = unitName(unit);
         report["result_scale"] = scale;
-        writeText(tmp / "report.json", report.dump(2) + "\n");  // last: its presence marks a whole export
-        files = {"result.ply", "report.json", "region-before.ply", "region-after.ply", "region.json", "markers.mrk.json"};
+        writeText(tmp / "report.json", report.dump(2) + "\n");
+        // In the order they reach DIR: the report and then the manifest last.
+        files = {"result.ply", "region-before.ply", "region-after.ply", "region.json", "markers.mrk.json", "report.json"};
 
-        fs::path old;
-        if (fs::exists(dir)) {
-            old = fs::path(tmp.string() + ".old");
-            fs::rename(dir, old);
-        }
-        fs::rename(tmp, dir);
-        if (!old.empty()) fs::remove_all(old, ec);
+        export_folder::commit(tmp, dir, files, force);
     } catch (const std::exception& e) {
-        fs::remove_all(tmp, ec);
+        // Only what this export put there: the temporary holds nothing else.
+        for (const auto& name : export_folder::knownFiles()) fs::remove(tmp / name, ec);
+        fs::remove(tmp / export_folder::kTempMarkerName, ec);
+        fs::remove(tmp, ec);
         throw ExportError(std::string("export to ") + dir.string() + " failed: " + e.what());
     }
     Json filesJson = Json::array();
     for (const auto& f : files) filesJson.push_back((dir / f).string());
+    filesJson.push_back((dir / export_folder::kManifestName).string());
     return Json{{"out", dir.string()}, {"files", filesJson}, {"report", result.report}};
+}
+
+Json checkExportTarget(const std::string& dirText, bool force) {
+    if (dirText.empty()) throw ExportError("export needs an output folder (\"out\")");
+    const fs::path dir = fs::absolute(fs::path(dirText)).lexically_normal();
+    const export_folder::Inspection found = export_folder::checkTarget(dir, force);
+    return Json{{"out", dir.string()}, {"exists", found.exists}, {"own", found.own}, {"foreign", found.foreign}};
 }
 
 }  // namespace planner::fat_grafting

@@ -1,9 +1,10 @@
 #pragma once
 // Step 4's export: DIR/result.ply (in the input file's frame and unit), DIR/report.json,
 // DIR/region-before.ply and DIR/region-after.ply (the closed region in metres, as simulated),
-// DIR/region.json (the energy solved) and DIR/markers.mrk.json. Nothing half-written: the
-// files go into a fresh DIR.tmp-XXXXXX that is renamed to DIR at the end. An existing DIR is
-// replaced only when empty or when it holds a previous export of this module.
+// DIR/region.json (the energy solved), DIR/markers.mrk.json and DIR/export-manifest.json (the
+// list of files written). Nothing half-written: the files go into a fresh DIR.tmp-XXXXXX that
+// becomes DIR, or whose files are renamed into an existing DIR one by one. An export never
+// deletes a file it did not write: see export_folder.h for who owns what.
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,8 +21,13 @@ public:
 };
 
 // `inputSource` is the input model's metadata "source" ({path, unit, scale, to_dm}); without
-// it result.ply is written in decimetres. Returns {out, files[], report}.
+// it result.ply is written in decimetres. `force`: write into a folder that holds other files
+// too (only this module's own file names are replaced). Returns {out, files[], report}.
 Json writeExport(const std::string& dir, const SimulationResult& result, const std::vector<Marker>& markers,
-                 const Json& inputSource);
+                 const Json& inputSource, bool force = false);
+
+// Everything writeExport would refuse, checked before any work (and stale temporaries swept).
+// Throws ExportError; returns {out, exists, own[], foreign[]}.
+Json checkExportTarget(const std::string& dir, bool force = false);
 
 }  // namespace planner::fat_grafting

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "logic/cli_plan.h"
+#include "logic/error_boundary.h"
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
 #include "logic/unit_conversion.h"
@@ -39,6 +40,19 @@ std::string stringArg(const Json& args, const char* key) {
     if (!args.contains(key) || !args[key].is_string() || args[key].get<std::string>().empty())
         throw UserError(std::string("\"") + key + "\" is required (a string)");
     return args[key].get<std::string>();
+}
+
+bool forceArg(const Json& args) {
+    if (!args.contains("force")) return false;
+    if (!args["force"].is_boolean()) throw UserError("\"force\" must be true or false");
+    return args["force"].get<bool>();
+}
+
+// planner-cli's exit code for a run that stopped without converging (README, "Exit codes").
+constexpr int kExitNotConverged = 3;
+
+bool notConverged(const std::string& status) {
+    return status == "time-limit" || status == "iteration-limit" || status == "diverged";
 }
 
 Json markersJson(const std::vector<Marker>& markers) {
@@ -112,8 +126,12 @@ Json FatGraftingLogic::commands() const {
                             "by the surgeon", {{"version", "1"}, {"model_id", "string"}, {"markers", "[{label, position dm}]"},
                             {"parameters", "object"}}),
         cmd("export", "step 4: write result.ply (input's unit), report.json, region-before.ply, region-after.ply "
-                      "(m), region.json (the energy) and markers.mrk.json into a new folder",
-            {{"out", "folder (empty, absent, or a previous export)"}}),
+                      "(m), region.json (the energy), markers.mrk.json and export-manifest.json (the files written)",
+            {{"out", "folder (absent, empty, or a previous export; never a file it did not write is deleted)"},
+             {"force", "optional boolean: write into a folder holding other files too, replacing only the export's own"}}),
+        cmd("export.check", "what export would refuse, checked before any work: the folder is not a file, can be "
+                            "written, and holds no files but an earlier export's (unless force)",
+            {{"out", "folder"}, {"force", "optional boolean"}}),
     });
 }
 
@@ -144,6 +162,7 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
             throw UserError("there is no result yet: run the simulation (step 3) first");
         }
         if (method == "export") return exportResult(args);
+        if (method == "export.check") return checkExportTarget(stringArg(args, "out"), forceArg(args));
         if (method == "session.save") return saveSession();
         if (method == "session.load") return loadSession(args);
     } catch (const UserError&) {
@@ -151,7 +170,11 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
     } catch (const IllegalTransition& e) {
         throw UserError(std::string("not possible now: ") + e.what());
     } catch (const std::exception& e) {
-        throw UserError(e.what());
+        // The module call's error boundary: no library's exception text reaches the user.
+        throw UserError(userMessageFor(e, "fat-grafting " + method, [this](const std::string& d) { host_.logError(d); }));
+    } catch (...) {
+        host_.logError("internal error in fat-grafting " + method + ": an unknown exception");
+        throw UserError("internal error in fat-grafting " + method + " (the details are in the log)");
     }
     throw UserError("unknown command \"" + method + "\" (see the module's commands)");
 }
@@ -331,7 +354,7 @@ Json FatGraftingLogic::markersCommand(const std::string& method, const Json& arg
     } catch (const UserError&) {
         throw;
     } catch (const std::exception& e) {
-        throw UserError(e.what());
+        throw UserError(userMessageFor(e, "fat-grafting " + method, [this](const std::string& d) { host_.logError(d); }));
     }
     markersChanged();
     return Json{{"markers", markersJson(markers_.markers())}, {"can_undo", markers_.canUndo()},
@@ -362,7 +385,7 @@ Json FatGraftingLogic::confirmRegion(const Json& args) {
         } catch (const JobCancelled&) {
             o.cancelled = true;
         } catch (const std::exception& e) {
-            o.error = e.what();
+            o.error = userMessageFor(e, "the region", [this](const std::string& d) { host_.logError(d); });
         }
         finishJob(std::move(o));
     });
@@ -460,7 +483,7 @@ Json FatGraftingLogic::startSimulation(const Json& args) {
                 }
             }
         } catch (const std::exception& e) {
-            o.error = e.what();
+            o.error = userMessageFor(e, "the simulation", [this](const std::string& d) { host_.logError(d); });
         }
         finishJob(std::move(o));
     });
@@ -563,7 +586,10 @@ void FatGraftingLogic::onJobFinished() {  // main thread
             if (job == Job::Simulate && o.result) lastFailure_ = o.result->report;
             if (job == Job::Region) step_ = 2;
             Json event{{"type", "error"}, {"message", lastError_}, {"job", job == Job::Region ? "region" : "simulate"}};
-            if (!lastFailure_.is_null()) event["report"] = lastFailure_;
+            if (!lastFailure_.is_null()) {
+                event["report"] = lastFailure_;
+                if (notConverged(lastFailure_.value("status", std::string()))) event["exit_code"] = kExitNotConverged;
+            }
             host_.postEvent(event);
         }
         if (job == Job::Region && !prepared_) step_ = modelId_.empty() ? 1 : 2;
@@ -616,8 +642,16 @@ Json FatGraftingLogic::exportResult(const Json& args) {
         if (prepared_ && m.id == prepared_->modelId && m.metadata.is_object() && m.metadata.contains("source"))
             source = m.metadata["source"];
     if (source.is_null() && modelMetadata_.contains("source")) source = modelMetadata_["source"];
-    Json written = writeExport(out, *result_, prepared_ ? prepared_->markers : markers_.markers(), source);
+    Json written =
+        writeExport(out, *result_, prepared_ ? prepared_->markers : markers_.markers(), source, forceArg(args));
     written["result_model_id"] = resultModelId_;
+    if (!result_->report.value("converged", true)) {
+        // Written, as the surgeon may want to look at it, but the run did not converge.
+        written["exit_code"] = kExitNotConverged;
+        written["exit_reason"] = "the simulation did not converge (" + result_->report.value("status", std::string("?")) +
+                                 "; " + result_->report.value("message", std::string()) + "): " +
+                                 "the result is written, marked \"converged\": false in report.json";
+    }
     return written;
 }
 

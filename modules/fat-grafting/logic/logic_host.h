@@ -2,6 +2,7 @@
 // What the logic needs from its host: the module SDK's services, behind an interface so that
 // tests drive the logic with a fake host and a main-thread queue they pump themselves.
 #include <functional>
+#include <iostream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ public:
     virtual std::optional<sdk::Model> getModel(const std::string& id) = 0;
     // Throws std::runtime_error with the store's reason.
     virtual std::string addModel(const std::string& name, const TriMesh& mesh, const Json& metadata) = 0;
+    // any thread: a line for the log (the details of an internal error); stderr by default.
+    virtual void logError(const std::string& message);
 };
+
+inline void LogicHost::logError(const std::string& message) { std::cerr << "[error] fat-grafting: " << message << "\n"; }
 
 }  // namespace planner::fat_grafting

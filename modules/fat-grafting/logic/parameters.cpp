@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
+
+#include "planner/parse_number.h"
 
 namespace planner::fat_grafting {
 namespace {
@@ -12,16 +15,12 @@ double number(const Json& patch, const char* key, double lo, double hi, const ch
     double x = 0;
     if (v.is_number()) {
         x = v.get<double>();
-    } else if (v.is_string()) {  // the CLI passes every flag as a string
-        const std::string text = v.get<std::string>();
-        std::size_t used = 0;
+    } else if (v.is_string()) {  // the CLI passes every flag as a string: decimal, whole, finite
         try {
-            x = std::stod(text, &used);
-        } catch (...) {
-            used = 0;
+            return parseDecimal(v.get<std::string>(), key, lo, hi, unit);
+        } catch (const NumberError& e) {
+            throw ParameterError(e.what());
         }
-        if (used == 0 || used != text.size())
-            throw ParameterError(std::string(key) + " must be a number, not \"" + text + "\"");
     } else {
         throw ParameterError(std::string(key) + " must be a number");
     }
@@ -31,6 +30,26 @@ double number(const Json& patch, const char* key, double lo, double hi, const ch
         std::snprintf(text, sizeof text, " must be between %g and %g%s%s (got %g)", lo, hi, *unit ? " " : "", unit, x);
         throw ParameterError(std::string(key) + text);
     }
+    return x;
+}
+
+long long integer(const Json& patch, const char* key, long long lo, long long hi) {
+    const Json& v = patch.at(key);
+    if (v.is_string()) {
+        try {
+            return parseInteger(v.get<std::string>(), key, lo, hi);
+        } catch (const NumberError& e) {
+            throw ParameterError(e.what());
+        }
+    }
+    if (!v.is_number_integer())
+        throw ParameterError(std::string(key) + " must be a whole number between " + std::to_string(lo) + " and " +
+                             std::to_string(hi));
+    const bool huge = v.is_number_unsigned() &&
+                      v.get<unsigned long long>() > static_cast<unsigned long long>(std::numeric_limits<long long>::max());
+    const long long x = huge ? 0 : v.get<long long>();
+    if (huge || x < lo || x > hi)
+        throw ParameterError(std::string(key) + " must be between " + std::to_string(lo) + " and " + std::to_string(hi));
     return x;
 }
 
@@ -131,7 +150,7 @@ Parameters applyParameters(const Parameters& base, const Json& patch) {
         } else if (key == "time_budget_s") {
             p.timeBudgetS = number(patch, "time_budget_s", 0.01, 3600, "s");
         } else if (key == "max_iterations") {
-            p.maxIterations = static_cast<int>(number(patch, "max_iterations", 1, 1e8, ""));
+            p.maxIterations = static_cast<int>(integer(patch, "max_iterations", 1, 100000000));
         } else if (key == "target_edge_mm") {
             p.targetEdgeMm = number(patch, "target_edge_mm", 0.2, 100, "mm");
         } else if (key == "tissue_thickness_mm") {

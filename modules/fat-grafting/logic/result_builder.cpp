@@ -59,6 +59,8 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
     r.energy = energyJson(setup, params);
     r.report = baseReport(prepared, setup, params);
     r.report["status"] = physics::statusName(solve.status);
+    // Stated on its own: a result kept at a time or iteration limit is not a converged one.
+    r.report["converged"] = solve.status == physics::SolveStatus::Converged;
     r.report["iterations"] = solve.iterations;
     r.report["seconds"] = finiteOr(solve.seconds, 0.0);
     r.report["residual"] = finiteOr(solve.residual, -1.0);
@@ -159,6 +161,7 @@ SimulationResult identityResult(const PreparedRegion& prepared, const InjectionS
     r.displacementMm.assign(static_cast<std::size_t>(r.meshDm.vertexCount()), 0.0);
     r.report = baseReport(prepared, setup, params);
     r.report["status"] = physics::statusName(physics::SolveStatus::Converged);
+    r.report["converged"] = true;
     r.report["iterations"] = 0;
     r.report["seconds"] = 0.0;
     r.report["residual"] = 0.0;

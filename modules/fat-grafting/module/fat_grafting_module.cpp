@@ -31,6 +31,7 @@ private:
     std::string addModel(const std::string& name, const planner::TriMesh& mesh, const Json& metadata) override {
         return host().addModel(name, mesh, metadata);
     }
+    void logError(const std::string& message) override { host().log(planner::sdk::LogLevel::Error, message); }
 
     planner::fat_grafting::FatGraftingLogic logic_;  // its destructor cancels and joins the worker
 };

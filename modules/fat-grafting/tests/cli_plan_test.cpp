@@ -12,10 +12,12 @@ TEST(CliPlan, BuildsTheScriptOfTheFourSteps) {
     EXPECT_EQ(script["module"], "fat-grafting");
     const Json& steps = script["steps"];
     ASSERT_GE(steps.size(), 8u);
-    EXPECT_EQ(steps[0]["load_model"], "head.ply");
-    EXPECT_EQ(steps[0]["scale"], 0.5);
-    EXPECT_EQ(steps[3]["args"]["volume_cm3"], "10");
-    EXPECT_EQ(steps[3]["args"]["solver"], "xpbd");
+    EXPECT_EQ(steps[0]["call"], "export.check");  // the output folder before any work
+    EXPECT_EQ(steps[0]["args"]["out"], "out");
+    EXPECT_EQ(steps[1]["load_model"], "head.ply");
+    EXPECT_EQ(steps[1]["scale"], 0.5);
+    EXPECT_EQ(steps[4]["args"]["volume_cm3"], "10");
+    EXPECT_EQ(steps[4]["args"]["solver"], "xpbd");
     EXPECT_EQ(steps.back()["call"], "export");
     EXPECT_EQ(steps.back()["print"], true);
     EXPECT_EQ(steps.back()["args"]["out"], "out");

@@ -15,6 +15,11 @@ struct ScriptOutcome {
     bool ok = false;
     std::string message;  // the first failure, for a person
     Json printed = Json::array();  // results of the steps marked "print"
+    // What planner-cli exits with. A module sets it by an "exit_code" (1..125) and "exit_reason"
+    // in a printed result (the run went on: e.g. a result written but not converged) or in the
+    // event that failed a wait_for; a failure without one is 1.
+    int exitCode = 0;
+    std::string exitReason;
 };
 
 class ScriptRunner {

@@ -1,0 +1,22 @@
+#pragma once
+// The flags of `planner-cli run MODULE --flag value ...`, parsed strictly and purely (no I/O, no
+// exceptions out), so that it can be tested and fuzzed on its own.
+//   --name value      a value (one that does not start with "--"; "-5" is a value)
+//   --name=value      the same; the value may start with "--"
+//   --name            followed by another flag or by nothing: the switch "true"
+// A name is [a-z0-9] and inner '-'. A repeated flag, a bare word, "--", "--=x", "--name=" are errors.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace planner::cli {
+
+struct FlagParse {
+    bool ok = false;
+    std::map<std::string, std::string> flags;  // name (without "--") -> value
+    std::string error;                         // when !ok: for the user, names the argument
+};
+
+FlagParse parseFlagArgs(const std::vector<std::string>& args);
+
+}  // namespace planner::cli
