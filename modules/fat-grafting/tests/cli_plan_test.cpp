@@ -39,3 +39,37 @@ TEST(CliPlan, MissingOrUnknownFlagsAreNamed) {
     EXPECT_THROW(cliPlan({{"model", "a.ply"}, {"markers", "m"}, {"out", "o"}, {"volume-cm3", "1"}, {"scale", "big"}}),
                  std::invalid_argument);
 }
+
+// Numbers are read strictly, before any work, and the message names the flag (issue 12).
+TEST(CliPlan, NumbersAreDecimalWholeFiniteAndInRange) {
+    const Json base = {{"model", "a.ply"}, {"markers", "m.json"}, {"out", "o"}};
+    auto refused = [&](const char* flag, const char* value) -> std::string {
+        Json flags = base;
+        flags["volume-cm3"] = "10";
+        flags[flag] = value;
+        try {
+            cliPlan(flags);
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+        return "";
+    };
+    for (const char* bad : {"0x10", "10abc", "inf", "nan", "1e400", " 5", "", "1,5", "+-1", "1e"})
+        EXPECT_NE(refused("volume-cm3", bad).find("--volume-cm3"), std::string::npos) << bad;
+    EXPECT_NE(refused("volume-cm3", "1e12").find("between -5000 and 5000"), std::string::npos);
+    EXPECT_NE(refused("max-iterations", "2.9").find("whole number"), std::string::npos);
+    EXPECT_NE(refused("max-iterations", "1e12").find("between 1 and 100000000"), std::string::npos);
+    EXPECT_NE(refused("scale", "inf").find("--scale"), std::string::npos);
+    EXPECT_NE(refused("scale", "0x2").find("--scale"), std::string::npos);
+    EXPECT_NE(refused("units", "furlong").find("--units"), std::string::npos);
+    EXPECT_NE(refused("force", "maybe").find("--force"), std::string::npos);
+    EXPECT_EQ(refused("volume-cm3", "-2.5e1"), "");
+    EXPECT_EQ(refused("max-iterations", "500"), "");
+}
+
+TEST(CliPlan, ForceReachesTheCheckAndTheExport) {
+    const Json script = cliPlan({{"model", "a.ply"}, {"markers", "m.json"}, {"out", "o"}, {"volume-cm3", "1"},
+                                 {"force", "true"}});
+    EXPECT_EQ(script["steps"][0]["args"]["force"], true);
+    EXPECT_EQ(script["steps"].back()["args"]["force"], true);
+}

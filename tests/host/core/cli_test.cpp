@@ -4,6 +4,9 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+
+#include "planner/json.h"
 #include <memory>
 
 namespace fs = std::filesystem;
@@ -42,4 +45,81 @@ TEST(PlannerCli, AnUnknownModuleIsAClearError) {
     const std::string out = runCommand(std::string(PLANNER_BIN_DIR) + "/planner-cli run no-such-module --x 1", code);
     EXPECT_EQ(code, 1);
     EXPECT_NE(out.find("no module 'no-such-module'"), std::string::npos) << out;
+}
+
+// ------------------------------------------------------------------ issue 12: exit codes, --out, parsing
+
+namespace {
+
+std::string phantomRun(const std::string& flags, int& code) {
+    const std::string src = PLANNER_SOURCE_DIR;
+    return runCommand(std::string(PLANNER_BIN_DIR) + "/planner-cli run fat-grafting --model " + src +
+                          "/resources/models/phantom-head.ply --units mm --markers " + src +
+                          "/resources/models/phantom-left-cheek.mrk.json " + flags,
+                      code);
+}
+
+fs::path freshDir(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("planner-cli-" + name + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+}  // namespace
+
+TEST(PlannerCli, ARunThatDidNotConvergeExitsThreeAndSaysWhy) {
+    const fs::path dir = freshDir("not-converged");
+    int code = -1;
+    const std::string out = phantomRun("--volume-cm3 10 --max-iterations 1 --out " + (dir / "out").string(), code);
+    EXPECT_EQ(code, 3) << out;
+    EXPECT_NE(out.find("did not converge"), std::string::npos) << out;
+    std::ifstream in(dir / "out" / "report.json");
+    ASSERT_TRUE(in) << out;  // written (the volume was reached), and marked
+    const planner::Json report = planner::Json::parse(in);
+    EXPECT_EQ(report.value("converged", true), false) << report.dump();
+    fs::remove_all(dir);
+}
+
+TEST(PlannerCli, TheOutputFolderIsCheckedBeforeAnyWork) {
+    const fs::path dir = freshDir("bad-out");
+    std::ofstream(dir / "a-file") << "x";
+    int code = -1;
+    // The model does not exist either: the --out problem must be the one reported, first.
+    const std::string out = runCommand(std::string(PLANNER_BIN_DIR) + "/planner-cli run fat-grafting --model " +
+                                           (dir / "no-such-model.ply").string() + " --markers m.mrk.json --volume-cm3 1 --out " +
+                                           (dir / "a-file").string(),
+                                       code);
+    EXPECT_EQ(code, 1) << out;
+    EXPECT_NE(out.find("is not a folder"), std::string::npos) << out;
+    EXPECT_EQ(out.find("no-such-model"), std::string::npos) << out;
+    fs::remove_all(dir);
+}
+
+TEST(PlannerCli, BadNumbersAndRepeatedFlagsAreUsageErrorsWithTheirOwnMessage) {
+    const fs::path dir = freshDir("usage");
+    const std::string o = " --out " + (dir / "out").string();
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"--volume-cm3 0x10" + o, "--volume-cm3 must be a decimal number"},
+        {"--volume-cm3 10 --volume-cm3 5" + o, "--volume-cm3 is given more than once"},
+        {"--volume-cm3 10 --scale inf" + o, "--scale must be a decimal number"},
+        {"--volume-cm3=10abc" + o, "not \"10abc\""},
+    };
+    for (const auto& [flags, expected] : cases) {
+        int code = -1;
+        const std::string out = phantomRun(flags, code);
+        EXPECT_EQ(code, 2) << flags << "\n" << out;
+        EXPECT_NE(out.find(expected), std::string::npos) << flags << "\n" << out;
+        EXPECT_EQ(out.find("json.exception"), std::string::npos) << out;
+    }
+    EXPECT_FALSE(fs::exists(dir / "out"));
+    for (const char* steps : {"2.9", "1e12", "10abc"}) {
+        int code = -1;
+        const std::string out = runCommand(std::string(PLANNER_BIN_DIR) +
+                                               "/planner-cli run physics-scenarios --scenario particle-box --steps " + steps,
+                                           code);
+        EXPECT_EQ(code, 2) << steps << "\n" << out;
+        EXPECT_NE(out.find("--steps must be"), std::string::npos) << out;
+    }
+    fs::remove_all(dir);
 }
