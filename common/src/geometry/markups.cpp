@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "planner/json.h"
+#include "planner/json_overflow.h"
 #include "planner/units.h"
 
 namespace planner::geometry {
@@ -18,6 +19,19 @@ double millimetresPerUnit(const std::string& name, const std::string& unitText) 
     if (!unit) fail(name, "unknown coordinateUnits \"" + unitText + "\" (expected mm, cm, dm or m)");
     return lengthFactor(*unit, LengthUnit::Millimetre);
 }
+// 1e400 and the like: which marker, which coordinate (the JSON library says "number overflow").
+std::string overflowMessage(const std::string& jsonText) {
+    const JsonOverflow o = findJsonOverflow(jsonText);
+    const auto& p = o.path;
+    if (o.found && p.size() == 6 && p[0] == "markups" && p[2] == "controlPoints" && p[4] == "position" && p[5].size() == 1 &&
+        p[5][0] >= '0' && p[5][0] <= '2')
+        return "control point " + std::to_string(std::stoll(p[3]) + 1) + " has its " + std::string(1, "xyz"[p[5][0] - '0']) +
+               " coordinate " + o.token + " out of the range of numbers";
+    std::string where;
+    for (const auto& k : p) where += (where.empty() ? "" : ".") + k;
+    return "a number out of range" + (o.found ? " (" + o.token + (where.empty() ? "" : " at " + where) + ")" : std::string());
+}
+
 }  // namespace
 
 Markups parseMarkups(const std::string& jsonText, const std::string& nameForErrors) {
@@ -27,6 +41,8 @@ Markups parseMarkups(const std::string& jsonText, const std::string& nameForErro
         doc = Json::parse(jsonText);
     } catch (const Json::parse_error& e) {
         fail(name, std::string("not valid JSON (") + e.what() + ")");
+    } catch (const Json::out_of_range&) {
+        fail(name, overflowMessage(jsonText));
     }
     if (!doc.is_object() || !doc.contains("markups") || !doc["markups"].is_array() || doc["markups"].empty())
         fail(name, "no markup in the file (expected a \"markups\" list as 3D Slicer writes it)");

@@ -20,6 +20,10 @@ ParsedMesh readObj(const std::string& name, const std::string& bytes);
 // Everything else goes through assimp, which opens `path` itself (glTF pulls in its .bin).
 ParsedMesh readWithAssimp(const std::string& path, const std::string& extension);
 
+// Throws MeshFileError when an OFF header's counts are not numbers, exceed int or cannot fit
+// in the file's size: before anything is allocated for them.
+void checkOffHeader(const std::string& name, const std::string& bytes);
+
 // Merges vertices whose coordinates are bitwise equal, numbering the survivors in order of
 // first appearance. For formats (STL) whose triangles carry their own copies of each corner.
 TriMesh weldIdenticalVertices(const TriMesh& soup);

@@ -74,6 +74,7 @@ ImportedMesh readMesh(const std::string& path, const ImportOptions& options) {
         parsed = detail::readObj(path, bytes);
     } else {
         if (extension == "stl") checkBinaryStlSize(path, bytes);
+        if (extension == "off") detail::checkOffHeader(path, bytes);
         parsed = detail::readWithAssimp(path, extension);
         if (parsed.format == "stl") parsed.statedUnit = stlHeaderUnit(bytes);
     }
