@@ -8,7 +8,7 @@
 namespace planner::geometry {
 
 std::vector<SurfacePoint> snapToSurface(const TriMesh& mesh, const std::vector<Vec3>& positions, double tolerance,
-                                        const std::vector<std::string>& labels) {
+                                        const std::vector<std::string>& labels, double mmPerUnit) {
     auto nameOf = [&](size_t i) {
         return i < labels.size() && !labels[i].empty() ? "\"" + labels[i] + "\"" : "marker " + std::to_string(i + 1);
     };
@@ -21,8 +21,12 @@ std::vector<SurfacePoint> snapToSurface(const TriMesh& mesh, const std::vector<V
         const ClosestPoint c = bvh.closestPoint(positions[i]);
         if (c.distance > tolerance) {
             std::ostringstream msg;
-            msg << nameOf(i) << " is " << c.distance << " (model units) from the surface, farther than the allowed "
-                << tolerance << ": it is not on this model";
+            if (mmPerUnit > 0)
+                msg << nameOf(i) << " is " << c.distance * mmPerUnit << " mm from the surface, farther than the allowed "
+                    << tolerance * mmPerUnit << " mm: it is not on this model";
+            else
+                msg << nameOf(i) << " is " << c.distance << " (model units) from the surface, farther than the allowed "
+                    << tolerance << ": it is not on this model";
             throw MarkerError(msg.str());
         }
         out.push_back(c.point);

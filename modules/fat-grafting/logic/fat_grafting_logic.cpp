@@ -549,6 +549,7 @@ void FatGraftingLogic::onJobFinished() {  // main thread
         machine_.transition(State::Ready);  // COMPLETE: save the result, go to READY
         if (job == Job::Region) {
             prepared_ = o.region;
+            for (const auto& w : prepared_->warnings) host_.logWarning(w);
             step_ = 3;
             postOverlay();
             host_.postEvent({{"type", "region.ready"}, {"region", regionStats(*prepared_)}});

@@ -27,8 +27,13 @@ public:
     virtual std::string addModel(const std::string& name, const TriMesh& mesh, const Json& metadata) = 0;
     // any thread: a line for the log (the details of an internal error); stderr by default.
     virtual void logError(const std::string& message);
+    // any thread: a warning for the log (also in the report); stderr by default.
+    virtual void logWarning(const std::string& message);
 };
 
+inline void LogicHost::logWarning(const std::string& message) {
+    std::cerr << "[warning] fat-grafting: " << message << "\n";
+}
 inline void LogicHost::logError(const std::string& message) { std::cerr << "[error] fat-grafting: " << message << "\n"; }
 
 }  // namespace planner::fat_grafting

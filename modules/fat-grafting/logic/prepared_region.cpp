@@ -1,7 +1,9 @@
 #include "logic/prepared_region.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "logic/far_strays.h"
 #include "logic/unit_conversion.h"
 #include "planner/geometry/grow_region.h"
 #include "planner/geometry/remesh_band.h"
@@ -40,9 +42,29 @@ PreparedRegion prepareRegion(const std::string& modelId, const TriMesh& surfaceD
         positions.push_back(m.position);
         labels.push_back(m.label);
     }
+    {
+        // Strays far from the rest of the scan: refused when they reach the outlined part (a spike
+        // through the region), noted otherwise. Their own message, in mm.
+        const FarStrays strays = findFarStrays(surfaceDm);
+        if (!strays.vertices.empty()) {
+            Vec3 centre = Vec3::Zero();
+            for (const auto& p : positions) centre += p;
+            centre /= static_cast<double>(positions.size());
+            double spread = 0;
+            for (const auto& p : positions) spread = std::max(spread, (p - centre).norm());
+            const double reach = 2.0 * spread + units::mmToDm(params.featherMm + params.snapToleranceMm);
+            const std::string message = farStraysMessage(strays, units::dmToMm(1.0));
+            if (straysReach(surfaceDm, strays, centre, reach))
+                throw RegionProblem("Far-away stray: " + message +
+                                    ", and it is joined to the surface near the outline. Remove it (a scanning artefact) "
+                                    "and load the model again.");
+            out.warnings.push_back(message + " (away from the outline: it does not take part in the simulation)");
+        }
+    }
     poll(cancel);
     try {
-        out.snapped = geometry::snapToSurface(surfaceDm, positions, units::mmToDm(snapToleranceMm), labels);
+        out.snapped =
+            geometry::snapToSurface(surfaceDm, positions, units::mmToDm(snapToleranceMm), labels, units::dmToMm(1.0));
         poll(cancel);
         geometry::RegionOptions options;
         options.shape = params.outline;
@@ -122,6 +144,7 @@ Json regionStats(const PreparedRegion& p) {
                 {"markers", p.markers.size()},
                 {"outline", p.outline == geometry::OutlineShape::Smooth ? "smooth" : "polygon"},
                 {"feather_mm", p.featherMm},
+                {"warnings", p.warnings},
                 {"min_angle_deg", p.rimMinAngleDeg},
                 {"patch_vertices", p.patch.vertices.size()},
                 {"patch_area_cm2", units::dm2ToCm2(p.patch.area)}};

@@ -52,6 +52,7 @@ struct PreparedRegion {
     double refinementVolumeCm3 = 0;
     double targetEdgeMm = 0;
     geometry::OutlineShape outline = geometry::OutlineShape::Smooth;
+    std::vector<std::string> warnings;  // what the surgeon should know about the model (e.g. far strays elsewhere)
 
     const geometry::ClosedRegion& closed(geometry::Closing closing) const {
         return closing == geometry::Closing::Fan ? fan : doubleLayer;

@@ -32,6 +32,7 @@ private:
         return host().addModel(name, mesh, metadata);
     }
     void logError(const std::string& message) override { host().log(planner::sdk::LogLevel::Error, message); }
+    void logWarning(const std::string& message) override { host().log(planner::sdk::LogLevel::Warning, message); }
 
     planner::fat_grafting::FatGraftingLogic logic_;  // its destructor cancels and joins the worker
 };
