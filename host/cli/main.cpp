@@ -13,7 +13,9 @@ void usage() {
                  "  planner-cli probe LIBRARY.so          check one library out of process\n"
                  "  planner-cli run SCRIPT.json           run a script of module commands\n"
                  "  planner-cli run MODULE --flag value   run a module's own headless job (e.g. fat-grafting)\n"
-                 "Modules are searched in the modules folder beside this program and in $PLANNER_MODULE_PATH.\n";
+                 "Flags: --name value or --name=value, each once.\n"
+                 "Modules are searched in the modules folder beside this program and in $PLANNER_MODULE_PATH.\n"
+                 "Exit codes: 0 done, 1 refused input, 2 usage error, 3 not converged, 4 internal error.\n";
 }
 
 }  // namespace
