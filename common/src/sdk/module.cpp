@@ -1,6 +1,8 @@
 #include "planner/sdk/module.h"
 
 #include <exception>
+#include <stdexcept>
+#include <string>
 
 namespace planner::sdk {
 
@@ -48,10 +50,18 @@ void callModule(Module* module, const char* method, const char* argsJson, void* 
             if (!args.is_object()) throw CommandError("the arguments must be a JSON object");
         }
         replyJson(replyCtx, reply, true, module->call(method ? method : "", args));
-    } catch (const std::exception& e) {
+    } catch (const std::runtime_error& e) {  // CommandError and the other errors written for a person
         replyJson(replyCtx, reply, false, Json{{"error", e.what()}});
+    } catch (const std::invalid_argument& e) {
+        replyJson(replyCtx, reply, false, Json{{"error", e.what()}});
+    } catch (const std::exception& e) {
+        // The module call's error boundary: a library's exception text (a JSON type error,
+        // bad_alloc) is no message for a user. The detail goes to the log.
+        const std::string where = std::string("command \"") + (method ? method : "") + "\"";
+        module->logToHost(LogLevel::Error, "internal error in " + where + ": " + e.what());
+        replyJson(replyCtx, reply, false, Json{{"error", "internal error in " + where + " (the details are in the log)"}});
     } catch (...) {
-        replyJson(replyCtx, reply, false, Json{{"error", "unknown failure"}});
+        replyJson(replyCtx, reply, false, Json{{"error", std::string("internal error in command \"") + (method ? method : "") + "\""}});
     }
 }
 

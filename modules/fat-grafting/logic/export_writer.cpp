@@ -53,10 +53,14 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
     if (!result.ok || result.meshDm.empty()) throw ExportError("there is no result to export");
     const fs::path dir = fs::absolute(fs::path(dirText)).lexically_normal();
     export_folder::checkTarget(dir, force);
+    std::error_code ec;
+    if (dir.has_parent_path()) {
+        fs::create_directories(dir.parent_path(), ec);  // the temporary goes beside DIR
+        if (ec) throw ExportError("cannot create " + dir.parent_path().string() + ": " + ec.message());
+    }
 
     const fs::path tmp = export_folder::makeTemporary(dir);
     std::vector<std::string> files;
-    std::error_code ec;
     try {
         LengthUnit unit;
         double scale;

@@ -137,6 +137,8 @@ TEST_F(ExportFolder, TheTargetIsCheckedBeforeAnyWork) {
     EXPECT_NO_THROW(checkExportTarget((root / "new" / "deeper").string()));
     EXPECT_FALSE(fs::exists(root / "new"));  // a check creates nothing
     EXPECT_TRUE(temporaries().empty());
+    exportTo(root / "new" / "deeper");  // the export creates the folders above it
+    EXPECT_TRUE(fs::exists(root / "new" / "deeper" / "export-manifest.json"));
 }
 
 // kill -9 in the middle of an export, as the writer of main left it: DIR.tmp-XXXXXX from

@@ -123,3 +123,21 @@ TEST(PlannerCli, BadNumbersAndRepeatedFlagsAreUsageErrorsWithTheirOwnMessage) {
     }
     fs::remove_all(dir);
 }
+
+// A module's JSON type error is no message for a user (the SDK glue's error boundary).
+TEST(PlannerCli, ALibraryExceptionInAModuleIsAnInternalErrorWithItsDetailLogged) {
+    const fs::path dir = freshDir("script");
+    const fs::path script = dir / "bad-steps.json";
+    std::ofstream(script) << R"({"module": "physics-scenarios", "steps": [
+        {"call": "scenario.run", "args": {"scenario": "particle-box", "steps": "ten"}}]})";
+    int code = -1;
+    const std::string out = runCommand(std::string(PLANNER_BIN_DIR) + "/planner-cli run " + script.string(), code);
+    EXPECT_EQ(code, 1) << out;
+    const auto last = out.rfind("planner-cli: ");
+    ASSERT_NE(last, std::string::npos) << out;
+    const std::string message = out.substr(last);
+    EXPECT_NE(message.find("internal error in command \"scenario.run\""), std::string::npos) << out;
+    EXPECT_EQ(message.find("json.exception"), std::string::npos) << out;
+    EXPECT_NE(out.find("[error]"), std::string::npos) << out;  // the detail, in the log
+    fs::remove_all(dir);
+}

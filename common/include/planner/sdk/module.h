@@ -36,6 +36,8 @@ public:
     void runOnMainThread(std::function<void()> task);
     // main thread: run what was queued. Called by the entry glue.
     void drainMainThreadTasks();
+    // any thread: a line in the host's log (the entry glue's error boundary writes details there).
+    void logToHost(LogLevel level, const std::string& message) const { host_.log(level, message); }
 
 protected:
     const Host& host() const { return host_; }
