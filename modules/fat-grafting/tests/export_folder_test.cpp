@@ -162,23 +162,33 @@ TEST_F(ExportFolder, AnOldUnmarkedTemporaryOfOursIsSwept) {
     EXPECT_EQ(slurp(notOurs / "thesis.docx"), "mine");
 }
 
-// A temporary made by the writer itself in a process that then dies without cleaning up.
+// A temporary made by the writer itself, whose process then died without cleaning up (kill -9):
+// its marker names a process that has exited. (The child does nothing but exit, so that the
+// test stays safe under the sanitizers; the marker is the writer's, with the dead pid.)
 TEST_F(ExportFolder, ATemporaryOfAKilledExportIsSweptAndALiveOneIsNot) {
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
-    if (child == 0) {
-        const fs::path tmp = export_folder::makeTemporary(out);
-        std::ofstream(tmp / "result.ply") << "ply half";
-        ::_exit(0);  // no cleanup, as under kill -9
-    }
+    if (child == 0) ::_exit(0);
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);
-    ASSERT_EQ(temporaries().size(), 1u);
+    const fs::path dead = export_folder::makeTemporary(out);
+    Json marker = Json::parse(slurp(dead / export_folder::kTempMarkerName));
+    ASSERT_EQ(marker["pid"], static_cast<long long>(::getpid()));
+    const Json ours = marker;
+    marker["pid"] = static_cast<long long>(child);
+    put(dead / export_folder::kTempMarkerName, marker.dump());
+    put(dead / "result.ply", "ply half");
+    // Our pid, but another start time: a process of the past whose pid was given to us.
+    const fs::path reused = export_folder::makeTemporary(out);
+    Json past = ours;
+    past["start"] = ours["start"].get<long long>() - 1;
+    put(reused / export_folder::kTempMarkerName, past.dump());
+    ASSERT_EQ(temporaries().size(), 2u);
     const fs::path live = export_folder::makeTemporary(out);  // this process: still running
     std::ofstream(live / "result.ply") << "ply being written";
 
     const auto swept = export_folder::sweepStaleTemporaries(out);
-    EXPECT_EQ(swept.size(), 1u);
+    EXPECT_EQ(swept.size(), 2u);
     EXPECT_TRUE(fs::exists(live / "result.ply"));
     EXPECT_EQ(temporaries().size(), 1u);
 }
