@@ -7,7 +7,9 @@
 namespace planner::cli {
 
 int listModules(const Args& args) {
-    const bool json = !args.empty() && args[0] == "--json";
+    if (args.size() > 1 || (args.size() == 1 && args[0] != "--json"))
+        throw UsageError("usage: planner-cli modules [--json] (unexpected '" + args.back() + "')");
+    const bool json = !args.empty();
     const auto results = host::discoverModules(host::moduleSearchPath(executableDir()));
     Json out = Json::array();
     for (const auto& r : results) {
