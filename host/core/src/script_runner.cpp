@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <regex>
 
 #include "planner/io/mesh_io.h"
@@ -24,7 +25,8 @@ void takeExitCode(const Json& value, ScriptOutcome& outcome) {
 // Library exceptions (JSON type errors, bad_alloc, ...) are not a message for a person.
 std::string messageOf(const std::exception& e, const std::string& where) {
     if (dynamic_cast<const std::runtime_error*>(&e) || dynamic_cast<const std::invalid_argument*>(&e)) return e.what();
-    return "internal error in " + where + " (" + e.what() + ")";
+    std::cerr << "[error] script runner: internal error in " << where << ": " << e.what() << "\n";  // the detail: the log
+    return "internal error in " + where + " (the details are in the log)";
 }
 
 }  // namespace
@@ -121,6 +123,10 @@ bool ScriptRunner::step(const Json& s, ScriptOutcome& outcome, const std::functi
     if (s.contains("load_model")) {
         try {
             const Json resolved = substitute(s);
+            if (resolved.contains("units") && !resolved["units"].is_string())
+                throw std::invalid_argument("a load_model step's \"units\" must be text (mm, cm, dm or m)");
+            if (resolved.contains("scale") && !resolved["scale"].is_number())
+                throw std::invalid_argument("a load_model step's \"scale\" must be a number");
             const std::string id = loadModelFile(store_, resolved["load_model"].get<std::string>(), resolved.value("units", "dm"),
                                                  resolved.value("scale", 1.0));
             vars_[s.value("as", "model")] = id;

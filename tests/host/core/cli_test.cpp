@@ -141,3 +141,17 @@ TEST(PlannerCli, ALibraryExceptionInAModuleIsAnInternalErrorWithItsDetailLogged)
     EXPECT_NE(out.find("[error]"), std::string::npos) << out;  // the detail, in the log
     fs::remove_all(dir);
 }
+
+// A script's wrongly typed value used to come back as the JSON library's "type must be number".
+TEST(PlannerCli, AScriptValueOfTheWrongTypeIsNamed) {
+    const fs::path dir = freshDir("script-type");
+    const fs::path script = dir / "bad-scale.json";
+    std::ofstream(script) << R"({"module": "fat-grafting", "steps": [{"load_model": ")" << PLANNER_SOURCE_DIR
+                          << R"(/resources/models/phantom-head.ply", "scale": "big"}]})";
+    int code = -1;
+    const std::string out = runCommand(std::string(PLANNER_BIN_DIR) + "/planner-cli run " + script.string(), code);
+    EXPECT_EQ(code, 1) << out;
+    EXPECT_NE(out.find("\"scale\" must be a number"), std::string::npos) << out;
+    EXPECT_EQ(out.find("json.exception"), std::string::npos) << out;
+    fs::remove_all(dir);
+}
