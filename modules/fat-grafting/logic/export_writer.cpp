@@ -39,6 +39,13 @@ void sourceUnit(const Json& source, LengthUnit& unit, double& scale) {
     }
 }
 
+// Absolute and normal, without a trailing '/' ("out/" is the folder "out").
+fs::path outputFolder(const std::string& text) {
+    fs::path dir = fs::absolute(fs::path(text)).lexically_normal();
+    if (dir.filename().empty() && dir.has_parent_path() && dir != dir.root_path()) dir = dir.parent_path();
+    return dir;
+}
+
 TriMesh metresToDm(const TriMesh& m) {
     TriMesh dm = m;
     dm.V /= units::kMetresPerDm;
@@ -51,7 +58,7 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
                  const Json& inputSource, bool force) {
     if (dirText.empty()) throw ExportError("export needs an output folder (\"out\")");
     if (!result.ok || result.meshDm.empty()) throw ExportError("there is no result to export");
-    const fs::path dir = fs::absolute(fs::path(dirText)).lexically_normal();
+    const fs::path dir = outputFolder(dirText);
     export_folder::checkTarget(dir, force);
     std::error_code ec;
     if (dir.has_parent_path()) {
@@ -99,7 +106,7 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
 
 Json checkExportTarget(const std::string& dirText, bool force) {
     if (dirText.empty()) throw ExportError("export needs an output folder (\"out\")");
-    const fs::path dir = fs::absolute(fs::path(dirText)).lexically_normal();
+    const fs::path dir = outputFolder(dirText);
     const export_folder::Inspection found = export_folder::checkTarget(dir, force);
     return Json{{"out", dir.string()}, {"exists", found.exists}, {"own", found.own}, {"foreign", found.foreign}};
 }

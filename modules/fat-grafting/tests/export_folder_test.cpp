@@ -139,6 +139,9 @@ TEST_F(ExportFolder, TheTargetIsCheckedBeforeAnyWork) {
     EXPECT_TRUE(temporaries().empty());
     exportTo(root / "new" / "deeper");  // the export creates the folders above it
     EXPECT_TRUE(fs::exists(root / "new" / "deeper" / "export-manifest.json"));
+    writeExport((root / "slash").string() + "/", tinyResult(), {}, nullptr);  // "out/" is the folder "out"
+    EXPECT_TRUE(fs::exists(root / "slash" / "export-manifest.json"));
+    EXPECT_THROW(checkExportTarget("/"), ExportError);
 }
 
 // kill -9 in the middle of an export, as the writer of main left it: DIR.tmp-XXXXXX from
