@@ -35,7 +35,8 @@ def run_case(cli, case, out_dir, timeout_s=60.0):
 
 # Messages that are a C++ exception's own text, not a cause a surgeon can act on: a crash.
 INTERNAL = ("Segmentation", "Aborted", "terminate called", "std::", "bad_alloc", "unordered_map::at", "map::at",
-            "vector::_M_range_check", "basic_string", "out_of_range")
+            "vector::_M_range_check", "basic_string", "out_of_range",
+            "internal error")  # planner-cli's own word for them since issue 12 (exit code 4)
 
 
 def is_internal(message: str) -> bool:
