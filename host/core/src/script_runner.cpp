@@ -3,12 +3,33 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <regex>
 
 #include "planner/io/mesh_io.h"
 #include "planner/units.h"
 
 namespace planner::host {
+namespace {
+
+// A module's "exit_code"/"exit_reason" in `value`, kept when it is the highest so far.
+void takeExitCode(const Json& value, ScriptOutcome& outcome) {
+    if (!value.is_object() || !value.contains("exit_code") || !value["exit_code"].is_number_integer()) return;
+    const long long code = value["exit_code"].get<long long>();
+    if (code < 1 || code > 125 || code <= outcome.exitCode) return;
+    outcome.exitCode = static_cast<int>(code);
+    const Json reason = value.value("exit_reason", Json());
+    outcome.exitReason = reason.is_string() ? reason.get<std::string>() : std::string();
+}
+
+// Library exceptions (JSON type errors, bad_alloc, ...) are not a message for a person.
+std::string messageOf(const std::exception& e, const std::string& where) {
+    if (dynamic_cast<const std::runtime_error*>(&e) || dynamic_cast<const std::invalid_argument*>(&e)) return e.what();
+    std::cerr << "[error] script runner: internal error in " << where << ": " << e.what() << "\n";  // the detail: the log
+    return "internal error in " + where + " (the details are in the log)";
+}
+
+}  // namespace
 
 std::string loadModelFile(ModelStore& store, const std::string& path, const std::string& unit, double scale) {
     const auto parsedUnit = parseLengthUnit(unit.empty() ? "dm" : unit);
@@ -75,6 +96,7 @@ bool ScriptRunner::waitFor(const Json& s, ScriptOutcome& outcome) {
             for (const auto& bad : failOn) {
                 if (bad.is_string() && event.value("type", "") == bad.get<std::string>()) {
                     outcome.message = event.value("message", "the module reported " + bad.get<std::string>());
+                    takeExitCode(event, outcome);
                     return false;
                 }
             }
@@ -93,15 +115,24 @@ bool ScriptRunner::step(const Json& s, ScriptOutcome& outcome, const std::functi
         outcome.message = "a script step must be a JSON object";
         return false;
     }
+    for (const char* key : {"load_model", "call", "wait_for", "as"})
+        if (s.contains(key) && !s[key].is_string()) {
+            outcome.message = std::string("a script step's \"") + key + "\" must be a string: " + s.dump();
+            return false;
+        }
     if (s.contains("load_model")) {
         try {
             const Json resolved = substitute(s);
+            if (resolved.contains("units") && !resolved["units"].is_string())
+                throw std::invalid_argument("a load_model step's \"units\" must be text (mm, cm, dm or m)");
+            if (resolved.contains("scale") && !resolved["scale"].is_number())
+                throw std::invalid_argument("a load_model step's \"scale\" must be a number");
             const std::string id = loadModelFile(store_, resolved["load_model"].get<std::string>(), resolved.value("units", "dm"),
                                                  resolved.value("scale", 1.0));
             vars_[s.value("as", "model")] = id;
             return true;
         } catch (const std::exception& e) {
-            outcome.message = e.what();
+            outcome.message = messageOf(e, "load_model");
             return false;
         }
     }
@@ -116,6 +147,7 @@ bool ScriptRunner::step(const Json& s, ScriptOutcome& outcome, const std::functi
             return false;
         }
         if (s.contains("as")) vars_[s["as"].get<std::string>()] = result.value;
+        takeExitCode(result.value, outcome);
         if (s.value("print", false)) {
             outcome.printed.push_back(result.value);
             if (print) print(result.value);
@@ -134,7 +166,10 @@ ScriptOutcome ScriptRunner::run(const Json& steps, const std::function<void(cons
         return outcome;
     }
     for (const auto& s : steps)
-        if (!step(s, outcome, print)) return outcome;
+        if (!step(s, outcome, print)) {
+            if (outcome.exitCode == 0) outcome.exitCode = 1;
+            return outcome;
+        }
     outcome.ok = true;
     return outcome;
 }
