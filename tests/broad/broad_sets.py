@@ -77,9 +77,17 @@ def closed_difference(case, inputs, closed_case):
     d, j = cKDTree(ci.vertices).query(oi.vertices)
     ok = d < 1e-6
     s = case["mm_per_unit"]
-    ro = np.asarray(trimesh.load(os.path.join(case["out"], "result.ply"), process=False).vertices) * s
-    rc = np.asarray(trimesh.load(os.path.join(closed_case["out"], "result.ply"), process=False).vertices) * s
+    mo = trimesh.load(os.path.join(case["out"], "result.ply"), process=False)
+    mc = trimesh.load(os.path.join(closed_case["out"], "result.ply"), process=False)
+    ro, rc = np.asarray(mo.vertices) * s, np.asarray(mc.vertices) * s
     n = len(oi.vertices)
+    # only vertices of the surface in both results (a remeshed band may take a scan vertex out
+    # of the triangles: it then stays where it was, and is no part of the result's surface)
+    used_o = np.zeros(len(ro), bool)
+    used_o[np.asarray(mo.faces).ravel()] = True
+    used_c = np.zeros(len(rc), bool)
+    used_c[np.asarray(mc.faces).ravel()] = True
+    ok &= used_o[:n] & used_c[j]
     return float(np.linalg.norm(ro[:n][ok] - rc[j[ok]], axis=1).max())
 
 

@@ -97,6 +97,7 @@ std::vector<OutlinePoint> smoothOutline(const TriangleBvh& bvh, const std::vecto
         } else {
             const double step = (curve[k] - curve[k - 1]).norm();
             p.point = trackedProjection(mesh, triangles, out.back().point, curve[k], 2.0 * step);
+            p.marker = false;
         }
         out.push_back(p);
     }
@@ -131,7 +132,7 @@ std::vector<OutlinePoint> smoothOutlineAlong(const TriangleBvh& bvh, const std::
             const Vec3 offset = catmullRomPoint(p0, p1, p2, p3, s) - ((1 - s) * p1 + s * p2);
             const SurfacePoint start = bvh.closestPoint(base).point;
             out.push_back({trackedProjection(mesh, triangles, start, base + offset, 2.0 * offset.norm() + spacing),
-                           static_cast<int>(i)});
+                           static_cast<int>(i), false});
         }
     }
     return out;

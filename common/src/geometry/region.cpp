@@ -54,7 +54,10 @@ Vec3 barycentricIn(const EditableMesh& mesh, int t, const Vec3& p) {
 
 // Makes the marker a vertex of the mesh: an existing vertex when it is (nearly) on one, a new
 // vertex on an edge when it is (nearly) on an edge, else a new vertex splitting its triangle.
-int insertMarker(EditableMesh& mesh, const SurfacePoint& marker, std::map<int, std::vector<int>>& children) {
+// snap > 0: a vertex of the triangle within that distance is taken as the point (a curve's
+// sample may move that much along the surface; a marker may not).
+int insertMarker(EditableMesh& mesh, const SurfacePoint& marker, std::map<int, std::vector<int>>& children,
+                 double snap = 0.0) {
     auto& pieces = children[marker.triangle];
     if (pieces.empty()) pieces.push_back(marker.triangle);
     int best = pieces.front();
@@ -71,6 +74,8 @@ int insertMarker(EditableMesh& mesh, const SurfacePoint& marker, std::map<int, s
     int top = 0;
     w.maxCoeff(&top);
     if (w(top) > 1.0 - kVertexSnap) return f[top];
+    for (int v : f)
+        if ((mesh.V[static_cast<size_t>(v)] - marker.position).norm() < snap) return v;
     const int before = mesh.triangleCount();
     int low = 0;
     w.minCoeff(&low);
@@ -232,21 +237,24 @@ void pruneExcursions(const EditableMesh& mesh, std::vector<int>& loop, std::vect
 }
 
 // Where a sample lands next to a vertex that the section to it went through, the cut steps
-// past the sample and back (u -> v -> w with v beyond w): a spike of one sliver triangle
-// (u, v, w), the outline reversing by more than 90 degrees. The edge u-w is the outline there.
-void pruneSpikes(const EditableMesh& mesh, std::vector<int>& loop, std::vector<size_t>& segmentOf) {
+// past the sample and back (u -> v -> w with v beyond w: a spike, the outline reversing by more
+// than 90 degrees), or makes a kink of a tiny step (v within a fifth of the sample spacing of
+// u or w): one sliver triangle (u, v, w) that the remeshing cannot mend, since the outline must
+// keep its vertices' places. Where that triangle exists, its edge u-w is the outline there.
+void pruneKinks(const EditableMesh& mesh, std::vector<int>& loop, std::vector<size_t>& segmentOf, double spacing) {
+    const double tiny = 0.2 * spacing;
     for (size_t k = 0; k < loop.size() && loop.size() > 3;) {
         const size_t n = loop.size();
         const int u = loop[(k + n - 1) % n], v = loop[k], w = loop[(k + 1) % n];
         const Vec3 in = mesh.V[static_cast<size_t>(v)] - mesh.V[static_cast<size_t>(u)];
         const Vec3 out = mesh.V[static_cast<size_t>(w)] - mesh.V[static_cast<size_t>(v)];
-        bool spike = false;
-        if (u != w && in.dot(out) < 0)
+        bool kink = false;
+        if (u != w && (in.dot(out) < 0 || std::min(in.norm(), out.norm()) < tiny))
             for (int t : mesh.trianglesWithEdge(u, w)) {
                 const auto& f = mesh.F[static_cast<size_t>(t)];
-                spike = spike || f[0] == v || f[1] == v || f[2] == v;
+                kink = kink || f[0] == v || f[1] == v || f[2] == v;
             }
-        if (!spike) {
+        if (!kink) {
             ++k;
             continue;
         }
@@ -305,7 +313,10 @@ CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<Ou
     std::vector<int> pointVertex, pointSegment, pointTriangle;
     std::vector<Vec3> curve;
     for (const auto& p : points) {
-        const int x = insertMarker(mesh, p.point, children);
+        // A sample that lands beside a vertex takes the vertex: 0.2 mm along the curve is nothing,
+        // a 0.1 mm step in the cut is a sliver the remeshing cannot mend (the outline's vertices
+        // must keep to the cut).
+        const int x = insertMarker(mesh, p.point, children, smooth && !p.marker ? 0.15 * spacing : 0.0);
         curve.push_back(p.point.position);
         if (!pointVertex.empty() && pointVertex.back() == x) {
             if (!smooth)
@@ -378,7 +389,7 @@ CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<Ou
     }
     if (smooth) {
         pruneExcursions(mesh, loop, segmentOf, 2.0 * spacing + 2.0 * h);
-        pruneSpikes(mesh, loop, segmentOf);
+        pruneKinks(mesh, loop, segmentOf, spacing);
     }
     {
         std::map<int, size_t> seen;

@@ -23,6 +23,7 @@ PLANNER_API std::vector<Vec3> closedCatmullRom(const std::vector<Vec3>& controls
 struct OutlinePoint {
     SurfacePoint point;  // on the surface
     int segment = 0;     // the marker segment it lies on: marker `segment` -> marker `segment + 1`
+    bool marker = true;  // a marker itself (false: a sample of the curve between two markers)
 };
 
 // The spline through the markers' positions, every sample projected onto the surface near the
