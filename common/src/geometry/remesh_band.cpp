@@ -693,7 +693,11 @@ std::vector<std::pair<int, int>> Remesher::zoneEdges() const {
     for (const auto& e : edges)
         keyed.push_back({m_.V[static_cast<size_t>(e.first)] + m_.V[static_cast<size_t>(e.second)], e});
     std::sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return before(x.first, y.first); });
-    for (size_t k = 0; k < edges.size(); ++k) edges[k] = keyed[k].second;
+    for (size_t k = 0; k < edges.size(); ++k) {
+        auto [a, b] = keyed[k].second;  // and each edge from its lower position (collapses try a into b first)
+        if (before(m_.V[static_cast<size_t>(b)], m_.V[static_cast<size_t>(a)])) std::swap(a, b);
+        edges[k] = {a, b};
+    }
     return edges;
 }
 
