@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "planner/json.h"
+#include "planner/read_file.h"
 #include "planner/units.h"
 
 namespace planner::geometry {
@@ -79,11 +80,13 @@ Markups parseMarkups(const std::string& jsonText, const std::string& nameForErro
 }
 
 Markups readMarkups(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw MarkupsError(path + ": cannot open the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseMarkups(text.str(), path);
+    std::string text;
+    try {
+        text = readRegularFile(path, kMaxMarkupsFileBytes, "markups file");
+    } catch (const FileReadError& e) {
+        throw MarkupsError(e.what());
+    }
+    return parseMarkups(text, path);
 }
 
 std::string markupsToJson(const Markups& markups) {

@@ -12,12 +12,20 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "planner/checksum.h"
+#include "planner/read_file.h"
+
 namespace planner::session {
 
 namespace {
 
 constexpr char kMagic[16] = {'P', 'L', 'A', 'N', 'N', 'E', 'R', '-', 'S', 'E', 'S', 'S', 'I', 'O', 'N', '\0'};
 constexpr char kTrailer[16] = {'E', 'N', 'D', '-', 'O', 'F', '-', 'S', 'E', 'S', 'S', 'I', 'O', 'N', '\0', '\0'};
+
+// The header's second u32 holds the CRC-32 of everything from the manifest length to the
+// trailer (format 2 on).
+constexpr size_t kChecksumAt = 20;
+constexpr size_t kChecksummedFrom = 24;
 
 static_assert(sizeof(double) == 8 && sizeof(int) == 4, "session blobs assume 8-byte doubles, 4-byte ints");
 
@@ -122,11 +130,13 @@ void saveSession(const std::string& path, const Session& session) {
     bytes.reserve(64 + manifestText.size() + blobs.size());
     appendBytes(bytes, kMagic, sizeof kMagic);
     appendU32(bytes, kSessionFormatVersion);
-    appendU32(bytes, 0);
+    appendU32(bytes, 0);  // the checksum, filled in below
     appendU64(bytes, manifestText.size());
     bytes += manifestText;
     bytes += blobs;
     const uint64_t bodyLength = bytes.size();
+    const uint32_t checksum = crc32(bytes.data() + kChecksummedFrom, bytes.size() - kChecksummedFrom);
+    std::memcpy(bytes.data() + kChecksumAt, &checksum, 4);
     appendBytes(bytes, kTrailer, sizeof kTrailer);
     appendU64(bytes, bodyLength);
 
@@ -162,11 +172,17 @@ void saveSession(const std::string& path, const Session& session) {
 }
 
 Session loadSession(const std::string& path) {
-    if (!hostIsLittleEndian()) throw SessionError("sessions are read on little-endian machines only");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw SessionError("cannot open session " + path);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string bytes;
+    try {
+        bytes = readRegularFile(path, kMaxSessionFileBytes, "session file");
+    } catch (const FileReadError& e) {
+        throw SessionError(std::string("cannot open session ") + e.what());
+    }
+    return parseSession(bytes, path);
+}
 
+Session parseSession(const std::string& bytes, const std::string& path) {
+    if (!hostIsLittleEndian()) throw SessionError("sessions are read on little-endian machines only");
     Reader r(bytes, path);
     if (std::memcmp(r.take(sizeof kMagic, "the header"), kMagic, sizeof kMagic) != 0)
         throw SessionError(path + " is not a planner session");
@@ -176,7 +192,7 @@ Session loadSession(const std::string& path) {
                            "; this planner reads up to format " + std::to_string(kSessionFormatVersion) +
                            "). Update planner to open it.");
     if (version == 0) throw SessionError(path + ": invalid session format version 0");
-    r.value<uint32_t>("the header");
+    const uint32_t storedChecksum = r.value<uint32_t>("the header");
 
     if (bytes.size() < sizeof kTrailer + 8 + r.pos())
         throw SessionError(path + ": truncated (no end marker; the save did not complete)");
@@ -185,6 +201,13 @@ Session loadSession(const std::string& path) {
     std::memcpy(&bodyLength, bytes.data() + bytes.size() - 8, 8);
     if (std::memcmp(bytes.data() + trailerAt, kTrailer, sizeof kTrailer) != 0 || bodyLength != trailerAt)
         throw SessionError(path + ": truncated or corrupt (bad end marker; the save did not complete)");
+    // Format 1 had no checksum (its field is 0); from format 2 on every body byte is covered.
+    if (version >= 2) {
+        const uint32_t actual = crc32(bytes.data() + kChecksummedFrom, trailerAt - kChecksummedFrom);
+        if (actual != storedChecksum)
+            throw SessionError(path + ": corrupt (its checksum does not match its contents: the file was changed or "
+                                      "damaged after it was saved)");
+    }
 
     const uint64_t manifestLength = r.value<uint64_t>("the manifest length");
     if (manifestLength > trailerAt - r.pos()) throw SessionError(path + ": manifest longer than the file");

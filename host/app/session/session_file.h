@@ -5,7 +5,8 @@
 //
 // Layout (little-endian):
 //   "PLANNER-SESSION\0"   16 bytes magic
-//   u32 format version, u32 0
+//   u32 format version, u32 CRC-32 of every byte after this field up to the trailer (format 2
+//   on; 0 in format 1, which is still read, unchecked)
 //   u64 n, then n bytes of manifest JSON (models without their arrays, with blob offsets)
 //   the blobs: per model V (#V×3 double, row-major) then F (#F×3 int32, row-major)
 //   "END-OF-SESSION\0\0"  16 bytes, then u64 length of everything before this trailer
@@ -20,7 +21,7 @@
 
 namespace planner::session {
 
-constexpr unsigned kSessionFormatVersion = 1;
+constexpr unsigned kSessionFormatVersion = 2;
 
 class SessionError : public std::runtime_error {
 public:
@@ -51,8 +52,11 @@ struct Session {
 // process kills itself (SIGKILL) half-way through writing the temporary file.
 void saveSession(const std::string& path, const Session& session);
 
-// Throws SessionError for a missing, truncated or corrupt file, and for a file of a newer
+// Throws SessionError for a missing, truncated or corrupt file (checksum), for anything but a
+// regular file of at most kMaxSessionFileBytes (a FIFO, /dev/zero), and for a file of a newer
 // format version ("... was written by a newer planner ...").
 Session loadSession(const std::string& path);
+// The same from the file's bytes; `path` names it in messages.
+Session parseSession(const std::string& bytes, const std::string& path);
 
 }  // namespace planner::session

@@ -8,11 +8,13 @@
 #include <fstream>
 #include <random>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include "planner/read_file.h"
 #include "session_file.h"
 
 using namespace planner;
@@ -141,4 +143,61 @@ TEST(SessionFile, KilledDuringSaveLeavesThePreviousSession) {
     // The next save goes through and replaces it.
     saveSession(path, next);
     expectSame(next, loadSession(path));
+}
+
+namespace {
+
+std::string loadError(const std::string& path) {
+    try {
+        loadSession(path);
+    } catch (const SessionError& e) {
+        return e.what();
+    }
+    return "(it loaded)";
+}
+
+}  // namespace
+
+TEST(SessionFile, OnlyRegularFilesWithinTheLimitAreRead) {
+    const auto dir = tempDir();
+    const std::string fifo = (dir / "fifo.planner").string();
+    ::unlink(fifo.c_str());
+    ASSERT_EQ(0, ::mkfifo(fifo.c_str(), 0600));
+    // Opened without blocking, so no writer is needed for the test to finish.
+    EXPECT_NE(loadError(fifo).find("named pipe"), std::string::npos) << loadError(fifo);
+    EXPECT_NE(loadError("/dev/zero").find("character device"), std::string::npos) << loadError("/dev/zero");
+    EXPECT_NE(loadError(dir.string()).find("folder"), std::string::npos) << loadError(dir.string());
+    // A sparse file: its size is refused before a byte of it is read.
+    const std::string huge = (dir / "huge.planner").string();
+    std::ofstream(huge) << "x";
+    std::filesystem::resize_file(huge, kMaxSessionFileBytes + 1);
+    EXPECT_NE(loadError(huge).find("more than a session file may be"), std::string::npos) << loadError(huge);
+    std::filesystem::remove(huge);
+}
+
+TEST(SessionFile, ACorruptedMeshByteIsRefusedByTheChecksum) {
+    const auto path = (tempDir() / "bitflip.planner").string();
+    saveSession(path, sampleSession());
+    std::string bytes;
+    {
+        std::ifstream in(path, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    // One bit of a vertex coordinate, well inside the blobs (the end marker stays intact).
+    bytes[bytes.size() - 5000] ^= 0x10;
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+    EXPECT_NE(loadError(path).find("checksum"), std::string::npos) << loadError(path);
+}
+
+TEST(SessionFile, AFormat1SessionWithoutChecksumStillLoads) {
+    const auto path = (tempDir() / "v1.planner").string();
+    const Session session = sampleSession();
+    saveSession(path, session);
+    {
+        std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+        const uint32_t header[2] = {1, 0};  // format 1, no checksum
+        f.seekp(16);
+        f.write(reinterpret_cast<const char*>(header), sizeof header);
+    }
+    expectSame(session, loadSession(path));
 }

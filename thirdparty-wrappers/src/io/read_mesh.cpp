@@ -3,28 +3,19 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "mesh_io_detail.h"
+#include "planner/read_file.h"
 
 namespace planner::io {
 namespace {
 
 std::string readWholeFile(const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const auto status = fs::status(path, ec);
-    if (!fs::exists(status)) throw MeshFileError(path + ": no such file");
-    if (fs::is_directory(status)) throw MeshFileError(path + ": is a folder, not a mesh file");
-    // A device or pipe (/dev/zero) could be read forever.
-    if (!fs::is_regular_file(status)) throw MeshFileError(path + ": is not a regular file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw MeshFileError(path + ": cannot be opened (" + std::strerror(errno) + ")");
-    std::ostringstream content;
-    content << in.rdbuf();
-    if (in.bad()) throw MeshFileError(path + ": cannot be read");
-    return content.str();
+    try {
+        return readRegularFile(path, kMaxMeshFileBytes, "mesh file");
+    } catch (const FileReadError& e) {
+        throw MeshFileError(e.what());
+    }
 }
 
 bool startsWithPlyMagic(const std::string& bytes) {
