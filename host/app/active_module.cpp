@@ -13,11 +13,10 @@ std::string executableDir() {
 }
 
 std::vector<ModuleChoice> discoverModules(const std::string& exeDir) {
+    // The CLI's discovery: the same probe cache, the same refusal of a duplicate module id.
     std::vector<ModuleChoice> choices;
-    for (const std::string& path : host::findModuleLibraries(host::moduleSearchPath(exeDir))) {
-        const host::ProbeResult probe = host::probeOutOfProcess(path);
-        choices.push_back(ModuleChoice{path, probe.ok, probe.message, probe.descriptor});
-    }
+    for (const host::ProbeResult& probe : host::discoverModules(host::moduleSearchPath(exeDir)))
+        choices.push_back(ModuleChoice{probe.descriptor.path, probe.ok, probe.message, probe.descriptor});
     return choices;
 }
 

@@ -22,7 +22,8 @@ struct ModuleChoice {
 
 // The folder of the running executable (modules are searched beside it).
 std::string executableDir();
-// findModuleLibraries(moduleSearchPath(exeDir)), each probed out of process.
+// host::discoverModules(moduleSearchPath(exeDir)): probed out of process (verdicts cached),
+// a module id provided twice refused the second time.
 std::vector<ModuleChoice> discoverModules(const std::string& exeDir);
 
 class ActiveModule {

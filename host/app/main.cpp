@@ -38,15 +38,7 @@ void pumpFor(double seconds) {
     loop.exec();
 }
 
-Json readScript(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot open script " + path);
-    try {
-        return Json::parse(in);
-    } catch (const std::exception& e) {
-        throw std::runtime_error(path + " is not JSON: " + e.what());
-    }
-}
+Json readScript(const std::string& path) { return host::readScriptFile(path); }
 
 // The batch part of the command line, in the open window. Returns the exit code, or -1 to
 // go on with the interactive event loop.

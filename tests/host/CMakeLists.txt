@@ -15,6 +15,17 @@ foreach(item ${_fixtures})
   list(APPEND _fixture_targets fixture_${name})
 endforeach()
 
+# Hostile modules (a forged verdict, a process left holding the pipes, a crashing command), in a
+# folder of their own so that discovering the fixtures above stays quick.
+set(PLANNER_HOSTILE_MODULE_DIR ${CMAKE_BINARY_DIR}/test-fixtures/hostile-modules)
+foreach(name forged_result lingering_child crashing_call)
+  add_library(hostile_${name} MODULE hostile/${name}.c)
+  target_include_directories(hostile_${name} PRIVATE ${PROJECT_SOURCE_DIR}/common/include)
+  set_target_properties(hostile_${name} PROPERTIES OUTPUT_NAME hostile-${name} PREFIX "lib"
+    LIBRARY_OUTPUT_DIRECTORY ${PLANNER_HOSTILE_MODULE_DIR})
+  list(APPEND _fixture_targets hostile_${name})
+endforeach()
+
 # The well-behaved fixture is a module like any other, built with the SDK's own helper.
 set(PLANNER_MODULE_OUTPUT_DIR ${PLANNER_FIXTURE_MODULE_DIR})
 planner_add_module(echo SOURCES fixtures/echo_module.cpp TARGET fixture_echo)
@@ -25,6 +36,7 @@ get_property(_all_modules GLOBAL PROPERTY PLANNER_MODULE_TARGETS)
 add_dependencies(host_core_tests ${_fixture_targets} ${_all_modules} planner-cli planner-module-probe)
 target_compile_definitions(host_core_tests PRIVATE
   PLANNER_FIXTURE_MODULE_DIR="${PLANNER_FIXTURE_MODULE_DIR}"
+  PLANNER_HOSTILE_MODULE_DIR="${PLANNER_HOSTILE_MODULE_DIR}"
   PLANNER_MODULE_DIR="${CMAKE_BINARY_DIR}/bin/modules"
   PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 

@@ -5,6 +5,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "module_crash_report.h"
+
 namespace planner::host {
 
 // Everything the module's C callbacks reach. Tasks queued for the main thread hold it weakly,
@@ -16,6 +18,7 @@ struct ModuleInstance::Bridge : std::enable_shared_from_this<Bridge> {
     std::map<int, EventListener> listeners;
     int nextToken = 1;
     void* instance = nullptr;
+    std::string moduleId;
     const PlannerMainThreadV1* mainIface = nullptr;
     std::atomic<bool> alive{true};
     std::atomic<bool> mainThreadRequested{false};
@@ -51,7 +54,10 @@ struct ModuleInstance::Bridge : std::enable_shared_from_this<Bridge> {
             auto bridge = weak.lock();
             if (!bridge) return;
             bridge->mainThreadRequested = false;
-            if (bridge->alive && bridge->mainIface && bridge->instance) bridge->mainIface->on_main_thread(bridge->instance);
+            if (bridge->alive && bridge->mainIface && bridge->instance) {
+                ModuleCallScope scope(bridge->moduleId, "its main-thread callback");
+                bridge->mainIface->on_main_thread(bridge->instance);
+            }
         });
     }
 
@@ -123,6 +129,8 @@ ModuleInstance::ModuleInstance(std::shared_ptr<ModuleLibrary> library, ModelStor
                                   &Bridge::requestMainThread, &Bridge::getInterface};
     const auto& entry = library_->entry();
     const std::string who = library_->descriptor().id;
+    installModuleCrashReport();
+    ModuleCallScope scope(who, "create");
     try {
         instance_ = entry.create(&bridge_->host);
     } catch (const std::exception& e) {
@@ -134,6 +142,7 @@ ModuleInstance::ModuleInstance(std::shared_ptr<ModuleLibrary> library, ModelStor
     commands_ = static_cast<const PlannerCommandsV1*>(entry.get_interface(instance_, PLANNER_IFACE_COMMANDS_V1));
     bridge_->mainIface = static_cast<const PlannerMainThreadV1*>(entry.get_interface(instance_, PLANNER_IFACE_MAIN_THREAD_V1));
     bridge_->instance = instance_;
+    bridge_->moduleId = who;
     if (commands_ == nullptr) {
         entry.destroy(instance_);
         throw std::runtime_error("module " + who + " does not offer " PLANNER_IFACE_COMMANDS_V1);
@@ -143,6 +152,7 @@ ModuleInstance::ModuleInstance(std::shared_ptr<ModuleLibrary> library, ModelStor
 ModuleInstance::~ModuleInstance() {
     bridge_->alive = false;
     bridge_->instance = nullptr;
+    ModuleCallScope scope(library_->descriptor().id, "destroy");
     library_->entry().destroy(instance_);
 }
 
@@ -150,6 +160,7 @@ const ModuleDescriptor& ModuleInstance::descriptor() const { return library_->de
 
 CallResult ModuleInstance::call(const std::string& method, const Json& args) {
     Reply reply;
+    ModuleCallScope scope(library_->descriptor().id, "its command '" + method + "'");
     commands_->call(instance_, method.c_str(), args.dump().c_str(), &reply, &Reply::capture);
     CallResult result;
     result.ok = reply.ok;
@@ -163,6 +174,7 @@ CallResult ModuleInstance::call(const std::string& method, const Json& args) {
 
 Json ModuleInstance::commands() {
     Reply reply;
+    ModuleCallScope scope(library_->descriptor().id, "its command list");
     commands_->list(instance_, &reply, &Reply::capture);
     Json value = Json::parse(reply.json, nullptr, false);
     return value.is_array() ? value : Json::array();

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "elf_check.h"
 #include "probe_protocol.h"
 
 namespace planner::host {
@@ -68,10 +69,23 @@ std::string checkEntry(const PlannerModuleEntry* entry, ModuleDescriptor& out) {
 
 std::shared_ptr<ModuleLibrary> ModuleLibrary::open(const std::string& path, std::string& error) {
     const std::string who = fs::path(path).filename().string();
+    // A PIE program is an ET_DYN file too; dlopen tells those apart itself.
+    const std::string notALibrary = whyNotALoadableLibrary(path);
+    if (!notALibrary.empty()) {
+        error = who + " was refused: it cannot be loaded (" + notALibrary + ")";
+        return nullptr;
+    }
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {
         const char* why = dlerror();
-        error = who + " was refused: it cannot be loaded (" + (why ? why : "unknown reason") + ")";
+        std::string reason = why ? why : "unknown reason";
+        // glibc's text for damaged segments of an existing file reads like a missing file.
+        std::error_code ec;
+        if (reason.find("No such file or directory") != std::string::npos && fs::exists(path, ec) &&
+            reason.find(path) != std::string::npos)
+            reason = "it is not a valid shared library: " + reason.substr(0, reason.find(": cannot open")) +
+                     " has damaged ELF contents";
+        error = who + " was refused: it cannot be loaded (" + reason + ")";
         return nullptr;
     }
     auto entryFn = reinterpret_cast<PlannerModuleEntryFn>(dlsym(handle, PLANNER_MODULE_ENTRY_SYMBOL));

@@ -2,8 +2,13 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <vector>
 
 #include <chrono>
 #include <cstring>
@@ -100,57 +105,141 @@ int probeInThisProcess(const std::string& libraryPath, const std::function<void(
     return finish({});
 }
 
+namespace {
+
+// Reads what is there without blocking; false at end of file.
+bool drain(int fd, std::string& into, std::size_t cap) {
+    char buffer[4096];
+    for (;;) {
+        const ssize_t n = read(fd, buffer, sizeof buffer);
+        if (n > 0) {
+            if (into.size() < cap) into.append(buffer, std::min<std::size_t>(static_cast<std::size_t>(n), cap - into.size()));
+            continue;
+        }
+        if (n < 0 && errno == EINTR) continue;
+        return n < 0;  // EAGAIN: open, nothing more now; 0: end of file
+    }
+}
+
+// The last few lines a library printed, for a refusal message.
+std::string tail(const std::string& output) {
+    std::string text = output.size() > 300 ? "..." + output.substr(output.size() - 300) : output;
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    for (char& c : text)
+        if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+    return text;
+}
+
+struct Pipe {
+    int read = -1, write = -1;
+    bool open() {
+        int fds[2];
+        if (pipe2(fds, O_CLOEXEC) != 0) return false;
+        read = fds[0];
+        // Above the standard descriptors, so dup2 onto kVerdictFd always makes a new one.
+        write = fcntl(fds[1], F_DUPFD_CLOEXEC, 10);
+        ::close(fds[1]);
+        return write >= 0;
+    }
+    void closeRead() { if (read >= 0) ::close(read), read = -1; }
+    void closeWrite() { if (write >= 0) ::close(write), write = -1; }
+    ~Pipe() { closeRead(); closeWrite(); }
+};
+
+}  // namespace
+
 ProbeResult probeOutOfProcess(const std::string& libraryPath, double timeoutSeconds) {
     ProbeResult out;
     out.descriptor.path = libraryPath;
     const std::string who = fs::path(libraryPath).filename().string();
-    int fds[2];
-    if (pipe(fds) != 0) {
+    // Two channels: the verdict on a pipe only the probe writes (fd kVerdictFd in the child),
+    // and the library's own stdout and stderr on another. A module that prints a result line
+    // prints it into the second, where it is only text.
+    Pipe verdict, output;
+    if (!verdict.open() || !output.open()) {
         out.message = who + " was not checked: no pipe (" + std::strerror(errno) + ")";
         return out;
     }
     const std::string probe = probeExecutable();
-    const pid_t pid = fork();
-    if (pid < 0) {
-        close(fds[0]);
-        close(fds[1]);
-        out.message = who + " was not checked: cannot start a process (" + std::strerror(errno) + ")";
-        return out;
-    }
-    if (pid == 0) {
-        close(fds[0]);
-        dup2(fds[1], STDOUT_FILENO);
-        if (!probe.empty()) {
-            execl(probe.c_str(), probe.c_str(), libraryPath.c_str(), static_cast<char*>(nullptr));
+    pid_t pid = -1;
+    if (!probe.empty()) {
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+        posix_spawn_file_actions_adddup2(&actions, output.write, STDOUT_FILENO);
+        posix_spawn_file_actions_adddup2(&actions, output.write, STDERR_FILENO);
+        posix_spawn_file_actions_adddup2(&actions, verdict.write, kVerdictFd);
+        posix_spawnattr_t attributes;
+        posix_spawnattr_init(&attributes);
+        // Its own process group, so a timeout kills whatever the library started too.
+        posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+        posix_spawnattr_setpgroup(&attributes, 0);
+        sigset_t none, defaults;
+        sigemptyset(&none);
+        posix_spawnattr_setsigmask(&attributes, &none);
+        sigemptyset(&defaults);
+        for (int sig : {SIGPIPE, SIGCHLD, SIGINT, SIGTERM, SIGHUP}) sigaddset(&defaults, sig);
+        posix_spawnattr_setsigdefault(&attributes, &defaults);
+        const std::string fdText = std::to_string(kVerdictFd);
+        std::vector<char*> argv{const_cast<char*>(probe.c_str()), const_cast<char*>("--verdict-fd"),
+                                const_cast<char*>(fdText.c_str()), const_cast<char*>(libraryPath.c_str()), nullptr};
+        const int failed = posix_spawn(&pid, probe.c_str(), &actions, &attributes, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&actions);
+        posix_spawnattr_destroy(&attributes);
+        if (failed != 0) {
+            out.message = who + " was not checked: cannot start " + probe + " (" + std::strerror(failed) + ")";
+            return out;
         }
-        // No probe executable beside us: probe in this forked child.
-        const int code = probeInThisProcess(libraryPath, [](const std::string& text) {
-            const std::string l = text + "\n";
-            [[maybe_unused]] auto written = write(STDOUT_FILENO, l.data(), l.size());
-        });
-        _exit(code);
+    } else {
+        // No probe executable beside us: probe in a forked child of this process.
+        pid = fork();
+        if (pid < 0) {
+            out.message = who + " was not checked: cannot start a process (" + std::strerror(errno) + ")";
+            return out;
+        }
+        if (pid == 0) {
+            setpgid(0, 0);
+            dup2(output.write, STDOUT_FILENO);
+            dup2(output.write, STDERR_FILENO);
+            const int fd = verdict.write;
+            _exit(probeInThisProcess(libraryPath, [fd](const std::string& text) { writeVerdictLine(fd, text); }));
+        }
+        setpgid(pid, pid);  // also here, whichever of the two runs first
     }
-    close(fds[1]);
-    std::string text;
+    verdict.closeWrite();
+    output.closeWrite();
+    fcntl(verdict.read, F_SETFL, O_NONBLOCK);
+    fcntl(output.read, F_SETFL, O_NONBLOCK);
+
+    // Until the probe exits or the time is up. Not until end of file: a process the library
+    // started may hold the pipes open for ever.
+    std::string text, printed;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
-    bool timedOut = false;
+    bool timedOut = false, exited = false;
+    int status = 0;
+    bool verdictOpen = true, outputOpen = true;
     for (;;) {
+        if (waitpid(pid, &status, WNOHANG) == pid) {
+            exited = true;
+            break;
+        }
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0) {
             timedOut = true;
             break;
         }
-        pollfd pfd{fds[0], POLLIN, 0};
-        if (poll(&pfd, 1, static_cast<int>(left.count())) <= 0) continue;
-        char buffer[4096];
-        const ssize_t n = read(fds[0], buffer, sizeof buffer);
-        if (n <= 0) break;
-        text.append(buffer, static_cast<size_t>(n));
+        // Both ends closed: the exit is near, poll only for it.
+        pollfd pfds[2] = {{verdictOpen ? verdict.read : -1, POLLIN, 0}, {outputOpen ? output.read : -1, POLLIN, 0}};
+        poll(pfds, 2, static_cast<int>(std::min<long long>(left.count(), verdictOpen || outputOpen ? 50 : 5)));
+        if (verdictOpen) verdictOpen = drain(verdict.read, text, 1 << 20);
+        if (outputOpen) outputOpen = drain(output.read, printed, 64 << 10);
     }
-    close(fds[0]);
-    if (timedOut) kill(pid, SIGKILL);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    drain(verdict.read, text, 1 << 20);
+    drain(output.read, printed, 64 << 10);
+    // The whole group: the probe on a timeout, and anything the library left running.
+    kill(-pid, SIGKILL);
+    if (!exited) waitpid(pid, &status, 0);
+    out.output = printed;
 
     std::string stage = "loading";
     Json result;
@@ -159,32 +248,50 @@ ProbeResult probeOutOfProcess(const std::string& libraryPath, double timeoutSeco
         if (l.rfind("stage ", 0) == 0) stage = l.substr(6);
         if (l.rfind("result ", 0) == 0) result = Json::parse(l.substr(7), nullptr, false);
     }
+    const std::string said = printed.empty() ? "" : "; it printed: " + tail(printed);
     if (timedOut) {
-        out.message = who + " was refused: it did not finish '" + stage + "' within " + std::to_string(int(timeoutSeconds)) + " s";
+        std::ostringstream seconds;
+        seconds << timeoutSeconds;
+        out.message = who + " was refused: it did not finish '" + stage + "' within " + seconds.str() + " s" + said;
+        out.timedOut = true;
         return out;
     }
     if (WIFSIGNALED(status)) {
-        out.message = who + " was refused: it crashed during '" + stage + "' with " + signalName(WTERMSIG(status));
+        out.message = who + " was refused: it crashed during '" + stage + "' with " + signalName(WTERMSIG(status)) + said;
         return out;
     }
     if (!result.is_object()) {
         // A sanitizer's crash handler turns the signal into an exit code.
         const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        out.message = who + " was refused: it crashed during '" + stage + "' (exit code " + std::to_string(code) + ")";
+        out.message = who + " was refused: it " + (code == 0 ? "exited" : "crashed") + " during '" + stage +
+                      "' (exit code " + std::to_string(code) + ") before the probe could finish" + said;
         return out;
     }
-    if (result.contains("descriptor")) {
+    if (result.contains("descriptor") && result["descriptor"].is_object()) {
         const Json& d = result["descriptor"];
-        out.descriptor.id = d.value("id", "");
-        out.descriptor.name = d.value("name", "");
-        out.descriptor.version = d.value("version", "");
-        out.descriptor.description = d.value("description", "");
-        out.descriptor.abiVersion = d.value("abi_version", 0u);
-        out.descriptor.panelDir = d.value("panel_dir", "");
+        auto text_ = [&](const char* key) { return d.contains(key) && d[key].is_string() ? d[key].get<std::string>() : std::string(); };
+        out.descriptor.id = text_("id");
+        out.descriptor.name = text_("name");
+        out.descriptor.version = text_("version");
+        out.descriptor.description = text_("description");
+        out.descriptor.abiVersion = d.contains("abi_version") && d["abi_version"].is_number_unsigned() ? d["abi_version"].get<unsigned>() : 0u;
+        out.descriptor.panelDir = text_("panel_dir");
     }
-    out.ok = result.value("ok", false);
-    out.message = result.value("message", "");
+    out.ok = result.contains("ok") && result["ok"].is_boolean() && result["ok"].get<bool>();
+    out.message = result.contains("message") && result["message"].is_string() ? result["message"].get<std::string>() : "";
+    if (!out.ok && out.message.empty()) out.message = who + " was refused";
     return out;
+}
+
+void writeVerdictLine(int fd, const std::string& text) {
+    const std::string l = text + "\n";
+    std::size_t done = 0;
+    while (done < l.size()) {
+        const ssize_t n = write(fd, l.data() + done, l.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) return;
+        done += static_cast<std::size_t>(n);
+    }
 }
 
 }  // namespace planner::host

@@ -19,6 +19,9 @@ struct ProbeResult {
     bool ok = false;
     std::string message;     // why it was refused, for a person
     ModuleDescriptor descriptor;
+    std::string output;      // what the library printed on stdout/stderr while probed (at most 64 kB)
+    bool timedOut = false;
+    bool fromCache = false;  // the verdict of an earlier probe of the same unchanged file
 };
 
 // Folders searched, in order: the modules folder beside the executable, then every entry of
@@ -27,8 +30,11 @@ std::vector<std::string> moduleSearchPath(const std::string& executableDir);
 // Every lib*.so in those folders (not recursive), sorted, duplicates by real path removed.
 std::vector<std::string> findModuleLibraries(const std::vector<std::string>& folders);
 
-// Loads the library in a child process, checks the entry symbol and ABI version, and runs
-// create/list/destroy there, so a library that crashes cannot take the host down.
+// Loads the library in a child process (planner-module-probe, spawned in a process group of its
+// own), checks the entry symbol and ABI version, and runs create/list/destroy there, so a
+// library that crashes cannot take the host down. The verdict comes on a pipe of its own; the
+// library's output is captured apart (ProbeResult::output). On a timeout, and after the probe
+// exits, the whole process group is killed: nothing the library started keeps running.
 ProbeResult probeOutOfProcess(const std::string& libraryPath, double timeoutSeconds = 20.0);
 
 // An opened library (in this process). Refuses with a message what probeOutOfProcess refuses,
@@ -53,6 +59,8 @@ namespace planner::host {
 
 // Every library in `folders`, each probed out of process: the usable ones (ok) and the
 // refused ones with their messages, in search order. A module id seen twice keeps the first.
+// Verdicts are cached (see probe_cache.h): only new or changed libraries are probed. The one
+// discovery of the CLI and of the desktop host.
 std::vector<ProbeResult> discoverModules(const std::vector<std::string>& folders);
 
 }  // namespace planner::host
