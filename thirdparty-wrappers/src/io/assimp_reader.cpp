@@ -1,6 +1,7 @@
 // Every format but PLY and OBJ (read by hand for exactness) goes through assimp: STL, glTF/GLB,
 // FBX, DAE, 3DS, OFF, ... All meshes of the scene are joined into one, each instance placed by
 // its node's accumulated transform, so the result looks as the file's scene does.
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -10,9 +11,28 @@
 #include <vector>
 
 #include "mesh_io_detail.h"
+#include "planner/read_file.h"
 
 namespace planner::io::detail {
 namespace {
+
+// The files assimp opens itself (a glTF's .bin buffers, an OBJ's .mtl) pass the same check as
+// the mesh file: a regular file within the size limit, never a FIFO or a device.
+class RegularFilesOnly : public Assimp::DefaultIOSystem {
+public:
+    bool Exists(const char* file) const override {
+        try {
+            checkRegularFile(file, kMaxMeshFileBytes, "mesh file");
+            return true;
+        } catch (const FileReadError&) {
+            return false;
+        }
+    }
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        if (!Exists(file)) return nullptr;
+        return Assimp::DefaultIOSystem::Open(file, mode);
+    }
+};
 
 struct Gather {
     bool cornersAreTriangles = false;  // STL: vertex 3t+c is corner c of triangle t
@@ -65,8 +85,9 @@ void gatherNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
 
 }  // namespace
 
-ParsedMesh readWithAssimp(const std::string& path, const std::string& extension) {
+ParsedMesh readWithAssimp(const std::string& path, const std::string& extension, const std::string& bytes) {
     Assimp::Importer importer;
+    importer.SetIOHandler(new RegularFilesOnly);  // the importer owns it
     // Triangulate polygons; validate indices. No JoinIdenticalVertices, no cache optimisation:
     // they would renumber vertices the file shares already (glTF); STL is welded afterwards.
     const unsigned flags = aiProcess_Triangulate | aiProcess_ValidateDataStructure;
@@ -88,6 +109,16 @@ ParsedMesh readWithAssimp(const std::string& path, const std::string& extension)
         throw MeshFileError(path + ": " + e.what());
     }
     if (gathered.triangles.empty()) throw MeshFileError(path + ": has no triangles (points or lines only)");
+    if (extension == "gltf" || extension == "glb") {
+        std::uint64_t read = 0;
+        for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+            for (unsigned f = 0; f < scene->mMeshes[m]->mNumFaces; ++f) read += scene->mMeshes[m]->mFaces[f].mNumIndices == 3;
+        const std::optional<std::uint64_t> declared = gltfTriangleCount(bytes);
+        if (declared && read < *declared)
+            throw MeshFileError(path + ": declares " + std::to_string(*declared) + " triangles but only " +
+                                std::to_string(read) + " could be read (" + std::to_string(*declared - read) +
+                                " dropped: a vertex index past the end of its vertices?)");
+    }
 
     ParsedMesh parsed;
     parsed.format = extension == "glb" ? "gltf" : (extension.empty() ? "unknown" : extension);

@@ -1,5 +1,6 @@
 #pragma once
 // Internals of planner_io shared by its readers and writers; not installed, not public.
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -18,7 +19,12 @@ struct ParsedMesh {
 ParsedMesh readPly(const std::string& name, const std::string& bytes);
 ParsedMesh readObj(const std::string& name, const std::string& bytes);
 // Everything else goes through assimp, which opens `path` itself (glTF pulls in its .bin).
-ParsedMesh readWithAssimp(const std::string& path, const std::string& extension);
+// `bytes` is the file as read (for glTF: to count the triangles it declares).
+ParsedMesh readWithAssimp(const std::string& path, const std::string& extension, const std::string& bytes);
+
+// How many triangles a glTF (.gltf text or .glb bytes) declares over all its meshes'
+// primitives; nullopt when the JSON cannot be read that far.
+std::optional<std::uint64_t> gltfTriangleCount(const std::string& bytes);
 
 // Merges vertices whose coordinates are bitwise equal, numbering the survivors in order of
 // first appearance. For formats (STL) whose triangles carry their own copies of each corner.

@@ -46,6 +46,10 @@ ParsedMesh readObj(const std::string& name, const std::string& bytes) {
         const std::string where = "line " + std::to_string(lineNumber) + ": ";
 
         std::string_view keyword = nextToken(line);
+        // A vertex or face line cut short still parses ("f 10 11 12" cut to "f 10 11 1"): the
+        // missing line break at the end of the file is what shows it.
+        if (eol == bytes.size() && (keyword == "v" || keyword == "f"))
+            throw MeshFileError(name + ": " + where + "the last line does not end with a line break (truncated file?)");
         if (keyword == "v") {
             for (int a = 0; a < 3; ++a) {
                 std::string_view token = nextToken(line);

@@ -176,6 +176,16 @@ public:
                                             : readBinary(type, element, row);
     }
 
+    // Text rows end with a line break. A file cut inside its last number still parses (the
+    // number cut short, "124" read as "1", often another valid index): the missing line
+    // break is what shows it.
+    void checkAsciiEnd() const {
+        std::size_t p = pos_;
+        while (p < size_ && (data_[p] == ' ' || data_[p] == '\t')) ++p;
+        if (p >= size_ || (data_[p] != '\n' && data_[p] != '\r'))
+            throw MeshFileError(name_ + ": the last row does not end with a line break (truncated file?)");
+    }
+
 private:
     double readBinary(Scalar type, const std::string& element, std::uint64_t row) {
         const std::size_t n = byteSize(type);
@@ -330,6 +340,7 @@ ParsedMesh readPly(const std::string& name, const std::string& bytes) {
         }
     }
 
+    if (header.encoding == Encoding::Ascii) reader.checkAsciiEnd();
     if (!sawVertices) fail(name, "PLY file has no vertex element (not a mesh)");
     if (!sawFaces || triangles.empty())
         fail(name, "has no triangles (points or lines only)");

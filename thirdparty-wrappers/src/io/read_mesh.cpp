@@ -65,7 +65,7 @@ ImportedMesh readMesh(const std::string& path, const ImportOptions& options) {
         parsed = detail::readObj(path, bytes);
     } else {
         if (extension == "stl") checkBinaryStlSize(path, bytes);
-        parsed = detail::readWithAssimp(path, extension);
+        parsed = detail::readWithAssimp(path, extension, bytes);
         if (parsed.format == "stl") parsed.statedUnit = stlHeaderUnit(bytes);
     }
     detail::validateMesh(path, parsed.mesh);
