@@ -6,29 +6,9 @@
 #include <regex>
 
 #include "planner/io/mesh_io.h"
-#include "planner/read_file.h"
 #include "planner/units.h"
 
 namespace planner::host {
-
-Json parseScript(const std::string& text, const std::string& name) {
-    Json script = Json::parse(text, nullptr, false);
-    if (script.is_discarded()) throw std::runtime_error(name + ": a script is JSON, and this is not");
-    if (!script.is_object() || !script.contains("module") || !script.contains("steps"))
-        throw std::runtime_error(name + ": a script is a JSON object with \"module\" and \"steps\"");
-    if (!script["module"].is_string() || script["module"].get<std::string>().empty())
-        throw std::runtime_error(name + ": the script's \"module\" is a module id (a string)");
-    if (!script["steps"].is_array()) throw std::runtime_error(name + ": the script's \"steps\" is a list");
-    return script;
-}
-
-Json readScriptFile(const std::string& path) {
-    try {
-        return parseScript(readRegularFile(path, kMaxScriptFileBytes, "script"), path);
-    } catch (const FileReadError& e) {
-        throw std::runtime_error(std::string("cannot open the script ") + e.what());
-    }
-}
 
 std::string loadModelFile(ModelStore& store, const std::string& path, const std::string& unit, double scale) {
     const auto parsedUnit = parseLengthUnit(unit.empty() ? "dm" : unit);

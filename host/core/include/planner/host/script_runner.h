@@ -7,6 +7,7 @@
 
 #include "planner/host/model_store.h"
 #include "planner/host/module_instance.h"
+#include "planner/host/script_file.h"
 #include "planner/json.h"
 
 namespace planner::host {
@@ -37,12 +38,6 @@ private:
     std::vector<Json> events_;  // received and not yet consumed by a wait_for
     int token_ = 0;
 };
-
-// A script file: a regular file of at most kMaxScriptFileBytes holding a JSON object with a
-// string "module" and an array "steps". Throws std::runtime_error naming the file and the problem.
-Json readScriptFile(const std::string& path);
-// The same checks on a script's text; `name` names it in messages.
-Json parseScript(const std::string& text, const std::string& name);
 
 // Loads a mesh file into the store as the CLI and the GUI do (metadata.source records the path,
 // unit and scale, so exports can go back to the file's frame). Throws with a readable message.
