@@ -44,6 +44,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+# The fuzz harnesses are a build of their own (clang, build-fuzz/): nothing else is built there.
+option(PLANNER_FUZZ "Build only the libFuzzer harnesses (tests/fuzz; needs clang)" OFF)
+if(PLANNER_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 if(PLANNER_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -28,6 +28,8 @@ Markups parseMarkups(const std::string& jsonText, const std::string& nameForErro
         doc = Json::parse(jsonText);
     } catch (const Json::parse_error& e) {
         fail(name, std::string("not valid JSON (") + e.what() + ")");
+    } catch (const Json::out_of_range&) {  // found by fuzz_markups
+        fail(name, "holds a number too large for a coordinate (beyond ±1.8e308)");
     }
     if (!doc.is_object() || !doc.contains("markups") || !doc["markups"].is_array() || doc["markups"].empty())
         fail(name, "no markup in the file (expected a \"markups\" list as 3D Slicer writes it)");

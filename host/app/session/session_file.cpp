@@ -26,6 +26,11 @@ constexpr char kTrailer[16] = {'E', 'N', 'D', '-', 'O', 'F', '-', 'S', 'E', 'S',
 // trailer (format 2 on).
 constexpr size_t kChecksumAt = 20;
 constexpr size_t kChecksummedFrom = 24;
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+constexpr bool kVerifyChecksum = false;  // a fuzzer's mutations must reach the parser
+#else
+constexpr bool kVerifyChecksum = true;
+#endif
 
 static_assert(sizeof(double) == 8 && sizeof(int) == 4, "session blobs assume 8-byte doubles, 4-byte ints");
 
@@ -204,7 +209,7 @@ Session parseSession(const std::string& bytes, const std::string& path) {
     // Format 1 had no checksum (its field is 0); from format 2 on every body byte is covered.
     if (version >= 2) {
         const uint32_t actual = crc32(bytes.data() + kChecksummedFrom, trailerAt - kChecksummedFrom);
-        if (actual != storedChecksum)
+        if (kVerifyChecksum && actual != storedChecksum)
             throw SessionError(path + ": corrupt (its checksum does not match its contents: the file was changed or "
                                       "damaged after it was saved)");
     }

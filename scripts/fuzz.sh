@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (tests/fuzz, clang, ASan + UBSan) into build-fuzz/ and runs each
+# for SECONDS (default 300) on a working corpus seeded from tests/fuzz/corpus/<name>.
+#   scripts/fuzz.sh [SECONDS] [NAME...]     NAME: ply obj stl markups session script (default all)
+# A crash stops that harness and leaves its input in build-fuzz/artifacts/<name>/crash-*; it
+# reproduces with one command:   build-fuzz/bin/fuzz_<name> build-fuzz/artifacts/<name>/crash-...
+# Exits non-zero when any harness found something. CI (scripts/test.sh) runs it with 15 s each.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+seconds="${1:-300}"
+shift || true
+names=("$@")
+[ ${#names[@]} -eq 0 ] && names=(ply obj stl markups session script)
+build="${PLANNER_FUZZ_BUILD_DIR:-$here/build-fuzz}"
+
+if ! command -v clang++ >/dev/null 2>&1; then
+  echo "fuzz.sh: clang++ is missing (scripts/install-deps.sh installs it)" >&2
+  exit 2
+fi
+export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$here}"
+if [ ! -f "$build/build.ninja" ]; then
+  CC=clang CXX=clang++ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPLANNER_FUZZ=ON >/dev/null
+fi
+targets=()
+for n in "${names[@]}"; do targets+=("fuzz_$n"); done
+cmake --build "$build" -j "${PLANNER_JOBS:-2}" --target "${targets[@]}"
+
+dict_for() {
+  case "$1" in
+    ply) echo "$here/tests/fuzz/ply.dict" ;; obj) echo "$here/tests/fuzz/obj.dict" ;;
+    stl) echo "$here/tests/fuzz/stl.dict" ;; markups|script) echo "$here/tests/fuzz/json.dict" ;;
+    *) echo "" ;;
+  esac
+}
+
+failed=0
+summary=()
+for n in "${names[@]}"; do
+  corpus="$build/corpus/$n"
+  artifacts="$build/artifacts/$n"
+  mkdir -p "$corpus" "$artifacts"
+  dict="$(dict_for "$n")"
+  log="$build/fuzz-$n.log"
+  echo "== fuzz_$n for ${seconds} s"
+  # -rss_limit_mb: a reader that allocates past 2 GB on a small input is a finding too.
+  if UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" ASAN_OPTIONS="detect_leaks=1" \
+    LSAN_OPTIONS="suppressions=$here/tests/fuzz/lsan.supp" \
+    "$build/bin/fuzz_$n" "$corpus" "$here/tests/fuzz/corpus/$n" -max_total_time="$seconds" \
+      -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+      -artifact_prefix="$artifacts/" ${dict:+-dict="$dict"} >"$log" 2>&1; then
+    runs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')"
+    summary+=("fuzz_$n: $runs executions, no finding")
+  else
+    failed=1
+    tail -n 40 "$log"
+    summary+=("fuzz_$n: FOUND SOMETHING, see $log and $artifacts/")
+  fi
+done
+printf '%s\n' "${summary[@]}"
+exit $failed

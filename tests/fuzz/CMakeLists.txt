@@ -1,0 +1,30 @@
+# libFuzzer harnesses for every reader of untrusted input: meshes (PLY, OBJ, STL), markups,
+# sessions and scripts. A build of its own (PLANNER_FUZZ=ON, clang, build-fuzz/): the readers'
+# sources are compiled here with -fsanitize=fuzzer-no-link,address,undefined, without the
+# geometry and physics, so the build takes a minute. scripts/fuzz.sh builds and runs them.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "PLANNER_FUZZ=ON needs clang (CC=clang CXX=clang++; scripts/fuzz.sh sets them)")
+endif()
+find_package(assimp REQUIRED)
+
+set(PLANNER_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+  -fno-omit-frame-pointer -g -O1)
+file(GLOB _core CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/common/src/core/*.cpp)
+file(GLOB _io CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/thirdparty-wrappers/src/io/*.cpp)
+add_library(planner_fuzz_inputs STATIC ${_core} ${_io}
+  ${PROJECT_SOURCE_DIR}/common/src/geometry/markups.cpp
+  ${PROJECT_SOURCE_DIR}/host/app/session/session_file.cpp
+  ${PROJECT_SOURCE_DIR}/host/core/src/script_file.cpp)
+target_include_directories(planner_fuzz_inputs PUBLIC
+  ${PROJECT_SOURCE_DIR}/common/include ${PROJECT_SOURCE_DIR}/thirdparty-wrappers/include
+  ${PROJECT_SOURCE_DIR}/host/core/include ${PROJECT_SOURCE_DIR}/host/app/session)
+target_link_libraries(planner_fuzz_inputs PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE assimp::assimp)
+target_compile_options(planner_fuzz_inputs PUBLIC ${PLANNER_FUZZ_FLAGS})
+target_compile_definitions(planner_fuzz_inputs PUBLIC FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
+
+foreach(name ply obj stl markups session script)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE planner_fuzz_inputs)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
