@@ -10,6 +10,7 @@ packages=(cmake ninja-build g++ ccache pkg-config
   libbenchmark-dev libgtest-dev
   xvfb xauth libgl1-mesa-dri
   chromium
+  clang  # scripts/fuzz.sh: libFuzzer harnesses (tests/fuzz)
   python3-numpy)  # scripts/graft-shape-metrics.py
 
 sudo_cmd=""

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every test, from a fresh machine: install, build, the CTest suite (GUI tests under Xvfb,
 # panel tests in headless Chromium), then the module's tests under AddressSanitizer and
-# ThreadSanitizer (skip those with PLANNER_SKIP_SANITIZERS=1).
+# ThreadSanitizer (skip those with PLANNER_SKIP_SANITIZERS=1), then the fuzz harnesses for 15 s
+# each (skip with PLANNER_SKIP_FUZZ=1).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/install-deps.sh"
@@ -24,5 +25,11 @@ if [ "${PLANNER_SKIP_SANITIZERS:-0}" != 1 ]; then
         "$here/build-$s/bin/$t" --gtest_brief=1
     done
   done
+fi
+# Every fuzz harness for a short fixed time (6 x 15 s; building the harnesses takes a few
+# minutes on a fresh machine, seconds with ccache). scripts/fuzz.sh SECONDS for a longer run.
+if [ "${PLANNER_SKIP_FUZZ:-0}" != 1 ]; then
+  echo "== fuzz harnesses, 15 s each"
+  "$here/scripts/fuzz.sh" 15
 fi
 echo "== all tests passed"

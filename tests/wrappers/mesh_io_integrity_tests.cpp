@@ -67,8 +67,8 @@ TEST(MeshIoIntegrity, AnAsciiPlyCutInsideItsLastIndexIsRefused) {
                               "0 0 0\n1 0 0\n0 1 0\n0 0 1\n1 1 0\n1 0 1\n0 1 1\n1 1 1\n2 0 0\n0 2 0\n0 0 2\n2 2 2\n"
                               "3 0 1 2\n3 9 10 11\n";
     EXPECT_NO_THROW(readMesh(tmp.write("whole.ply", whole)));
-    // Cut 3 bytes early, "3 9 10 11\n" becomes "3 9 10 1": index 1 is valid, only the cut shows.
-    const std::string cut = tmp.write("cut.ply", whole.substr(0, whole.size() - 3));
+    // Cut 2 bytes early, "3 9 10 11\n" becomes "3 9 10 1": index 1 is valid, only the cut shows.
+    const std::string cut = tmp.write("cut.ply", whole.substr(0, whole.size() - 2));
     EXPECT_NE(readError(cut).find("truncated"), std::string::npos) << readError(cut);
     // The line break alone is still enough.
     EXPECT_NO_THROW(readMesh(tmp.write("crlf.ply", whole.substr(0, whole.size() - 1) + "\r\n")));

@@ -8,8 +8,8 @@
 
 namespace planner {
 
-// CRC of `size` bytes at `data`, continuing from `crc` (0 to start). Slicing by 8: about
-// 1.5 GB/s on one core, so a 100 MB session costs ~70 ms to check.
+// CRC of `size` bytes at `data`, continuing from `crc` (0 to start). Slicing by 8 (0.37 GB/s
+// measured on a 2-core machine busy with other work, 256 MiB; more when idle).
 PLANNER_API std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0);
 
 }  // namespace planner
