@@ -249,8 +249,10 @@ Session parseSession(const std::string& bytes, const std::string& path) {
                 throw SessionError(path + ": model " + m.id + " points outside the file");
             m.mesh.V.resize(static_cast<Eigen::Index>(nv), 3);
             m.mesh.F.resize(static_cast<Eigen::Index>(nf), 3);
-            std::memcpy(m.mesh.V.data(), bytes.data() + blobStart + vOff, vBytes);
-            std::memcpy(m.mesh.F.data(), bytes.data() + blobStart + fOff, fBytes);
+            // An empty matrix has no data pointer, and memcpy's may not be null even for 0 bytes
+            // (found by fuzz_session under UBSan).
+            if (vBytes > 0) std::memcpy(m.mesh.V.data(), bytes.data() + blobStart + vOff, vBytes);
+            if (fBytes > 0) std::memcpy(m.mesh.F.data(), bytes.data() + blobStart + fOff, fBytes);
             session.models.push_back(std::move(m));
         }
     } catch (const SessionError&) {
