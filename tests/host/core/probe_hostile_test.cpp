@@ -106,12 +106,13 @@ TEST(ProbeHostile, ATimeoutKillsTheWholeProcessGroup) {
     const std::string pidFile = (dir.path / "pid").string();
     ScopedEnv env("PLANNER_FIXTURE_PID_FILE", pidFile);
     ScopedEnv hang("PLANNER_FIXTURE_HANG", "1");
-    const ProbeResult probe = probeOutOfProcess(hostile("lingering_child"), 0.5);
+    // 3 s: long enough for the probe to reach create on a busy machine under a sanitizer.
+    const ProbeResult probe = probeOutOfProcess(hostile("lingering_child"), 3.0);
     EXPECT_FALSE(probe.ok);
     EXPECT_TRUE(probe.timedOut);
-    EXPECT_NE(probe.message.find("did not finish 'create' within 0.5 s"), std::string::npos) << probe.message;
+    EXPECT_NE(probe.message.find("did not finish 'create' within 3 s"), std::string::npos) << probe.message;
     const pid_t child = readPid(pidFile);
-    ASSERT_GT(child, 0);
+    ASSERT_GT(child, 0) << "the module did not start its process within the timeout";
     for (int i = 0; i < 100 && running(child); ++i) ::usleep(10000);
     EXPECT_FALSE(running(child)) << "the module's process " << child << " keeps running";
     if (running(child)) ::kill(child, SIGKILL);
