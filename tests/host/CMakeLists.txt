@@ -25,6 +25,7 @@ foreach(name forged_result lingering_child crashing_call)
     LIBRARY_OUTPUT_DIRECTORY ${PLANNER_HOSTILE_MODULE_DIR})
   list(APPEND _fixture_targets hostile_${name})
 endforeach()
+target_link_libraries(hostile_crashing_call PRIVATE Threads::Threads)
 
 # The well-behaved fixture is a module like any other, built with the SDK's own helper.
 set(PLANNER_MODULE_OUTPUT_DIR ${PLANNER_FIXTURE_MODULE_DIR})

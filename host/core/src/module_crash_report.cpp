@@ -6,6 +6,8 @@
 #include <ucontext.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
 #include <mutex>
 
 namespace planner::host {
@@ -17,6 +19,18 @@ thread_local const char* tWhat = nullptr;
 
 constexpr int kSignals[] = {SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT};
 struct sigaction gPrevious[NSIG];
+
+// The module libraries opened so far (never removed: a handler may read them at any time).
+constexpr int kMaxLibraries = 64;
+std::atomic<const char*> gLibraries[kMaxLibraries];
+std::atomic<int> gLibraryCount{0};
+
+bool isModuleLibrary(const char* file) {
+    const int n = std::min(gLibraryCount.load(), kMaxLibraries);
+    for (int i = 0; i < n; ++i)
+        if (const char* known = gLibraries[i].load(); known && strcmp(known, file) == 0) return true;
+    return false;
+}
 
 // Async-signal-safe appending into a fixed buffer.
 struct Line {
@@ -50,7 +64,33 @@ void* faultingAddress(void* context) {
 #endif
 }
 
+void report(int sig, const char* file);
+
 void onCrash(int sig, siginfo_t* info, void* context) {
+    Dl_info where{};
+    void* pc = faultingAddress(context);
+    const bool located = pc && dladdr(pc, &where) && where.dli_fname;
+    // Outside a module call only a crash in a module's own code is the module's to report.
+    if (tModule || (located && isModuleLibrary(where.dli_fname))) report(sig, located ? where.dli_fname : nullptr);
+    // Hand the crash on: a fault returns to the faulting instruction, which faults again into
+    // the previous handler; a sent signal (abort, kill) is raised again.
+    sigaction(sig, &gPrevious[sig], nullptr);
+    if (info == nullptr || info->si_code <= 0) raise(sig);
+}
+
+}  // namespace
+
+void registerModuleLibrary(const std::string& path) {
+    static std::mutex mutex;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (isModuleLibrary(path.c_str())) return;
+    const int slot = gLibraryCount.fetch_add(1);
+    if (slot < kMaxLibraries) gLibraries[slot] = strdup(path.c_str());
+}
+
+namespace {
+
+void report(int sig, const char* file) {
     Line line;
     line.add("planner: ");
     if (tModule) {
@@ -61,22 +101,17 @@ void onCrash(int sig, siginfo_t* info, void* context) {
         line.add(" in ");
         line.add(tWhat);
     } else {
-        line.add("crashed with ");
+        line.add("a module crashed with ");
         line.add(signalText(sig));
     }
-    Dl_info where{};
-    if (void* pc = faultingAddress(context); pc && dladdr(pc, &where) && where.dli_fname) {
+    if (file) {
         line.add(" (in code of ");
-        const char* slash = strrchr(where.dli_fname, '/');
-        line.add(slash ? slash + 1 : where.dli_fname);
+        const char* slash = strrchr(file, '/');
+        line.add(slash ? slash + 1 : file);
         line.add(")");
     }
     line.add("\n");
     [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, line.text, line.n);
-    // Hand the crash on: a fault returns to the faulting instruction, which faults again into
-    // the previous handler; a sent signal (abort, kill) is raised again.
-    sigaction(sig, &gPrevious[sig], nullptr);
-    if (info == nullptr || info->si_code <= 0) raise(sig);
 }
 
 }  // namespace

@@ -20,6 +20,9 @@ private:
     const ModuleCallScope* outer_;
 };
 
+// Remembers a module library's path, so a crash in its code on any thread names it.
+void registerModuleLibrary(const std::string& path);
+
 // Installs the reporting handlers once per process (SIGSEGV, SIGBUS, SIGILL, SIGFPE, SIGABRT),
 // chaining to whatever handlers were there before.
 void installModuleCrashReport();

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "elf_check.h"
+#include "module_crash_report.h"
 #include "probe_protocol.h"
 
 namespace planner::host {
@@ -96,6 +97,8 @@ std::shared_ptr<ModuleLibrary> ModuleLibrary::open(const std::string& path, std:
     }
     std::shared_ptr<ModuleLibrary> library(new ModuleLibrary());
     library->handle_ = handle;
+    // dladdr names the file as dlopen was given it.
+    registerModuleLibrary(path);
     library->descriptor_.path = path;
     library->entry_ = entryFn();
     const std::string problem = checkEntry(library->entry_, library->descriptor_);

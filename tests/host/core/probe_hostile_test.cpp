@@ -205,3 +205,18 @@ TEST(ModuleCrashReportDeathTest, ACrashingCommandIsReportedWithTheModulesName) {
         },
         "module 'crashing-call' crashed with a segmentation fault in its command 'crash'");
 }
+
+TEST(ModuleCrashReportDeathTest, ACrashOnAModulesOwnThreadNamesItsLibrary) {
+    GTEST_FLAG_SET(death_test_style, "threadsafe");
+    std::string error;
+    auto library = ModuleLibrary::open(hostile("crashing_call"), error);
+    ASSERT_TRUE(library) << error;
+    EXPECT_DEATH(
+        {
+            ModelStore store;
+            BlockingMainThreadQueue queue;
+            ModuleInstance module(library, store, queue);
+            module.call("crash-thread", planner::Json::object());
+        },
+        "a module crashed with a segmentation fault \\(in code of libhostile-crashing_call.so\\)");
+}
