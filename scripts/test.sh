@@ -15,14 +15,17 @@ xvfb-run -a -s "-screen 0 1280x800x24" \
   ctest --test-dir "$here/build" --output-on-failure -j 2 --timeout 900
 
 if [ "${PLANNER_SKIP_SANITIZERS:-0}" != 1 ]; then
-  for s in address thread; do
+  # PLANNER_SANITIZERS="address,undefined thread" adds UBSan to the ASan build (the fuzz
+  # harnesses below run under ASan and UBSan already).
+  for s in ${PLANNER_SANITIZERS:-address thread}; do
     echo "== module and host tests under -fsanitize=$s"
-    PLANNER_BUILD_DIR="$here/build-$s" PLANNER_BUILD_TYPE=RelWithDebInfo \
+    PLANNER_BUILD_DIR="$here/build-${s//,/-}" PLANNER_BUILD_TYPE=RelWithDebInfo \
       PLANNER_TARGETS="fat_grafting_tests host_core_tests" \
       "$here/scripts/build.sh" -DPLANNER_SANITIZE=$s -DPLANNER_BUILD_GUI=OFF -DPLANNER_BUILD_BENCHMARKS=OFF
     for t in fat_grafting_tests host_core_tests; do
       TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ASAN_OPTIONS="detect_leaks=1" \
-        "$here/build-$s/bin/$t" --gtest_brief=1
+        UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1" \
+        "$here/build-${s//,/-}/bin/$t" --gtest_brief=1
     done
   done
 fi
