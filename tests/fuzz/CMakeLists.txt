@@ -9,7 +9,7 @@ find_package(assimp REQUIRED)
 
 set(PLANNER_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
   -fno-omit-frame-pointer -g -O1)
-file(GLOB _core CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/common/src/core/*.cpp)
+file(GLOB _core CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/common/src/core/*.cpp ${PROJECT_SOURCE_DIR}/common/src/text/*.cpp)
 file(GLOB _io CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/thirdparty-wrappers/src/io/*.cpp)
 add_library(planner_fuzz_inputs STATIC ${_core} ${_io}
   ${PROJECT_SOURCE_DIR}/common/src/geometry/markups.cpp
