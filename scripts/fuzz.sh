@@ -44,15 +44,17 @@ for n in "${names[@]}"; do
   # assimp (STL) leaks on malformed input; with leak detection on, every such input costs a
   # whole-heap leak scan (78 executions/s instead of thousands). Our code on the STL path is
   # the PLY/OBJ harnesses' too, which keep leak detection.
-  leaks=1
-  [ "$n" = stl ] && leaks=0
+  # Those leaks also grow its memory (1.35 GB after 1e6 inputs): a higher RSS limit there, the
+  # same 2 GB limit on any single allocation.
+  leaks=1 rss=2048
+  [ "$n" = stl ] && leaks=0 rss=4096
   log="$build/fuzz-$n.log"
   echo "== fuzz_$n for ${seconds} s"
-  # -rss_limit_mb: a reader that allocates past 2 GB on a small input is a finding too.
+  # -malloc_limit_mb: a reader that allocates 2 GB at once on a small input is a finding too.
   if UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" ASAN_OPTIONS="detect_leaks=1" \
     LSAN_OPTIONS="suppressions=$here/tests/fuzz/lsan.supp" \
     "$build/bin/fuzz_$n" "$corpus" "$here/tests/fuzz/corpus/$n" -max_total_time="$seconds" \
-      -max_len=65536 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 -detect_leaks=$leaks \
+      -max_len=65536 -rss_limit_mb=$rss -malloc_limit_mb=2048 -timeout=10 -print_final_stats=1 -detect_leaks=$leaks \
       -artifact_prefix="$artifacts/" ${dict:+-dict="$dict"} >"$log" 2>&1; then
     runs="$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')"
     summary+=("fuzz_$n: $runs executions, no finding")
