@@ -8,8 +8,9 @@
 
 namespace planner {
 
-// CRC of `size` bytes at `data`, continuing from `crc` (0 to start). Slicing by 8 (0.37 GB/s
-// measured on a 2-core machine busy with other work, 256 MiB; more when idle).
+// CRC of `size` bytes at `data`, continuing from `crc` (0 to start). Slicing by 8: 1.5 GB/s on
+// one core measured over 256 MiB (0.37 GB/s with the machine busy), so a 36 MB head-scan
+// session costs ~25 ms to save or check.
 PLANNER_API std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0);
 
 }  // namespace planner
