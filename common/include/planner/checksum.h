@@ -9,8 +9,8 @@
 namespace planner {
 
 // CRC of `size` bytes at `data`, continuing from `crc` (0 to start). Slicing by 8: 1.5 GB/s on
-// one core measured over 256 MiB (0.37 GB/s with the machine busy), so a 36 MB head-scan
-// session costs ~25 ms to save or check.
+// one core measured over 256 MiB (0.37 GB/s with the machine busy): the head scan's session
+// (8,837 vertices, 17,670 triangles: 0.4 MB of blobs) costs well under a millisecond.
 PLANNER_API std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0);
 
 }  // namespace planner
