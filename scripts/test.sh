@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every test, from a fresh machine: install, build, the CTest suite (GUI tests under Xvfb,
 # panel tests in headless Chromium), then the module's tests under AddressSanitizer and
-# ThreadSanitizer (skip those with PLANNER_SKIP_SANITIZERS=1).
+# ThreadSanitizer (skip those with PLANNER_SKIP_SANITIZERS=1), then the fuzz harnesses for 15 s
+# each (skip with PLANNER_SKIP_FUZZ=1).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/install-deps.sh"
@@ -14,15 +15,24 @@ xvfb-run -a -s "-screen 0 1280x800x24" \
   ctest --test-dir "$here/build" --output-on-failure -j 2 --timeout 900
 
 if [ "${PLANNER_SKIP_SANITIZERS:-0}" != 1 ]; then
-  for s in address thread; do
+  # PLANNER_SANITIZERS="address,undefined thread" adds UBSan to the ASan build (the fuzz
+  # harnesses below run under ASan and UBSan already).
+  for s in ${PLANNER_SANITIZERS:-address thread}; do
     echo "== module and host tests under -fsanitize=$s"
-    PLANNER_BUILD_DIR="$here/build-$s" PLANNER_BUILD_TYPE=RelWithDebInfo \
+    PLANNER_BUILD_DIR="$here/build-${s//,/-}" PLANNER_BUILD_TYPE=RelWithDebInfo \
       PLANNER_TARGETS="fat_grafting_tests host_core_tests" \
       "$here/scripts/build.sh" -DPLANNER_SANITIZE=$s -DPLANNER_BUILD_GUI=OFF -DPLANNER_BUILD_BENCHMARKS=OFF
     for t in fat_grafting_tests host_core_tests; do
       TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ASAN_OPTIONS="detect_leaks=1" \
-        "$here/build-$s/bin/$t" --gtest_brief=1
+        UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1" \
+        "$here/build-${s//,/-}/bin/$t" --gtest_brief=1
     done
   done
+fi
+# Every fuzz harness for a short fixed time (6 x 15 s; building the harnesses takes a few
+# minutes on a fresh machine, seconds with ccache). scripts/fuzz.sh SECONDS for a longer run.
+if [ "${PLANNER_SKIP_FUZZ:-0}" != 1 ]; then
+  echo "== fuzz harnesses, 15 s each"
+  "$here/scripts/fuzz.sh" 15
 fi
 echo "== all tests passed"

@@ -1,30 +1,18 @@
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <mutex>
-#include <sstream>
 
 #include "cli.h"
 #include "cli_args.h"
 #include "planner/host/blocking_queue.h"
 #include "planner/host/module_instance.h"
 #include "planner/host/module_library.h"
+#include "planner/host/script_file.h"
 #include "planner/host/script_runner.h"
 
 namespace planner::cli {
 namespace {
-
-Json readScript(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot open the script");
-    std::stringstream text;
-    text << in.rdbuf();
-    Json script = Json::parse(text.str(), nullptr, false);
-    if (!script.is_object() || !script.contains("module") || !script.contains("steps"))
-        throw std::runtime_error(path + ": a script is a JSON object with \"module\" and \"steps\"");
-    return script;
-}
 
 Json parseFlags(const Args& args) {
     const FlagParse parsed = parseFlagArgs(args);
@@ -58,7 +46,7 @@ int run(const Args& args) {
         return kExitUsage;
     }
     const bool isScript = std::filesystem::path(args[0]).extension() == ".json" && std::filesystem::exists(args[0]);
-    Json script = isScript ? readScript(args[0]) : Json{{"module", args[0]}};
+    Json script = isScript ? host::readScriptFile(args[0]) : Json{{"module", args[0]}};
 
     host::ModelStore store;
     host::BlockingMainThreadQueue queue;

@@ -7,6 +7,7 @@
 
 #include "planner/host/model_store.h"
 #include "planner/host/module_instance.h"
+#include "planner/host/script_file.h"
 #include "planner/json.h"
 
 namespace planner::host {
