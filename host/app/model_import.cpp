@@ -32,6 +32,7 @@ std::optional<std::string> importModel(host::ModelStore& store, const std::strin
     }
     Json metadata{{"source", {{"path", path}, {"format", imported.format}, {"unit", unitName(used)},
                               {"scale", scale}, {"to_dm", imported.toDecimetres}}}};
+    if (!imported.warnings.empty()) metadata["source"]["warnings"] = imported.warnings;
     return store.add(std::filesystem::path(path).stem().string(), std::move(imported.mesh), std::move(metadata));
 }
 

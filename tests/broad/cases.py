@@ -107,17 +107,17 @@ def site_cases(head, mesh_mm, work, rng, model=None, set_name="sites", tag=""):
 OPEN_PLAN = {"neck-cut": "cheeks", "face": "all", "face-eyes": "cheeks", "face-eyes-mouth": "all"}
 
 
-def open_cases(head, work, rng, closed_mm):
-    """Per open variant: the model file, and the cheek (+ site) cases on it (markers as on the
-    closed head, so the results can be compared)."""
+def open_cases(head, work, site_seed, closed_mm):
+    """Per open variant: the model file, and the cheek (+ site) cases on it (markers and volumes
+    as on the closed head: the sites' stream `site_seed` again, so the results can be compared)."""
     raw = trimesh.load(head.path, process=False, force="mesh")
     raw = trimesh.Trimesh(np.asarray(raw.vertices, float), np.asarray(raw.faces), process=False)
     out = []
     for variant in open_heads.VARIANTS:
         path = os.path.join(work, "models", f"{head.name}-{variant}.ply")
         open_heads.write_ply(open_heads.open_variant(raw, head.name, variant, head.mm_per_file_unit), path)
-        vr = np.random.default_rng(rng.integers(1 << 31))
-        cs = site_cases(head, closed_mm, work, vr, model=path, set_name="open", tag=f"-{variant}")
+        cs = site_cases(head, closed_mm, work, np.random.default_rng(site_seed), model=path, set_name="open",
+                        tag=f"-{variant}")
         out += cs if OPEN_PLAN[variant] == "all" else [c for c in cs if c["kind"].startswith("cheek-")]
     return out
 
@@ -134,5 +134,5 @@ def generate(heads, sets, work, seed):
         if "sites" in sets:
             cases += site_cases(head, mesh_mm, work, np.random.default_rng([seed, hi, 2]))
         if "open" in sets:
-            cases += open_cases(head, work, np.random.default_rng([seed, hi, 3]), mesh_mm)
+            cases += open_cases(head, work, [seed, hi, 2], mesh_mm)
     return cases

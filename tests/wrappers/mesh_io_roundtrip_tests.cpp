@@ -190,12 +190,12 @@ TEST(MeshIoRead, ObjWithQuadsNegativeIndicesAndTextureIndices) {
     TempFolder tmp;
     const std::string obj =
         "# a unit square and a triangle\nmtllib none.mtl\no square\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
-        "vt 0 0\nvn 0 0 1\nusemtl skin\nf 1/1/1 2/1/1 3/1/1 4/1/1\nv 2 2 2\nf -1 -5 -4\nl 1 2\n";
+        "vt 0 0\nvn 0 0 1\nusemtl skin\nf 1/1/1 2/1/1 3/1/1 4/1/1\nv 2 2 2\nf -1 -4 -5\nl 1 2\n";
     const ImportedMesh m = readMesh(tmp.write("sq.obj", obj));
     ASSERT_EQ(m.mesh.vertexCount(), 5);
     ASSERT_EQ(m.mesh.triangleCount(), 3);
     EXPECT_EQ(m.mesh.F.row(1), Eigen::RowVector3i(0, 2, 3));
-    EXPECT_EQ(m.mesh.F.row(2), Eigen::RowVector3i(4, 0, 1));
+    EXPECT_EQ(m.mesh.F.row(2), Eigen::RowVector3i(4, 1, 0));  // runs 1 -> 0 as the square does not: one way
 }
 
 TEST(MeshIoRead, AsciiStlThroughAssimp) {

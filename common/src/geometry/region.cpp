@@ -499,7 +499,10 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
     std::vector<int>& loop = cut0.loop;
     const int edgePathSegments = cut0.edgePathSegments;
     std::vector<Vec3>& curve = cut0.curve;
-    if (smooth) checkCutFollowsCurve(mesh, cut0, spacing + 2.0 * h, options.mmPerUnit, count);
+    // Between samples a spacing apart the cut is a plane section across a triangle or two, or the
+    // edge path round them where the section cannot be walked (up to about an edge off): farther
+    // from the curve than that, it has run off round a fold.
+    if (smooth) checkCutFollowsCurve(mesh, cut0, 2.0 * spacing + h, options.mmPerUnit, count);
 
     // The two sides of the outline: triangles holding an outline edge forwards (left) or
     // backwards (right), grown over every edge that is not on the outline.

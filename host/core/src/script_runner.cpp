@@ -38,6 +38,8 @@ std::string loadModelFile(ModelStore& store, const std::string& path, const std:
     io::ImportedMesh imported = io::readMesh(path, io::ImportOptions{*parsedUnit, scale});
     Json metadata{{"source", {{"path", path}, {"format", imported.format}, {"unit", unitName(*parsedUnit)},
                               {"scale", scale}, {"to_dm", imported.toDecimetres}}}};
+    for (const auto& w : imported.warnings) std::cerr << "[warning] " << w << "\n";
+    if (!imported.warnings.empty()) metadata["source"]["warnings"] = imported.warnings;
     return store.add(std::filesystem::path(path).stem().string(), std::move(imported.mesh), std::move(metadata));
 }
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "planner/io/mesh_io.h"
 
@@ -13,6 +14,7 @@ struct ParsedMesh {
     TriMesh mesh;
     std::string format;
     std::optional<LengthUnit> statedUnit;
+    std::vector<std::string> warnings;
 };
 
 // `bytes` is the whole file; `name` is what error messages call it.
@@ -37,6 +39,9 @@ TriMesh weldIdenticalVertices(const TriMesh& soup);
 // Throws MeshFileError "<name>: vertex 12 has a non-finite coordinate (nan, 0, 1)" or
 // "<name>: triangle 7 refers to vertex 99 but there are only 40 vertices".
 void validateMesh(const std::string& name, const TriMesh& mesh);
+// Triangles that face both ways are refused (MeshFileError naming an edge where they flip); a
+// closed surface whose triangles all face inward is turned outward, and `warnings` says so.
+void orientOutward(const std::string& name, TriMesh& mesh, std::vector<std::string>& warnings);
 
 std::string encodePly(const TriMesh& fileCoordinates, LengthUnit unit, double scale);
 std::string encodeStl(const std::string& name, const TriMesh& fileCoordinates, LengthUnit unit,

@@ -70,10 +70,12 @@ ImportedMesh readMesh(const std::string& path, const ImportOptions& options) {
         if (parsed.format == "stl") parsed.statedUnit = stlHeaderUnit(bytes);
     }
     detail::validateMesh(path, parsed.mesh);
+    detail::orientOutward(path, parsed.mesh, parsed.warnings);
 
     ImportedMesh imported;
     imported.format = parsed.format;
     imported.statedUnit = parsed.statedUnit;
+    imported.warnings = parsed.warnings;
     const LengthUnit unit = options.useStatedUnit && parsed.statedUnit ? *parsed.statedUnit : options.unit;
     imported.toDecimetres = lengthFactor(unit, LengthUnit::Decimetre) * options.scale;
     imported.mesh = std::move(parsed.mesh);

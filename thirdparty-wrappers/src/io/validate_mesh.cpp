@@ -1,6 +1,9 @@
+#include <array>
 #include <cmath>
 
 #include "mesh_io_detail.h"
+#include "planner/geometry/is_closed_manifold.h"
+#include "planner/geometry/orientation.h"
 
 namespace planner::io::detail {
 
@@ -24,6 +27,26 @@ void validateMesh(const std::string& name, const TriMesh& mesh) {
                                     std::to_string(index) + ", but there are only " +
                                     std::to_string(vertexCount) + " vertices");
         }
+}
+
+void orientOutward(const std::string& name, TriMesh& mesh, std::vector<std::string>& warnings) {
+    std::array<int, 2> edge{};
+    const int flips = geometry::inconsistentEdges(mesh.F, &edge);
+    if (flips > 0)
+        throw MeshFileError(name + ": its triangles do not face one way: " + std::to_string(flips) +
+                            " edges (e.g. between vertices " + std::to_string(edge[0]) + " and " +
+                            std::to_string(edge[1]) +
+                            ") join triangles facing opposite ways, so the surface has no inside and "
+                            "outside; re-orient the scan's faces coherently (e.g. MeshLab: Re-Orient "
+                            "all faces coherently) and load it again");
+    // Only a closed surface says for certain where its inside is (an open scan's overall facing
+    // is a guess: a patch with a flap can look inward); its signed volume is then negative.
+    const double size = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
+    if (geometry::isClosedManifold(mesh) && geometry::outwardFlux(mesh.V, mesh.F) < -1e-9 * size * size * size) {
+        mesh.F.col(1).swap(mesh.F.col(2));
+        warnings.push_back(name + ": its triangles faced inward (the scan was inside out); they were turned "
+                                  "to face outward");
+    }
 }
 
 }  // namespace planner::io::detail

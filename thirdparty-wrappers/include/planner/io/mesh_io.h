@@ -3,6 +3,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "planner/export.h"
 #include "planner/mesh.h"
@@ -30,6 +31,7 @@ struct ImportedMesh {
     std::string format;     // "ply", "obj", "stl", "gltf", ...
     double toDecimetres{};  // file coordinates x toDecimetres = stored decimetres
     std::optional<LengthUnit> statedUnit;  // the unit the file itself names, if it names one
+    std::vector<std::string> warnings;     // what was changed on reading (a scan turned outward)
 };
 
 enum class MeshFormat { Ply, Stl, Obj };

@@ -1,0 +1,83 @@
+// Which way a scan faces (issue 12): a scan turned inside out is turned back, with a warning; one
+// whose triangles face both ways is refused, naming an edge where they flip.
+#include <gtest/gtest.h>
+
+#include "io_test_helpers.h"
+#include "planner/geometry/orientation.h"
+#include "planner/geometry/volume.h"
+#include "planner/io/mesh_io.h"
+#include "test_paths.h"
+
+using namespace planner;
+
+namespace {
+
+std::string asciiPly(const TriMesh& m) {
+    std::string s = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(m.V.rows()) +
+                    "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
+                    std::to_string(m.F.rows()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+    for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+        s += std::to_string(m.V(v, 0)) + " " + std::to_string(m.V(v, 1)) + " " + std::to_string(m.V(v, 2)) + "\n";
+    for (Eigen::Index t = 0; t < m.F.rows(); ++t)
+        s += "3 " + std::to_string(m.F(t, 0)) + " " + std::to_string(m.F(t, 1)) + " " + std::to_string(m.F(t, 2)) + "\n";
+    return s;
+}
+
+TriMesh insideOut(TriMesh m) {
+    m.F.col(1).swap(m.F.col(2));
+    return m;
+}
+
+}  // namespace
+
+TEST(MeshOrientation, OutwardFluxIsThreeTimesTheVolumeOfAClosedSurface) {
+    const TriMesh t = test::floatExactTetrahedron();
+    EXPECT_NEAR(geometry::outwardFlux(t.V, t.F), 3.0 * geometry::signedVolume(t), 1e-12);
+    EXPECT_GT(geometry::outwardFlux(t.V, t.F), 0.0);
+    EXPECT_EQ(geometry::inconsistentEdges(t.F), 0);
+}
+
+TEST(MeshOrientation, AnInsideOutScanIsTurnedOutwardWithAWarning) {
+    const test::TempFolder dir;
+    const TriMesh outward = test::floatExactTetrahedron();
+    const std::string path = dir.write("inside-out.ply", asciiPly(insideOut(outward)));
+    io::ImportOptions options;
+    options.unit = LengthUnit::Decimetre;
+    const io::ImportedMesh read = io::readMesh(path, options);
+    ASSERT_EQ(read.warnings.size(), 1u);
+    EXPECT_NE(read.warnings[0].find("inward"), std::string::npos) << read.warnings[0];
+    EXPECT_GT(geometry::signedVolume(read.mesh), 0.0);
+    EXPECT_EQ(read.mesh.F, outward.F);
+    // an outward one is read as it is, without a word
+    const io::ImportedMesh plain = io::readMesh(dir.write("outward.ply", asciiPly(outward)), options);
+    EXPECT_TRUE(plain.warnings.empty());
+    EXPECT_EQ(plain.mesh.F, outward.F);
+}
+
+TEST(MeshOrientation, TrianglesFacingBothWaysAreRefusedNamingAnEdge) {
+    const test::TempFolder dir;
+    TriMesh mixed = test::floatExactTetrahedron();
+    std::swap(mixed.F(3, 1), mixed.F(3, 2));  // one face turned over
+    EXPECT_EQ(geometry::inconsistentEdges(mixed.F), 3);
+    const std::string path = dir.write("mixed.ply", asciiPly(mixed));
+    try {
+        io::readMesh(path, io::ImportOptions{});
+        FAIL() << "a mesh facing both ways was read";
+    } catch (const io::MeshFileError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("do not face one way"), std::string::npos) << what;
+        EXPECT_NE(what.find("between vertices"), std::string::npos) << what;
+    }
+}
+
+TEST(MeshOrientation, TheInsideOutPhantomIsReadOutward) {
+    const test::TempFolder dir;
+    const io::ImportedMesh phantom = io::readMesh(test::phantomHead());
+    ASSERT_TRUE(phantom.warnings.empty());
+    const std::string path = dir.file("phantom-inside-out.ply");
+    io::writeMesh(path, insideOut(phantom.mesh), io::MeshFormat::Ply);
+    const io::ImportedMesh read = io::readMesh(path);
+    EXPECT_EQ(read.warnings.size(), 1u);
+    EXPECT_EQ(read.mesh.F, phantom.mesh.F);
+    EXPECT_GT(geometry::signedVolume(read.mesh), 0.0);
+}
