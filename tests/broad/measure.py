@@ -214,21 +214,21 @@ def measure(case, inp_mm, outline, out_dir):
     # must lie on the input surface, pass through the markers and be smooth; the region boundary
     # must follow it. Its distance from the harness's own spline is a second reading.
     curve_mm = report.get("region", {}).get("outline_curve_mm")
-    target = outline
+    target = outline.curve
     if curve_mm:
         raw = np.asarray(curve_mm, float)
         C = densify_closed(raw)
-        target = Outline(inp_mm, None, curve=C)
+        target = C
         # the samples themselves (the chords between them cut under a curved surface)
         m["curve_off_surface_mm"] = float(trimesh.proximity.closest_point(inp_mm, raw)[1].max())
         m["curve_to_markers_mm"] = float(cKDTree(C).query(outline.snapped)[0].max())
         m["curve_turn_max_deg"] = max_turn_deg(C, step_mm=1.0)
         m["curve_vs_spline_mm"] = float(outline.distance(C).max())
     if len(bnd):
-        db = target.distance(bp)
+        db = cKDTree(target).query(bp)[0]
         m["bnd_to_curve_max_mm"] = float(db.max())
         m["bnd_to_curve_mean_mm"] = float(db.mean())
-        m["curve_to_bnd_max_mm"] = float(cKDTree(bp).query(target.curve)[0].max())
+        m["curve_to_bnd_max_mm"] = float(cKDTree(bp).query(target)[0].max())
 
     disp = np.linalg.norm(Vr - Pb, axis=1)
     # How far each result vertex is off the input surface: a remeshed rim may slide the scan's
@@ -242,7 +242,7 @@ def measure(case, inp_mm, outline, out_dir):
     # an eye, the nose or an ear the harness's spline (closest-point projection) and the module's
     # (laid along the surface paths between the markers) differ by several mm, and either is a
     # fair reading of the markers. How far the module's outline is from the harness's spline, and
-    # that it passes through the markers, are measured on their own (outline_* columns).
+    # that it passes through the markers, are measured on their own (the curve_* columns).
     own = Outline(inp_mm, None, curve=np.asarray(loop_mm, float)) if loop_mm else outline
     dist = own.distance(Pb)
     ins = own.inside(Pb)

@@ -1,7 +1,8 @@
 # libFuzzer harnesses for every reader of untrusted input: meshes (PLY, OBJ, STL), markups,
 # sessions and scripts. A build of its own (PLANNER_FUZZ=ON, clang, build-fuzz/): the readers'
 # sources are compiled here with -fsanitize=fuzzer-no-link,address,undefined, without the
-# geometry and physics, so the build takes a minute. scripts/fuzz.sh builds and runs them.
+# geometry and physics (but the three small geometry files the mesh reader checks orientation
+# with), so the build takes a minute. scripts/fuzz.sh builds and runs them.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "PLANNER_FUZZ=ON needs clang (CC=clang CXX=clang++; scripts/fuzz.sh sets them)")
 endif()
@@ -13,6 +14,9 @@ file(GLOB _core CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/common/src/core/*.cpp ${
 file(GLOB _io CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/thirdparty-wrappers/src/io/*.cpp)
 add_library(planner_fuzz_inputs STATIC ${_core} ${_io}
   ${PROJECT_SOURCE_DIR}/common/src/geometry/markups.cpp
+  ${PROJECT_SOURCE_DIR}/common/src/geometry/orientation.cpp
+  ${PROJECT_SOURCE_DIR}/common/src/geometry/is_closed_manifold.cpp
+  ${PROJECT_SOURCE_DIR}/common/src/geometry/adjacency.cpp
   ${PROJECT_SOURCE_DIR}/host/app/session/session_file.cpp
   ${PROJECT_SOURCE_DIR}/host/core/src/script_file.cpp)
 target_include_directories(planner_fuzz_inputs PUBLIC

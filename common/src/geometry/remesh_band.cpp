@@ -949,8 +949,8 @@ void Remesher::debugReport() const {
         for (int k = -3; k <= 3; ++k) {
             const size_t j = (i + region_.boundaryLoop.size() + static_cast<size_t>(k)) % region_.boundaryLoop.size();
             const Vec3 p = region_.surface.V.row(region_.boundaryLoop[j]).transpose();
-            std::fprintf(stderr, "corner %d: %+d v%d turn %.1f at (%.3f %.3f %.3f) mm\n", v, k, region_.boundaryLoop[j],
-                         poly_.turnAngle(static_cast<int>(j)) * 180 / kPi, 100 * p.x(), 100 * p.y(), 100 * p.z());
+            std::fprintf(stderr, "corner %d: %+d v%d turn %.1f at (%.5g %.5g %.5g)\n", v, k, region_.boundaryLoop[j],
+                         poly_.turnAngle(static_cast<int>(j)) * 180 / kPi, p.x(), p.y(), p.z());
         }
     }
     auto describe = [&](int v) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "planner/physics/bending.h"
 #include "planner/physics/collisions.h"
 #include "planner/physics/hydrostatic.h"
 #include "planner/physics/integrators.h"
@@ -39,6 +40,13 @@ TEST(ParticleSystem, PipelineRunsOnlyWhatTheSceneNeeds) {
     EXPECT_FALSE(has(p, Pass::CollisionGrid));
     EXPECT_FALSE(has(p, Pass::HydrostaticPressure));
     EXPECT_FALSE(has(p, Pass::Planes));
+    EXPECT_FALSE(has(p, Pass::Bending));
+
+    ParticleSystem hinged;  // bending only where a mesh has hinges
+    ParticleMesh h = sphereMesh(false);
+    h.hinges = bendingHinges(h.x, h.F);
+    hinged.addMesh(h);
+    EXPECT_TRUE(has(hinged.pipeline(), Pass::Bending));
 
     ParticleSystem b;
     ParticleMesh m = sphereMesh(true);
