@@ -107,10 +107,11 @@ int probeInThisProcess(const std::string& libraryPath, const std::function<void(
 
 namespace {
 
-// Reads what is there without blocking; false at end of file.
+// Reads what is there without blocking, at most 64 KB a call (so that a child printing without
+// end cannot keep the caller from its deadline); false at end of file.
 bool drain(int fd, std::string& into, std::size_t cap) {
     char buffer[4096];
-    for (;;) {
+    for (int reads = 0; reads < 16; ++reads) {
         const ssize_t n = read(fd, buffer, sizeof buffer);
         if (n > 0) {
             if (into.size() < cap) into.append(buffer, std::min<std::size_t>(static_cast<std::size_t>(n), cap - into.size()));
@@ -119,6 +120,7 @@ bool drain(int fd, std::string& into, std::size_t cap) {
         if (n < 0 && errno == EINTR) continue;
         return n < 0;  // EAGAIN: open, nothing more now; 0: end of file
     }
+    return true;  // still open, more to come: the caller looks at its clock first
 }
 
 // The last few lines a library printed, for a refusal message.
@@ -215,14 +217,14 @@ ProbeResult probeOutOfProcess(const std::string& libraryPath, double timeoutSeco
     // started may hold the pipes open for ever.
     std::string text, printed;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
-    bool timedOut = false, exited = false;
+    bool timedOut = false;
     int status = 0;
     bool verdictOpen = true, outputOpen = true;
     for (;;) {
-        if (waitpid(pid, &status, WNOHANG) == pid) {
-            exited = true;
-            break;
-        }
+        // Exited, but not reaped yet (WNOWAIT): its pid, and so its group's id, cannot be reused
+        // before the group is killed below.
+        siginfo_t info{};
+        if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid) break;
         const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0) {
             timedOut = true;
@@ -238,7 +240,7 @@ ProbeResult probeOutOfProcess(const std::string& libraryPath, double timeoutSeco
     drain(output.read, printed, 64 << 10);
     // The whole group: the probe on a timeout, and anything the library left running.
     kill(-pid, SIGKILL);
-    if (!exited) waitpid(pid, &status, 0);
+    waitpid(pid, &status, 0);
     out.output = printed;
 
     std::string stage = "loading";

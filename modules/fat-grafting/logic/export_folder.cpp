@@ -105,6 +105,11 @@ bool isStale(const fs::path& tmp) {
     if (isRegularFile(marker)) {
         if (markerOwnerIsAlive(readJsonFile(marker))) return false;
     } else {
+        // Unmarked: the older writer's temporaries (it wrote no marker and no manifest). A folder
+        // holding a manifest is a finished export under a name that looks like a temporary (a
+        // copy named "plan.tmp-backup"), or ours caught between dropping its marker and its
+        // rename: never swept.
+        if (fs::exists(fs::symlink_status(tmp / kManifestName, ec))) return false;
         const auto age = fs::file_time_type::clock::now() - fs::last_write_time(tmp, ec);
         if (ec || age < kUnmarkedTemporaryAge) return false;
     }
@@ -255,6 +260,9 @@ void commit(const fs::path& tmp, const fs::path& dir, const std::vector<std::str
         if (ec) throw ExportError("cannot create " + dir.string() + ": " + ec.message());
         return;
     }
+    // The old manifest goes first and the new one comes last: a folder whose replacement stopped
+    // half-way (disk full) has no manifest saying it is one whole export.
+    fs::remove(dir / kManifestName, ec);
     for (const auto& name : written) {
         fs::rename(tmp / name, dir / name, ec);
         if (ec) throw ExportError("cannot write " + (dir / name).string() + ": " + ec.message());

@@ -160,9 +160,18 @@ TEST_F(ExportFolder, AnOldUnmarkedTemporaryOfOursIsSwept) {
     put(notOurs / "thesis.docx", "mine");
     fs::last_write_time(notOurs, fs::file_time_type::clock::now() - std::chrono::hours(2));
 
+    // A finished export (it has a manifest) under a name like a temporary is a copy, not a
+    // temporary: it stays, however old.
+    const fs::path copy = out.string() + ".tmp-backup";
+    fs::create_directories(copy);
+    put(copy / "result.ply", "ply whole");
+    put(copy / "export-manifest.json", "{}");
+    fs::last_write_time(copy, fs::file_time_type::clock::now() - std::chrono::hours(2));
+
     exportTo(out);
     EXPECT_FALSE(fs::exists(stale));
     EXPECT_EQ(slurp(notOurs / "thesis.docx"), "mine");
+    EXPECT_EQ(slurp(copy / "result.ply"), "ply whole");
 }
 
 // A temporary made by the writer itself, whose process then died without cleaning up (kill -9):
