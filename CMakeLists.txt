@@ -26,7 +26,10 @@ option(PLANNER_BUILD_BENCHMARKS "Build the benchmarks" ON)
 set(PLANNER_SANITIZE "" CACHE STRING "address|thread: build everything with that sanitizer")
 
 if(PLANNER_SANITIZE)
-  add_compile_options(-fsanitize=${PLANNER_SANITIZE} -fno-omit-frame-pointer -g)
+  # -O1 -g1 (after the build type's flags, so they win): compiles in half the time of -O2 -g
+  # (measured on markups.cpp under ASan: 15 s against 35 s), and line tables are all a
+  # sanitizer's report needs.
+  add_compile_options(-fsanitize=${PLANNER_SANITIZE} -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=${PLANNER_SANITIZE})
 endif()
 

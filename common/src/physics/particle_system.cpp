@@ -24,6 +24,7 @@ const char* passName(Pass pass) {
         case Pass::Planes: return "planes";
         case Pass::Distance: return "distance";
         case Pass::Bending: return "bending";
+        case Pass::Tethers: return "tethers";
         case Pass::Volume: return "volume";
         case Pass::UpdateVelocities: return "update-velocities";
     }
@@ -56,6 +57,10 @@ int ParticleSystem::addMesh(ParticleMesh m) {
     if (!m.hinges.empty() && m.bendingRest.rows() == 0) m.bendingRest = m.x;
     if (!m.hinges.empty() && m.bendingRest.rows() != n)
         throw std::invalid_argument("ParticleMesh: bendingRest must have one row per particle");
+    for (const auto& t : m.tethers)
+        if (t.vertex < 0 || t.vertex >= n || t.anchor < 0 || t.anchor >= n || m.invMass(t.anchor) != 0.0 ||
+            !(t.maxLength >= 0.0))
+            throw std::invalid_argument("ParticleMesh: a tether needs a particle, a fixed anchor and a length >= 0");
     if (!m.x.allFinite() || !m.invMass.allFinite() || (m.invMass.array() < 0).any())
         throw std::invalid_argument("ParticleMesh: positions and inverse masses must be finite, masses >= 0");
     meshes_.push_back(std::move(m));
@@ -87,13 +92,14 @@ void ParticleSystem::addPlane(const Plane& plane) {
 
 std::vector<Pass> ParticleSystem::pipeline() const {
     const bool haveParticles = particles_.x.rows() > 0;
-    bool anyHydro = false, anyClosed = false, anyEdges = false, anyHinges = false, anyMeshPlanes = false,
-         anyMeshCollider = false;
+    bool anyHydro = false, anyClosed = false, anyEdges = false, anyHinges = false, anyTethers = false,
+         anyMeshPlanes = false, anyMeshCollider = false;
     for (const auto& m : meshes_) {
         anyHydro |= m.closed && m.fluidDensity != 0.0 && settings_.gravity.squaredNorm() > 0.0;
         anyClosed |= m.closed;
         anyEdges |= !m.edges.empty();
         anyHinges |= !m.hinges.empty();
+        anyTethers |= !m.tethers.empty();
         anyMeshPlanes |= m.collidesWithPlanes;
         anyMeshCollider |= m.collidesWithParticles && m.F.rows() > 0;
     }
@@ -106,6 +112,7 @@ std::vector<Pass> ParticleSystem::pipeline() const {
     if (!planes_.empty() && (haveParticles || anyMeshPlanes)) passes.push_back(Pass::Planes);
     if (anyEdges) passes.push_back(Pass::Distance);
     if (anyHinges) passes.push_back(Pass::Bending);
+    if (anyTethers) passes.push_back(Pass::Tethers);
     if (anyClosed) passes.push_back(Pass::Volume);
     passes.push_back(Pass::UpdateVelocities);
     return passes;
@@ -124,6 +131,8 @@ void ParticleSystem::projectMeshConstraints(size_t mi, bool xpbd, double dt) {
             const double wi = m.invMass(i), wj = m.invMass(j);
             if (wi + wj == 0.0) continue;
             const Vec3 pi = p.row(i), pj = p.row(j);
+            if (!m.edgesResistCompression && (pi - pj).squaredNorm() < m.restLength(Eigen::Index(e)) * m.restLength(Eigen::Index(e)))
+                continue;
             bool ok;
             if (xpbd) {
                 double dl;
@@ -166,6 +175,12 @@ void ParticleSystem::projectMeshConstraints(size_t mi, bool xpbd, double dt) {
                 p.row(h.v[j]) += dp[j].transpose();
             }
         }
+    }
+    // Tethers are hard and one-sided in either model: a projection that only ever shortens.
+    for (const Tether& t : m.tethers) {
+        if (!projectTether(p.row(t.vertex).transpose(), m.x.row(t.anchor).transpose(), t.maxLength, d1)) continue;
+        clampCorrection(d1, maxC);
+        p.row(t.vertex) += d1.transpose();
     }
     if (m.closed) {
         const Vec3 origin = m.x.row(0);

@@ -124,6 +124,12 @@ public:
             const int n = res[c];
             for (int corner : {0, n - 1, n * (n - 1), n * n - 1}) m.invMass(corner) = 0.0;
             m.edgeStiffness = 1.0;
+            // Cloth resists stretch, not compression: edges that fought a buckle kept the slack
+            // border fluttering at 4-11 m/s for ever. Tethers to the pinned corners (10 % slack, a
+            // woven cloth's stretch under load) carry the ball's weight, which the chain of edges
+            // relaxed one edge per sweep: the finest cloth stretched to 2.8 x its rest length.
+            m.edgesResistCompression = false;
+            m.tethers = tethersToFixedVertices(m.x, m.invMass, 0.10);
             m.collidesWithPlanes = false;
             system_.addMesh(m);
             balls.x.row(c) << cx + 1.0 * c, 20.0 + 2.0 * c, 0.5 * c;

@@ -11,6 +11,7 @@
 #include "planner/export.h"
 #include "planner/mesh.h"
 #include "planner/physics/bending.h"
+#include "planner/physics/tether_constraint.h"
 
 namespace planner::physics {
 
@@ -23,6 +24,7 @@ struct ParticleMesh {
     Eigen::VectorXd restLength;             // per edge, m
     double edgeStiffness = 1.0;             // PBD: factor in [0,1] per solver iteration
     double edgeCompliance = 0.0;            // XPBD: alpha, m/N (1/k); 0 = hard
+    bool edgesResistCompression = true;     // false: edges only resist stretch (cloth, which buckles)
     bool closed = false;                    // has a volume constraint
     double targetVolume = 0.0;              // m^3
     double volumeStiffness = 1.0;           // PBD factor
@@ -32,6 +34,7 @@ struct ParticleMesh {
     Vertices bendingRest;                   // #V x 3 the hinges' rest shape (x at addMesh when empty)
     double bendingStiffness = 1.0;          // PBD factor in [0,1]
     double bendingCompliance = 0.0;         // XPBD alpha = 1/D, 1/(N m); 0 = hard
+    std::vector<Tether> tethers;            // long-range attachments to fixed vertices; empty = none
     bool collidesWithParticles = true;      // particle-triangle collisions against its triangles
     bool collidesWithPlanes = true;
 };
@@ -62,7 +65,7 @@ struct StepSettings {
 
 enum class Pass {
     ExternalForces, HydrostaticPressure, Predict, CollisionGrid, ParticleParticle, ParticleTriangle,
-    Planes, Distance, Bending, Volume, UpdateVelocities
+    Planes, Distance, Bending, Tethers, Volume, UpdateVelocities
 };
 PLANNER_API const char* passName(Pass pass);
 
