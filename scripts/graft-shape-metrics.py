@@ -10,6 +10,8 @@ From DIR/region-before.ply, region-after.ply (the closed model, metres), region.
   overhang_vertices    free vertices whose projection onto the plane of the rim (normal: mean skin
                        normal) lies outside the rim polygon although it lay inside at rest
   overhang_max_mm      how far the farthest of them lies outside the rim polygon (in that plane)
+  folds                skin triangles that face the other way in that projection than at rest: the
+                       surface folds over itself seen along the normal (a balloon's undercut)
 Skin = closed-model triangles not touching the fan centre (a fixed vertex with only fixed
 neighbours); for the double layer, triangles with a free vertex."""
 import json, struct, sys
@@ -84,6 +86,12 @@ def metrics(d):
     rim_ok = contains(poly, P2(X[free]))
     over = ~inside & rim_ok
     overhang = int(over.sum())
+    def projected_area(P):
+        Q = P2(P)
+        a, b, c = Q[skin[:, 0]], Q[skin[:, 1]], Q[skin[:, 2]]
+        return (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+    rest_area, now_area = projected_area(X), projected_area(x)
+    folds = int(((np.sign(rest_area) != np.sign(now_area)) & (np.abs(rest_area) > 1e-18)).sum())
     def outside_by(pts):  # distance to the rim polygon's edges
         best = np.full(len(pts), np.inf)
         for k in range(len(poly)):
@@ -96,7 +104,7 @@ def metrics(d):
                 slope3mm_deg=round(slope, 1), max_inward_mm=round(1e3 * inward.max(), 3),
                 inward_count=int((inward > 1e-4).sum()),
                 max_disp_mm=round(1e3 * maxdisp, 2), cap_mm=round(1e3 * cap, 2), disp_over_cap=round(maxdisp / cap, 2),
-                overhang_vertices=overhang, overhang_max_mm=round(overhang_mm, 3), free=len(free))
+                overhang_vertices=overhang, overhang_max_mm=round(overhang_mm, 3), folds=folds, free=len(free))
 
 if __name__ == '__main__':
     for d in sys.argv[1:]:
