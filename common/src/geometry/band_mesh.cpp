@@ -37,6 +37,7 @@ BandMesh::BandMesh(const TriMesh& mesh) {
 
 std::vector<int> BandMesh::trianglesWithEdge(int u, int v) const {
     std::vector<int> out;
+    out.reserve(2);  // a manifold edge's two: one allocation, not two (a hot path of every pass)
     for (int t : vt[static_cast<size_t>(u)]) {
         const auto& f = F[static_cast<size_t>(t)];
         if (f[0] == v || f[1] == v || f[2] == v) out.push_back(t);
@@ -52,6 +53,7 @@ int BandMesh::opposite(int t, int u, int v) const {
 
 std::vector<int> BandMesh::neighbours(int v) const {
     std::vector<int> out;
+    out.reserve(2 * vt[static_cast<size_t>(v)].size());
     for (int t : vt[static_cast<size_t>(v)])
         for (int x : F[static_cast<size_t>(t)])
             if (x != v) out.push_back(x);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -85,7 +86,8 @@ private:
     bool tryImprove(int v);  // hill climbing of the fan's min angle
     bool moveVertex(int v, const Vec3& p, const Vec3& n, double s, double minAllowed);
     // Passes.
-    std::vector<std::pair<int, int>> zoneEdges() const;
+    // keep(a, b): which edges to return (all by default), tested before the sort.
+    std::vector<std::pair<int, int>> zoneEdges(const std::function<bool(int, int)>& keep = nullptr) const;
     template <class Visit>
     void forZoneRows(Visit&& visit) const {
         for (int t : zoneRows_)
@@ -674,7 +676,7 @@ bool before(const Vec3& a, const Vec3& b) {
     return a.z() < b.z();
 }
 
-std::vector<std::pair<int, int>> Remesher::zoneEdges() const {
+std::vector<std::pair<int, int>> Remesher::zoneEdges(const std::function<bool(int, int)>& keep) const {
     // Each interior edge once, from the triangle that runs along it from the lower index (the
     // other runs the other way); in the order of their midpoints (see before()).
     std::vector<std::pair<int, int>> edges;
@@ -683,7 +685,7 @@ std::vector<std::pair<int, int>> Remesher::zoneEdges() const {
         if (m_.dead[t]) return;
         for (int k = 0; k < 3; ++k) {
             const int a = m_.F[t][k], b = m_.F[t][(k + 1) % 3];
-            if (a < b) edges.push_back({a, b});
+            if (a < b && (!keep || keep(a, b))) edges.push_back({a, b});
         }
     };
     for (int t : zoneRows_) add(static_cast<size_t>(t));
@@ -703,10 +705,13 @@ std::vector<std::pair<int, int>> Remesher::zoneEdges() const {
 
 int Remesher::splitPass() {
     int total = 0;
+    // A split moves no vertex that was there, so an edge too short now stays so for the sweep:
+    // only the long ones are sorted (most sweeps find a few).
+    auto isLong = [this](int a, int b) { return m_.length(a, b) > 4.0 / 3.0 * edgeTarget(a, b); };
     for (int sub = 0; sub < 10; ++sub) {
         int count = 0;
-        for (const auto& [a, b] : zoneEdges())
-            if (m_.length(a, b) > 4.0 / 3.0 * edgeTarget(a, b) && trySplit(a, b)) ++count;
+        for (const auto& [a, b] : zoneEdges(isLong))
+            if (isLong(a, b) && trySplit(a, b)) ++count;
         total += count;
         if (count == 0) break;
     }
