@@ -719,10 +719,13 @@ int Remesher::splitPass() {
 }
 
 int Remesher::collapsePass() {
+    // A collapse moves no vertex either (the one that goes leaves, its edges with it), so the
+    // short edges at the start are the only ones that can be short during the sweep.
+    auto isShort = [this](int a, int b) { return m_.length(a, b) < 0.8 * edgeTarget(a, b); };
     int count = 0;
-    for (const auto& [a, b] : zoneEdges()) {
+    for (const auto& [a, b] : zoneEdges(isShort)) {
         if (m_.gone[static_cast<size_t>(a)] || m_.gone[static_cast<size_t>(b)]) continue;
-        if (!(m_.length(a, b) < 0.8 * edgeTarget(a, b))) continue;
+        if (!isShort(a, b)) continue;
         if (tryCollapse(a, b, 4.0 / 3.0, -1.0) || tryCollapse(b, a, 4.0 / 3.0, -1.0)) ++count;
     }
     return count;
