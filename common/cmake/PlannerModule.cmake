@@ -1,8 +1,8 @@
-# planner_add_module(<id> SOURCES ... [WEB_DIR dir]): a module shared library in the
+# planner_add_module(<id> SOURCES ... [WEB_DIR dir] [NO_INSTALL]): a module shared library in the
 # host's modules folder, exporting nothing but the entry symbol, with its panel copied beside it.
 set(_PLANNER_MODULE_CMAKE_DIR ${CMAKE_CURRENT_LIST_DIR})
 function(planner_add_module id)
-  cmake_parse_arguments(M "" "WEB_DIR;TARGET" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(M "NO_INSTALL" "WEB_DIR;TARGET" "SOURCES;LIBRARIES" ${ARGN})
   if(NOT M_TARGET)
     set(M_TARGET module_${id})
     string(REPLACE "-" "_" M_TARGET ${M_TARGET})
@@ -22,6 +22,17 @@ function(planner_add_module id)
     -Wl,--version-script=${_PLANNER_MODULE_CMAKE_DIR}/module.map -Wl,--no-undefined)
   if(PLANNER_WARNINGS)
     target_compile_options(${M_TARGET} PRIVATE ${PLANNER_WARNINGS})
+  endif()
+  # Installed as in the build tree: bin/modules/ beside the executables, which look there
+  # (host::moduleSearchPath), the panel in bin/modules/<id>/web; the libraries it links in lib/.
+  # NO_INSTALL: a test fixture.
+  include(GNUInstallDirs)
+  set_target_properties(${M_TARGET} PROPERTIES INSTALL_RPATH "$ORIGIN/../../${CMAKE_INSTALL_LIBDIR}")
+  if(NOT M_NO_INSTALL)
+    install(TARGETS ${M_TARGET} LIBRARY DESTINATION ${CMAKE_INSTALL_BINDIR}/modules COMPONENT runtime)
+    if(M_WEB_DIR)
+      install(DIRECTORY ${M_WEB_DIR}/ DESTINATION ${CMAKE_INSTALL_BINDIR}/modules/${id}/web COMPONENT runtime)
+    endif()
   endif()
   if(M_WEB_DIR)
     # Copied whenever a panel file changes (not only when the library relinks).

@@ -29,7 +29,7 @@ target_link_libraries(hostile_crashing_call PRIVATE Threads::Threads)
 
 # The well-behaved fixture is a module like any other, built with the SDK's own helper.
 set(PLANNER_MODULE_OUTPUT_DIR ${PLANNER_FIXTURE_MODULE_DIR})
-planner_add_module(echo SOURCES fixtures/echo_module.cpp TARGET fixture_echo)
+planner_add_module(echo NO_INSTALL SOURCES fixtures/echo_module.cpp TARGET fixture_echo)
 list(APPEND _fixture_targets fixture_echo)
 
 planner_add_test_dir(host_core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core planner_host_core planner_cli_args planner_test_support)
@@ -49,6 +49,10 @@ endif()
 add_test(NAME SDK.OutOfTreeModuleBuildsAndLoads
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree/run.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(SDK.OutOfTreeModuleBuildsAndLoads PROPERTIES TIMEOUT 300)
+
+add_test(NAME Install.TheInstalledTreeFindsItsModulesAndRuns
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_tree_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Install.TheInstalledTreeFindsItsModulesAndRuns PROPERTIES TIMEOUT 300)
 
 add_test(NAME Tiers.ModulesIncludeNoThirdPartyHeaders
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_module_includes.sh ${PROJECT_SOURCE_DIR}/modules)

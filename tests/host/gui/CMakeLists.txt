@@ -5,7 +5,7 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Network WebSockets)
 # A module that drives the view through the generic view.* events, with a tiny panel.
 set(PLANNER_GUI_FIXTURE_MODULE_DIR ${CMAKE_BINARY_DIR}/test-fixtures/gui-modules)
 set(PLANNER_MODULE_OUTPUT_DIR ${PLANNER_GUI_FIXTURE_MODULE_DIR})
-planner_add_module(view-demo SOURCES fixtures/view_demo_module.cpp TARGET fixture_view_demo
+planner_add_module(view-demo NO_INSTALL SOURCES fixtures/view_demo_module.cpp TARGET fixture_view_demo
   WEB_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/view-demo-web)
 
 add_executable(host_session_tests session_file_test.cpp)
