@@ -23,6 +23,9 @@ endif()
 option(PLANNER_BUILD_GUI "Build the Qt/VTK desktop host" ON)
 option(PLANNER_BUILD_TESTS "Build the tests" ON)
 option(PLANNER_BUILD_BENCHMARKS "Build the benchmarks" ON)
+# CI (scripts/test.sh) turns this on: a GUI or panel test that cannot run (no node, no chromium,
+# no X display) fails instead of skipping, so a green run means every test ran.
+option(PLANNER_REQUIRE_ALL_TESTS "Fail, not skip, the tests whose tools are missing" OFF)
 set(PLANNER_SANITIZE "" CACHE STRING "address|thread: build everything with that sanitizer")
 
 if(PLANNER_SANITIZE)

@@ -2,6 +2,9 @@
 // of process and in process; every bad fixture is refused with a message a person can act on.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "planner/host/blocking_queue.h"
 #include "planner/host/module_instance.h"
 #include "planner/host/module_library.h"
@@ -16,6 +19,11 @@ std::string fixture(const std::string& name) { return std::string(PLANNER_FIXTUR
 
 TEST(AbiValidator, EveryBuiltModulePassesItsLifecycle) {
     const auto libraries = findModuleLibraries({PLANNER_MODULE_DIR});
+    // Not vacuous: the tree's own modules are among them.
+    std::set<std::string> ids;
+    for (const auto& path : libraries) ids.insert(probeOutOfProcess(path).descriptor.id);
+    EXPECT_TRUE(ids.count("fat-grafting")) << "no fat-grafting module in " << PLANNER_MODULE_DIR;
+    EXPECT_TRUE(ids.count("physics-scenarios")) << "no physics-scenarios module in " << PLANNER_MODULE_DIR;
     for (const auto& path : libraries) {
         SCOPED_TRACE(path);
         const ProbeResult probe = probeOutOfProcess(path);

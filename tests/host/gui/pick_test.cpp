@@ -31,7 +31,13 @@ void pump(int ms) {
 class Pick : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
+        if (!std::getenv("DISPLAY")) {
+#ifdef PLANNER_REQUIRE_ALL_TESTS
+            FAIL() << "no X display (run under xvfb-run); this build requires every test to run";
+#else
+            GTEST_SKIP() << "no X display (run under xvfb-run)";
+#endif
+        }
         if (!std::filesystem::exists(kModule)) GTEST_SKIP() << "the fat-grafting module is not built";
     }
     const std::string kModule = PLANNER_BIN_DIR "/modules/libfat-grafting.so";
@@ -122,7 +128,7 @@ TEST_F(Pick, ClickOnTheSurfaceAddsAMarkerThroughTheModule) {
 
 int main(int argc, char** argv) {
     ::testing::InitGoogleTest(&argc, argv);
-    if (!std::getenv("DISPLAY")) return RUN_ALL_TESTS();  // every test skips
+    if (!std::getenv("DISPLAY")) return RUN_ALL_TESTS();  // every test skips (fails where all must run)
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
     QApplication app(argc, argv);
     return RUN_ALL_TESTS();

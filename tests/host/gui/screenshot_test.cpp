@@ -47,7 +47,13 @@ bool skin(QColor c) { return c.red() > 120 && c.red() > c.blue() + 40; }  // the
 class Screenshot : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
+        if (!std::getenv("DISPLAY")) {
+#ifdef PLANNER_REQUIRE_ALL_TESTS
+            FAIL() << "no X display (run under xvfb-run); this build requires every test to run";
+#else
+            GTEST_SKIP() << "no X display (run under xvfb-run)";
+#endif
+        }
     }
 };
 
