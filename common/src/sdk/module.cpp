@@ -27,6 +27,8 @@ void Module::drainMainThreadTasks() {
             task();
         } catch (const std::exception& e) {
             host_.log(LogLevel::Error, std::string("a main-thread task failed: ") + e.what());
+        } catch (...) {  // called through the C ABI: nothing may unwind into the host
+            host_.log(LogLevel::Error, "a main-thread task failed (not a std::exception)");
         }
     }
 }
@@ -70,6 +72,8 @@ void listCommands(const Module* module, void* replyCtx, PlannerReplyFn reply) {
         replyJson(replyCtx, reply, true, module->commands());
     } catch (const std::exception& e) {
         replyJson(replyCtx, reply, false, Json{{"error", e.what()}});
+    } catch (...) {  // called through the C ABI: nothing may unwind into the host
+        replyJson(replyCtx, reply, false, Json{{"error", "the command list failed"}});
     }
 }
 

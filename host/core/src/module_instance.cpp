@@ -28,25 +28,41 @@ struct ModuleInstance::Bridge : std::enable_shared_from_this<Bridge> {
 
     static Bridge* self(void* ctx) { return static_cast<Bridge*>(ctx); }
 
-    static void log(void* ctx, int level, const char* message) {
-        auto* b = self(ctx);
-        if (b->logListener) b->logListener(level, message ? message : "");
+    // Every callback a module calls returns normally: nothing may unwind into a module's C
+    // code (a std::bad_alloc, a listener's error). A failure reaches the module as the
+    // callback's failure value where it has one and is otherwise dropped.
+    static void log(void* ctx, int level, const char* message) noexcept {
+        try {
+            auto* b = self(ctx);
+            if (b->logListener) b->logListener(level, message ? message : "");
+        } catch (...) {
+        }
     }
 
-    static void postEvent(void* ctx, const char* eventJson) {
-        auto* b = self(ctx);
-        Json event = Json::parse(eventJson ? eventJson : "", nullptr, false);
-        if (!event.is_object()) return;
-        std::weak_ptr<Bridge> weak = b->shared_from_this();
-        b->mainThread.post([weak, event = std::move(event)] {
-            auto bridge = weak.lock();
-            if (!bridge || !bridge->alive) return;
-            const auto listeners = bridge->listeners;  // a listener may unsubscribe
-            for (const auto& [token, listener] : listeners) listener(event);
-        });
+    static void postEvent(void* ctx, const char* eventJson) noexcept {
+        try {
+            auto* b = self(ctx);
+            Json event = Json::parse(eventJson ? eventJson : "", nullptr, false);
+            if (!event.is_object()) return;
+            std::weak_ptr<Bridge> weak = b->shared_from_this();
+            b->mainThread.post([weak, event = std::move(event)] {
+                auto bridge = weak.lock();
+                if (!bridge || !bridge->alive) return;
+                const auto listeners = bridge->listeners;  // a listener may unsubscribe
+                for (const auto& [token, listener] : listeners) listener(event);
+            });
+        } catch (...) {
+        }
     }
 
-    static void requestMainThread(void* ctx) {
+    static void requestMainThread(void* ctx) noexcept {
+        try {
+            requestMainThreadOrThrow(ctx);
+        } catch (...) {
+            self(ctx)->mainThreadRequested = false;  // not queued: a later request may try again
+        }
+    }
+    static void requestMainThreadOrThrow(void* ctx) {
         auto* b = self(ctx);
         if (b->mainThreadRequested.exchange(true)) return;  // one pending call is enough
         std::weak_ptr<Bridge> weak = b->shared_from_this();
@@ -62,28 +78,43 @@ struct ModuleInstance::Bridge : std::enable_shared_from_this<Bridge> {
     }
 
     // ---- the model store, main thread only
-    static void storeList(void* ctx, void* replyCtx, PlannerReplyFn reply) {
-        auto* b = self(ctx);
-        Json list = Json::array();
-        for (const auto& id : b->store.ids()) {
-            const StoredModel* m = b->store.find(id);
-            list.push_back({{"id", m->id}, {"name", m->name}, {"vertex_count", m->mesh.V.rows()},
-                            {"triangle_count", m->mesh.F.rows()}, {"metadata", m->metadata}});
+    static void storeList(void* ctx, void* replyCtx, PlannerReplyFn reply) noexcept {
+        std::string text;
+        try {
+            auto* b = self(ctx);
+            Json list = Json::array();
+            for (const auto& id : b->store.ids()) {
+                const StoredModel* m = b->store.find(id);
+                list.push_back({{"id", m->id}, {"name", m->name}, {"vertex_count", m->mesh.V.rows()},
+                                {"triangle_count", m->mesh.F.rows()}, {"metadata", m->metadata}});
+            }
+            text = list.dump(-1, ' ', false, Json::error_handler_t::replace);
+        } catch (...) {
+            reply(replyCtx, 0, R"({"error":"the model list could not be built"})");
+            return;
         }
-        reply(replyCtx, 1, list.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
+        reply(replyCtx, 1, text.c_str());
     }
 
-    static int storeGet(void* ctx, const char* id, void* sinkCtx, void (*sink)(void*, const PlannerMeshView*, const char*)) {
-        const StoredModel* m = self(ctx)->store.find(id ? id : "");
-        if (m == nullptr) return 0;
+    static int storeGet(void* ctx, const char* id, void* sinkCtx,
+                        void (*sink)(void*, const PlannerMeshView*, const char*)) noexcept {
+        const StoredModel* m = nullptr;
+        std::string metadata;
+        try {
+            m = self(ctx)->store.find(id ? id : "");
+            if (m == nullptr) return 0;
+            metadata = m->metadata.dump(-1, ' ', false, Json::error_handler_t::replace);
+        } catch (...) {
+            return 0;
+        }
         const PlannerMeshView view{m->mesh.V.data(), static_cast<uint64_t>(m->mesh.V.rows()),
                                    reinterpret_cast<const int32_t*>(m->mesh.F.data()), static_cast<uint64_t>(m->mesh.F.rows())};
-        sink(sinkCtx, &view, m->metadata.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
+        sink(sinkCtx, &view, metadata.c_str());
         return 1;
     }
 
     static void storeAdd(void* ctx, const char* name, const PlannerMeshView* view, const char* metadataJson, void* replyCtx,
-                         PlannerReplyFn reply) {
+                         PlannerReplyFn reply) noexcept {
         try {
             if (view == nullptr || view->vertices == nullptr || view->triangles == nullptr) throw std::invalid_argument("no mesh");
             TriMesh mesh;
@@ -95,11 +126,24 @@ struct ModuleInstance::Bridge : std::enable_shared_from_this<Bridge> {
             const std::string id = self(ctx)->store.add(name ? name : "model", std::move(mesh), std::move(metadata));
             reply(replyCtx, 1, Json{{"id", id}}.dump().c_str());
         } catch (const std::exception& e) {
-            reply(replyCtx, 0, Json{{"error", e.what()}}.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
+            std::string text = R"({"error":"the model could not be added"})";
+            try {
+                text = Json{{"error", e.what()}}.dump(-1, ' ', false, Json::error_handler_t::replace);
+            } catch (...) {
+            }
+            reply(replyCtx, 0, text.c_str());
+        } catch (...) {
+            reply(replyCtx, 0, R"({"error":"the model could not be added"})");
         }
     }
 
-    static int storeRemove(void* ctx, const char* id) { return self(ctx)->store.remove(id ? id : "") ? 1 : 0; }
+    static int storeRemove(void* ctx, const char* id) noexcept {
+        try {
+            return self(ctx)->store.remove(id ? id : "") ? 1 : 0;
+        } catch (...) {
+            return 0;
+        }
+    }
 
     static const void* getInterface(void*, const char* id) {
         static const PlannerModelStoreV1 store{&storeList, &storeGet, &storeAdd, &storeRemove};
