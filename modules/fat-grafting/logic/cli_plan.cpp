@@ -29,7 +29,7 @@ const std::map<std::string, std::string>& paramFlags() {
 }
 
 const char* kFlagList =
-    "fat-grafting takes --model --units --scale --markers --volume-cm3 --closing --solver --gravity --density "
+    "fat-grafting takes --model --units --scale --markers --markup --volume-cm3 --closing --solver --gravity --density "
     "--stiffness --damping --tolerance --time-budget-s --max-iterations --target-edge-mm --snap-tolerance-mm "
     "--tissue-thickness-mm --preset --bending-stiffness-n-m --clamped-rim --hydrostatic-load --deep-layer "
     "--deep-layer-stiffness-n-m3 --outline --feather-mm --out --force";
@@ -52,7 +52,8 @@ Json cliPlan(const Json& flags) {
     Json params = Json::object();
     for (auto it = flags.begin(); it != flags.end(); ++it) {
         const std::string& key = it.key();
-        if (key == "model" || key == "units" || key == "scale" || key == "markers" || key == "out" || key == "force")
+        if (key == "model" || key == "units" || key == "scale" || key == "markers" || key == "markup" || key == "out" ||
+            key == "force")
             continue;
         auto p = paramFlags().find(key);
         if (p == paramFlags().end()) throw std::invalid_argument("unknown flag --" + key + " (" + kFlagList + ")");
@@ -86,7 +87,12 @@ Json cliPlan(const Json& flags) {
     steps.push_back({{"call", "export.check"}, {"args", outArgs}});
     steps.push_back({{"load_model", text("model")}, {"units", unitsText}, {"scale", scale}, {"as", "model"}});
     steps.push_back({{"call", "select_model"}, {"args", {{"model_id", "${model}"}}}});
-    steps.push_back({{"call", "markers.load"}, {"args", {{"path", text("markers")}}}});
+    Json markersArgs{{"path", text("markers")}};
+    if (flags.contains("markup")) {
+        if (text("markup").empty() || text("markup") == "true") throw std::invalid_argument("--markup needs a NAME or NUMBER");
+        markersArgs["markup"] = text("markup");  // which markup of the file: its name or number
+    }
+    steps.push_back({{"call", "markers.load"}, {"args", markersArgs}});
     steps.push_back({{"call", "params.set"}, {"args", params}});
     steps.push_back({{"call", "region.confirm"}, {"args", Json::object()}});
     steps.push_back({{"wait_for", "region.ready"}, {"timeout_s", 120}, {"fail_on", failOn}});

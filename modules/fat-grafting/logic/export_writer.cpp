@@ -79,9 +79,16 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
                       LengthUnit::Metre);
         writeText(tmp / "region.json", result.energy.dump(1) + "\n");
         geometry::Markups markups;
+        markups.name = "fat-grafting outline";
         markups.type = "ClosedCurve";
         for (const auto& m : markers)
             markups.points.push_back({m.label, Vec3(m.position * (1.0 / units::kDmPerMm))});
+        // What Slicer shows beside the curve: the region's area and the volume this run injected.
+        const Json& r = result.report;
+        if (r.contains("area_cm2") && r["area_cm2"].is_number())
+            markups.measurements.push_back({"area", r["area_cm2"].get<double>(), "cm2"});
+        if (r.contains("injected_cm3") && r["injected_cm3"].is_number())
+            markups.measurements.push_back({"injected volume", r["injected_cm3"].get<double>(), "cm3"});
         writeText(tmp / "markers.mrk.json", geometry::markupsToJson(markups));
         Json report = result.report;
         report["result_unit"] = unitName(unit);

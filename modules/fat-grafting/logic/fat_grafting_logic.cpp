@@ -1,5 +1,6 @@
 #include "logic/fat_grafting_logic.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,6 +41,24 @@ std::string stringArg(const Json& args, const char* key) {
     if (!args.contains(key) || !args[key].is_string() || args[key].get<std::string>().empty())
         throw UserError(std::string("\"") + key + "\" is required (a string)");
     return args[key].get<std::string>();
+}
+
+// "markup": which markup of a file holding several, by name or by number (1 = the first).
+geometry::MarkupsChoice markupsChoice(const Json& args) {
+    geometry::MarkupsChoice choice;
+    if (!args.contains("markup")) return choice;
+    const Json& m = args["markup"];
+    if (m.is_number_integer() && m.get<long long>() >= 1 && m.get<long long>() <= 1000000) {
+        choice.number = static_cast<int>(m.get<long long>());
+    } else if (m.is_string() && !m.get<std::string>().empty()) {
+        const std::string text = m.get<std::string>();
+        const bool digits = text.size() <= 6 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (digits && std::stoi(text) >= 1) choice.number = std::stoi(text);
+        else choice.name = text;
+    } else {
+        throw UserError("\"markup\" must be a markup's name or number (1 = the first)");
+    }
+    return choice;
 }
 
 bool forceArg(const Json& args) {
@@ -336,12 +355,16 @@ Json FatGraftingLogic::markersCommand(const std::string& method, const Json& arg
         } else if (method == "markers.clear") {
             markers_.clear();
         } else if (method == "markers.load") {
-            const geometry::Markups markups = geometry::readMarkups(stringArg(args, "path"));
+            const geometry::Markups markups = geometry::readMarkups(stringArg(args, "path"), markupsChoice(args));
             std::vector<Marker> loaded;
             for (const auto& p : markups.points)
                 loaded.push_back(Marker{p.label.empty() ? "M" + std::to_string(loaded.size() + 1) : p.label,
                                         Vec3(p.positionMm * units::kDmPerMm)});
             markers_.replaceAll(std::move(loaded));
+            for (const auto& note : markups.notes) host_.logWarning(stringArg(args, "path") + ": " + note);
+            markersChanged();
+            return Json{{"markers", markersJson(markers_.markers())}, {"can_undo", markers_.canUndo()},
+                        {"can_redo", markers_.canRedo()}, {"markup", markups.name}, {"notes", markups.notes}};
         } else if (method == "markers.save") {
             geometry::Markups markups;
             for (const auto& m : markers_.markers())

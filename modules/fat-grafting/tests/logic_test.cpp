@@ -144,6 +144,34 @@ TEST_F(Fixture, MarkersLoadAndSaveRoundTrip) {
     EXPECT_EQ(call("state")["markers"].size(), 0u);
 }
 
+// A Slicer scene's markups file: the outline is chosen by name or number, never the first one
+// silently; a point without a position is left out with a note.
+TEST_F(Fixture, MarkersLoadChoosesAMarkupOfSeveral) {
+    call("select_model", {{"model_id", modelId}});
+    const std::string file = tempPath("scene.mrk.json");
+    std::ofstream(file) << R"({"markups": [
+        {"type": "Fiducial", "name": "landmarks", "controlPoints": [{"position": [0, 0, 0]}]},
+        {"type": "ClosedCurve", "name": "cheek A", "controlPoints": [{"position": [1, 0, 0]}, {"position": [2, 0, 0]},
+            {"position": [9, 9, 9], "positionStatus": "undefined"}, {"position": [3, 0, 0]}]},
+        {"type": "ClosedCurve", "name": "cheek B", "controlPoints": [{"position": [-1, 0, 0]}, {"position": [-2, 0, 0]},
+            {"position": [-3, 0, 0]}]}]})";
+    try {
+        call("markers.load", {{"path", file}});
+        ADD_FAILURE() << "two closed curves and no choice was accepted";
+    } catch (const UserError& e) {
+        EXPECT_NE(std::string(e.what()).find("choose one by name or number"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(call("state")["markers"].empty());
+    const Json a = call("markers.load", {{"path", file}, {"markup", "cheek A"}});
+    EXPECT_EQ(a["markup"], "cheek A");
+    ASSERT_EQ(a["markers"].size(), 3u);  // the undefined point left out
+    ASSERT_EQ(a["notes"].size(), 1u);
+    EXPECT_NE(a["notes"][0].get<std::string>().find("undefined"), std::string::npos);
+    const Json b = call("markers.load", {{"path", file}, {"markup", "3"}});
+    EXPECT_EQ(b["markup"], "cheek B");
+    EXPECT_NEAR(b["markers"][0]["position"][0].get<double>(), -0.01, 1e-12);  // -1 mm in dm
+}
+
 TEST_F(Fixture, BadMarkerFilesAreReadableErrorsAndChangeNothing) {
     call("select_model", {{"model_id", modelId}});
     call("markers.add", {{"position", {0, 0, 1}}});

@@ -74,6 +74,81 @@ TEST(Markups, WriteThenReadRoundTrips) {
     EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
 }
 
+// As Slicer saves a scene's markups together: a point list and two curves in one file.
+const char* kThreeMarkups = R"({"markups": [
+    {"type": "Fiducial", "name": "landmarks", "controlPoints": [{"label": "nasion", "position": [0, 0, 0]}]},
+    {"type": "ClosedCurve", "name": "left cheek", "controlPoints": [{"position": [1, 0, 0]}, {"position": [2, 0, 0]},
+                                                                  {"position": [3, 0, 0]}]},
+    {"type": "ClosedCurve", "name": "right cheek", "controlPoints": [{"position": [-1, 0, 0]}, {"position": [-2, 0, 0]},
+                                                                   {"position": [-3, 0, 0]}]}]})";
+
+TEST(Markups, EveryMarkupOfAFileByNameOrNumberAndAmbiguityIsAnError) {
+    EXPECT_EQ(parseMarkups(kThreeMarkups, "x", {"right cheek", 0}).points[0].positionMm, Vec3(-1, 0, 0));
+    EXPECT_EQ(parseMarkups(kThreeMarkups, "x", {"", 2}).name, "left cheek");
+    EXPECT_EQ(parseMarkups(kThreeMarkups, "x", {"", 1}).type, "Fiducial");
+    for (const auto& [choice, part] : std::vector<std::pair<MarkupsChoice, std::string>>{
+             {{}, "the file holds 3 markups (1 \"landmarks\" (Fiducial, 1 points), 2 \"left cheek\""},
+             {{"nose", 0}, "no markup is named \"nose\""},
+             {{"", 4}, "there is no markup number 4"}}) {
+        try {
+            parseMarkups(kThreeMarkups, "x", choice);
+            ADD_FAILURE() << "no error for " << part;
+        } catch (const MarkupsError& e) {
+            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+        }
+    }
+    // One closed curve among point lists is the outline, unambiguously.
+    const std::string one = R"({"markups": [{"type": "Fiducial", "controlPoints": [{"position": [0, 0, 0]}]},
+        {"type": "ClosedCurve", "name": "c", "controlPoints": [{"position": [1, 2, 3]}]}]})";
+    EXPECT_EQ(parseMarkups(one, "x").name, "c");
+    // Two markups of one name: by number only.
+    const std::string twins = R"({"markups": [{"type": "ClosedCurve", "name": "c", "controlPoints": [{"position": [1, 2, 3]}]},
+        {"type": "ClosedCurve", "name": "c", "controlPoints": [{"position": [1, 2, 3]}]}]})";
+    EXPECT_THROW(parseMarkups(twins, "x", {"c", 0}), MarkupsError);
+}
+
+TEST(Markups, UndefinedPointsAreSkippedWithANote) {
+    const Markups m = parseMarkups(markup(R"("controlPoints": [{"label": "A", "position": [1, 2, 3]},
+        {"label": "B", "position": [0, 0, 0], "positionStatus": "undefined"},
+        {"label": "C", "position": [4, 5, 6], "positionStatus": "preview"}])"), "x");
+    ASSERT_EQ(m.points.size(), 2u);
+    EXPECT_EQ(m.points[1].label, "C");
+    ASSERT_EQ(m.notes.size(), 1u);
+    EXPECT_NE(m.notes[0].find("\"B\" is skipped"), std::string::npos) << m.notes[0];
+    expectError(markup(R"("controlPoints": [{"position": [0, 0, 0], "positionStatus": "undefined"}])"),
+                "no control point with a defined position");
+}
+
+TEST(Markups, EveryUnitOfTheSchemaIncludingCodedEntries) {
+    const auto x = [](const std::string& units) {
+        return parseMarkups(markup(R"("coordinateUnits": )" + units + R"(, "controlPoints": [{"position": [1, 0, 0]}])"), "x")
+            .points[0]
+            .positionMm.x();
+    };
+    EXPECT_DOUBLE_EQ(x(R"("mm")"), 1.0);
+    EXPECT_DOUBLE_EQ(x(R"("um")"), 1e-3);
+    EXPECT_DOUBLE_EQ(x(R"(["mm", "UCUM", "millimeter"])"), 1.0);
+    EXPECT_DOUBLE_EQ(x(R"(["um", "UCUM", "micrometer"])"), 1e-3);
+    expectError(markup(R"("coordinateUnits": ["furlong", "UCUM", "furlong"], "controlPoints": [{"position": [1, 2, 3]}])"),
+                "unknown coordinateUnits \"furlong\"");
+    expectError(markup(R"("coordinateUnits": 7, "controlPoints": [{"position": [1, 2, 3]}])"), "neither a unit nor");
+}
+
+TEST(Markups, NameTypeAndMeasurementsAreWrittenAndReadBack) {
+    Markups m;
+    m.name = "left cheek";
+    m.type = "ClosedCurve";
+    m.points = {{"A", Vec3(1, 2, 3)}, {"B", Vec3(4, 5, 6)}, {"C", Vec3(7, 8, 10)}};
+    m.measurements.push_back({"area", 12.25, "cm2"});
+    const Markups back = parseMarkups(markupsToJson(m), "x");
+    EXPECT_EQ(back.name, "left cheek");
+    EXPECT_EQ(back.type, "ClosedCurve");
+    ASSERT_EQ(back.measurements.size(), 1u);
+    EXPECT_EQ(back.measurements[0].name, "area");
+    EXPECT_EQ(back.measurements[0].value, 12.25);
+    EXPECT_EQ(back.measurements[0].units, "cm2");
+}
+
 TEST(Markups, TheCheekFixtureReads) {
     const Markups m = readMarkups(test::sourceDir() + "/tests/fixtures/head-left-cheek.mrk.json");
     EXPECT_EQ(m.type, "ClosedCurve");

@@ -1,7 +1,8 @@
 #pragma once
-// Markers as 3D Slicer markups JSON (.mrk.json): a ClosedCurve or Fiducial markup whose
-// controlPoints[].position are in the model file's own frame ("LPS" in Slicer's terms, read
-// here with no axis flip) in the unit `coordinateUnits` names ("mm" when absent).
+// Markers as 3D Slicer markups JSON (.mrk.json): a markup (ClosedCurve, Fiducial, ...) of a file
+// that may hold several, whose controlPoints[].position are in the model file's own frame ("LPS"
+// in Slicer's terms, read here with no axis flip; "RAS" is turned into it) in the unit
+// `coordinateUnits` names ("mm" when absent).
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,16 +22,38 @@ struct MarkupPoint {
     Vec3 positionMm = Vec3::Zero();  // converted to millimetres on read
 };
 
-struct Markups {
-    std::string type = "ClosedCurve";  // or "Fiducial"
-    std::vector<MarkupPoint> points;
+// A value Slicer shows with the markup (its "measurements"), e.g. {"area", 12.3, "cm2"}.
+struct MarkupMeasurement {
+    std::string name;
+    double value = 0.0;
+    std::string units;  // UCUM ("mm", "cm2", "cm3")
 };
 
-// Throws MarkupsError naming the file and the problem (not JSON, no markup, no points,
-// a non-numeric or non-finite position, an unknown unit).
-PLANNER_API Markups readMarkups(const std::string& path);
-PLANNER_API Markups parseMarkups(const std::string& jsonText, const std::string& nameForErrors);
-// Writes positions in mm, atomically (temporary file, then rename).
+struct Markups {
+    std::string name;                  // the markup's name ("" when it has none)
+    std::string type = "ClosedCurve";  // or "Fiducial", "Curve", ...
+    std::vector<MarkupPoint> points;
+    std::vector<MarkupMeasurement> measurements;
+    std::vector<std::string> notes;    // what reading left out, a sentence each (undefined points)
+};
+
+// Which markup of a file to read: by name, or by number (1 = the first). Neither given: the
+// only markup, or the only closed curve among several; anything else is ambiguous (an error
+// that lists the markups).
+struct MarkupsChoice {
+    std::string name;
+    int number = 0;
+};
+
+// Throws MarkupsError naming the file and the problem (not JSON, no markup, an ambiguous or
+// unknown choice, no defined points, a non-numeric or non-finite position, an unknown unit).
+// Units: "mm", "um", "cm", "dm", "m", or a coded entry ["mm", "UCUM", "millimeter"]. Points whose
+// positionStatus is "undefined" are skipped, with a note.
+PLANNER_API Markups readMarkups(const std::string& path, const MarkupsChoice& choice = {});
+PLANNER_API Markups parseMarkups(const std::string& jsonText, const std::string& nameForErrors,
+                                 const MarkupsChoice& choice = {});
+// Writes positions in mm in the frame they were read in (see above), with the name, type and
+// measurements, atomically (temporary file, then rename).
 PLANNER_API void writeMarkups(const std::string& path, const Markups& markups);
 PLANNER_API std::string markupsToJson(const Markups& markups);
 
