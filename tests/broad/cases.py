@@ -104,7 +104,8 @@ def site_cases(head, mesh_mm, work, rng, model=None, set_name="sites", tag=""):
 
 # Which cases run on which open copy: all sites on the two that differ most (face only; face with
 # eye and mouth holes), the two cheeks (the open-scan check) on every copy.
-OPEN_PLAN = {"neck-cut": "cheeks", "face": "all", "face-eyes": "cheeks", "face-eyes-mouth": "all"}
+OPEN_PLAN = {"neck-cut": "cheeks", "face": "all", "face-eyes": "cheeks", "face-eyes-mouth": "all", "flipped": "all",
+             "face-flipped": "cheeks"}
 
 
 def open_cases(head, work, site_seed, closed_mm):

@@ -162,6 +162,22 @@ class Outline:
         return np.minimum(d, cap_mm)
 
 
+def _canonical(F):
+    """Each triangle as a tuple starting at its smallest index, its turning sense kept."""
+    k = np.argmin(F, axis=1)
+    idx = (k[:, None] + np.arange(3)[None, :]) % 3
+    return np.take_along_axis(F, idx, axis=1)
+
+
+def as_oriented_as(Fin, Fr):
+    """The input's triangles turned the way the result turns them: a scan read inside out is
+    turned outward by the module, and its volume change is measured against the turned input."""
+    have = set(map(tuple, _canonical(Fr)))
+    same = sum(tuple(t) in have for t in _canonical(Fin))
+    reversed_ = sum(tuple(t) in have for t in _canonical(Fin[:, ::-1]))
+    return Fin[:, ::-1] if reversed_ > same else Fin
+
+
 def measure(case, inp_mm, outline, out_dir):
     """Measurements of a successful case (the export exists)."""
     s = case["mm_per_unit"]
@@ -169,6 +185,7 @@ def measure(case, inp_mm, outline, out_dir):
     Vr = np.asarray(res.vertices, float) * s
     Fr = np.asarray(res.faces, np.int64)
     Vin, Fin = np.asarray(inp_mm.vertices), np.asarray(inp_mm.faces)
+    Fin = as_oriented_as(Fin, Fr)
     nV = len(Vin)
     m = {}
     ref = Vin.min(0)  # any fixed point, the same for both

@@ -5,14 +5,21 @@ import trimesh
 
 from sites import HOLES, LANDMARKS
 
-VARIANTS = ("neck-cut", "face", "face-eyes", "face-eyes-mouth")
+VARIANTS = ("neck-cut", "face", "face-eyes", "face-eyes-mouth", "flipped", "face-flipped")
 
 
 def open_variant(mesh_file_units: trimesh.Trimesh, head: str, variant: str, mm_per_unit: float):
     """mesh in the file's unit -> the open copy (file unit). neck-cut: below the neck plane removed;
-    face: also the back of the head (and the ears); face-eyes: + holes at both eyes; + mouth."""
+    face: also the back of the head (and the ears); face-eyes: + holes at both eyes; + mouth.
+    flipped: the closed head with every triangle turned the other way (inside out);
+    face-flipped: the face so turned (an open scan facing inward)."""
     h = HOLES[head]
     c = mesh_file_units.triangles_center
+    if variant == "flipped":
+        return trimesh.Trimesh(mesh_file_units.vertices, mesh_file_units.faces[:, ::-1], process=False)
+    if variant == "face-flipped":
+        face = open_variant(mesh_file_units, head, "face", mm_per_unit)
+        return trimesh.Trimesh(face.vertices, face.faces[:, ::-1], process=False)
     drop = c[:, 1] < h["neck_max_y"]
     if variant != "neck-cut":
         drop |= c[:, 2] < h["face_min_z"]
