@@ -1,2 +1,3 @@
 add_subdirectory(fat-grafting)
 add_subdirectory(physics-scenarios)
+add_subdirectory(compare)

@@ -1,0 +1,395 @@
+#include "logic/compare_logic.h"
+
+#include <cstdio>
+
+#include "logic/cli_plan.h"
+#include "logic/error_boundary.h"
+#include "logic/export_files.h"
+#include "planner/geometry/markups.h"
+
+namespace planner::compare {
+namespace {
+
+constexpr double kDmPerMm = 0.01;
+constexpr int kExitNotConverged = 3;
+constexpr int kExitInternal = 4;
+
+Json cmd(const char* name, const char* description, Json args = Json::object()) {
+    return Json{{"name", name}, {"description", description}, {"args", std::move(args)}};
+}
+
+std::string stringArg(const Json& args, const char* key) {
+    if (!args.contains(key) || !args[key].is_string() || args[key].get<std::string>().empty())
+        throw UserError(std::string("\"") + key + "\" is required (a string)");
+    return args[key].get<std::string>();
+}
+
+bool forceArg(const Json& args) {
+    if (!args.contains("force")) return false;
+    if (!args["force"].is_boolean()) throw UserError("\"force\" must be true or false");
+    return args["force"].get<bool>();
+}
+
+Vec3 positionOf(const Json& p) {
+    if (!p.is_array() || p.size() != 3) throw UserError("a position must be [x, y, z] in decimetres");
+    Vec3 v;
+    for (int k = 0; k < 3; ++k) {
+        if (!p[k].is_number()) throw UserError("a position must be three numbers");
+        v[k] = p[k].get<double>();
+    }
+    if (!v.allFinite()) throw UserError("a position must be three finite numbers");
+    return v;
+}
+
+Json pointsJson(const std::vector<Vec3>& points) {
+    Json out = Json::array();
+    for (const Vec3& p : points) out.push_back({p.x(), p.y(), p.z()});
+    return out;
+}
+
+std::vector<Vec3> readPointsMm(const std::string& path) {
+    std::vector<Vec3> out;
+    for (const auto& p : geometry::readMarkups(path).points) out.push_back(p.positionMm * kDmPerMm);
+    return out;
+}
+
+}  // namespace
+
+CompareLogic::CompareLogic(LogicHost& host) : host_(host) {}
+
+CompareLogic::~CompareLogic() {
+    worker_.stopAndJoin();
+    alive_.reset();
+}
+
+Json CompareLogic::commands() const {
+    return Json::array({
+        cmd("state", "everything the panel needs to redraw: {step, busy, a, b, outline, landmarks_a, landmarks_b, "
+                     "parameters, progress, report, result_model_id, error}"),
+        cmd("cli.plan", "the script planner-cli runs for `planner-cli run compare --flags`",
+            {{"flags", "{a, b, mirror, units, scale, markers, align, landmarks-a, landmarks-b, injected-cm3, "
+                       "keep-fraction, exclude-margin-mm, range-mm, max-iterations, out, force} as strings"}}),
+        cmd("models.list", "step 1: the models of the store [{id, name, vertex_count, triangle_count}]"),
+        cmd("select", "step 1: the reference model A (pre-op) and the compared model B (post-op; omit it to mirror A)",
+            {{"a", "model id"}, {"b", "model id, optional"}}),
+        cmd("markers.add", "step 2: add an outline marker on A (a pick)", {{"position", "[x,y,z] dm"}}),
+        cmd("markers.set", "step 2: replace the outline markers", {{"positions", "[[x,y,z] dm, ...]"}}),
+        cmd("markers.load", "step 2: the outline from a 3D Slicer .mrk.json (mm, A's file frame)", {{"path", "file"}}),
+        cmd("markers.clear", "step 2: no outline (compare everywhere)"),
+        cmd("landmarks.set", "step 2: landmark pairs for the alignment", {{"model", "a|b"}, {"positions", "[[x,y,z] dm, ...]"}}),
+        cmd("landmarks.load", "step 2: landmarks from a .mrk.json (mm, that model's file frame)", {{"model", "a|b"}, {"path", "file"}}),
+        cmd("params.get", "step 3: the parameters"),
+        cmd("params.set", "step 3: set parameters (any subset)", parameterSchema()),
+        cmd("compare.start", "leave step 3: the worker aligns and measures; events progress, completed or error"),
+        cmd("compare.cancel", "interrupt the computation; returns at once, nothing is kept"),
+        cmd("step.go", "show another step (one that is enabled)", {{"step", "1..4"}}),
+        cmd("result", "step 4: the report (distances in mm, volumes in cm³, alignment residuals)"),
+        cmd("export", "step 4: write compared.ply (distance as vertex quality), distances.csv, report.json, "
+                      "export-manifest.json", {{"out", "folder"}, {"force", "optional boolean"}}),
+        cmd("export.check", "what export would refuse, checked before any work", {{"out", "folder"}, {"force", "optional boolean"}}),
+    });
+}
+
+Json CompareLogic::call(const std::string& method, const Json& argsIn) {
+    const Json args = argsIn.is_object() ? argsIn : Json::object();
+    try {
+        if (method == "state") return stateJson();
+        if (method == "cli.plan") return cliPlan(args.contains("flags") ? args["flags"] : Json::object());
+        if (method == "models.list") {
+            Json out = Json::array();
+            for (const auto& m : host_.listModels())
+                out.push_back({{"id", m.id}, {"name", m.name}, {"vertex_count", m.vertexCount}, {"triangle_count", m.triangleCount}});
+            return out;
+        }
+        if (method == "select") return select(args);
+        if (method.rfind("markers.", 0) == 0 || method.rfind("landmarks.", 0) == 0) return pointsCommand(method, args);
+        if (method == "params.get") return toJson(params_);
+        if (method == "params.set") {
+            requireIdle("change the parameters");
+            params_ = applyParameters(params_, args);
+            dropResult();
+            postState();
+            return toJson(params_);
+        }
+        if (method == "compare.start") return start();
+        if (method == "compare.cancel") return cancel();
+        if (method == "step.go") {
+            requireIdle("change the step");
+            if (!args.contains("step") || !args["step"].is_number_integer()) throw UserError("\"step\" must be 1..4");
+            const int s = args["step"].get<int>();
+            const int max = !a_ ? 1 : !result_ ? 3 : 4;
+            if (s < 1 || s > max) throw UserError("step " + std::to_string(s) + " is not available yet");
+            step_ = s;
+            postPickMode();
+            postState();
+            return stateJson();
+        }
+        if (method == "result") {
+            if (!result_) throw UserError("there is no result yet: run the comparison (step 3) first");
+            return Json{{"report", result_->report}, {"result_model_id", resultModelId_}};
+        }
+        if (method == "export") return exportResult(args);
+        if (method == "export.check") return checkExportTarget(stringArg(args, "out"), forceArg(args));
+    } catch (const UserError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw UserError(userMessageFor(e, "compare " + method, [this](const std::string& d) { host_.logError(d); }));
+    } catch (...) {
+        host_.logError("internal error in compare " + method + ": an unknown exception");
+        throw UserError("internal error in compare " + method + " (the details are in the log)");
+    }
+    throw UserError("unknown command \"" + method + "\" (see the module's commands)");
+}
+
+Json CompareLogic::stateJson() const {
+    auto model = [](const std::optional<Picked>& m) { return m ? Json{{"id", m->id}, {"name", m->name}} : Json(nullptr); };
+    Json enabled = Json::array();
+    const int max = !a_ ? 1 : !result_ ? 3 : 4;
+    for (int k = 1; k <= 4; ++k) enabled.push_back(!busy_ && k <= max);
+    Json out{{"step", step_},
+             {"steps_enabled", enabled},
+             {"busy", busy_},
+             {"a", model(a_)},
+             {"b", model(b_)},
+             {"outline", pointsJson(outline_)},
+             {"landmarks_a", pointsJson(landmarksA_)},
+             {"landmarks_b", pointsJson(landmarksB_)},
+             {"parameters", toJson(params_)},
+             {"report", result_ ? result_->report : Json(nullptr)},
+             {"result_model_id", resultModelId_.empty() ? Json(nullptr) : Json(resultModelId_)},
+             {"error", lastError_.empty() ? Json(nullptr) : Json(lastError_)}};
+    std::lock_guard<std::mutex> lock(jobMutex_);
+    out["progress"] = busy_ ? progress_ : Json(nullptr);
+    return out;
+}
+
+void CompareLogic::postState() {
+    Json event = stateJson();
+    event["type"] = "state";
+    host_.postEvent(event);
+}
+
+void CompareLogic::postOverlay() {
+    if (!a_) return;
+    host_.postEvent({{"type", "view.overlay"}, {"model_id", a_->id}, {"points", pointsJson(outline_)}, {"polyline", pointsJson(outline_)}});
+}
+
+void CompareLogic::postPickMode() {
+    // Clicks place outline markers on A only on step 2 while idle; elsewhere a drag rotates the view.
+    const std::string want = (!busy_ && step_ == 2 && a_) ? a_->id : std::string();
+    if (want == pickModelId_) return;
+    pickModelId_ = want;
+    if (want.empty()) host_.postEvent({{"type", "view.pick"}, {"command", nullptr}});
+    else host_.postEvent({{"type", "view.pick"}, {"model_id", want}, {"command", "markers.add"}});
+}
+
+void CompareLogic::requireIdle(const char* what) const {
+    if (busy_) throw UserError(std::string("cannot ") + what + " while the comparison is running: cancel it first");
+}
+
+void CompareLogic::dropResult() {
+    result_.reset();
+    resultModelId_.clear();
+    if (step_ > 3) step_ = 3;
+}
+
+Json CompareLogic::select(const Json& args) {
+    requireIdle("choose the models");
+    auto find = [&](const std::string& id) {
+        for (const auto& m : host_.listModels())
+            if (m.id == id) {
+                if (m.triangleCount == 0) throw UserError("the model \"" + m.name + "\" has no triangles");
+                return Picked{m.id, m.name, m.metadata.is_object() ? m.metadata : Json::object()};
+            }
+        throw UserError("there is no model \"" + id + "\"");
+    };
+    const Picked a = find(stringArg(args, "a"));
+    std::optional<Picked> b;
+    if (args.contains("b") && !args["b"].is_null()) {
+        b = find(stringArg(args, "b"));
+        if (b->id == a.id) throw UserError("choose two different models (or leave the second out to mirror the first)");
+    }
+    if (!a_ || a_->id != a.id) outline_.clear();
+    a_ = a;
+    b_ = b;
+    dropResult();
+    lastError_.clear();
+    step_ = 2;
+    postOverlay();
+    postPickMode();
+    postState();
+    return stateJson();
+}
+
+Json CompareLogic::pointsCommand(const std::string& method, const Json& args) {
+    requireIdle("edit the points");
+    if (!a_) throw UserError("choose the models first (step 1)");
+    auto listOf = [&]() -> std::vector<Vec3>& {
+        const std::string which = stringArg(args, "model");
+        if (which == "a") return landmarksA_;
+        if (which == "b") return landmarksB_;
+        throw UserError("\"model\" must be \"a\" or \"b\"");
+    };
+    auto positions = [&]() {
+        if (!args.contains("positions") || !args["positions"].is_array()) throw UserError("\"positions\" must be a list of [x, y, z] (dm)");
+        std::vector<Vec3> out;
+        for (const Json& p : args["positions"]) out.push_back(positionOf(p));
+        return out;
+    };
+    if (method == "markers.add") outline_.push_back(positionOf(args.value("position", Json())));
+    else if (method == "markers.set") outline_ = positions();
+    else if (method == "markers.load") outline_ = readPointsMm(stringArg(args, "path"));
+    else if (method == "markers.clear") outline_.clear();
+    else if (method == "landmarks.set") listOf() = positions();
+    else if (method == "landmarks.load") listOf() = readPointsMm(stringArg(args, "path"));
+    else throw UserError("unknown command \"" + method + "\"");
+    dropResult();
+    postOverlay();
+    postState();
+    return Json{{"outline", pointsJson(outline_)}, {"landmarks_a", pointsJson(landmarksA_)}, {"landmarks_b", pointsJson(landmarksB_)}};
+}
+
+Json CompareLogic::start() {
+    requireIdle("start another comparison");
+    if (!a_) throw UserError("choose the models first (step 1)");
+    if (!b_ && !params_.mirror) throw UserError("choose a second model, or turn on mirroring to compare the first with its mirror image");
+    CompareInput in;
+    const auto a = host_.getModel(a_->id);
+    if (!a) throw UserError("the model \"" + a_->name + "\" is no longer in the store");
+    in.aDm = a->mesh;
+    if (!params_.mirror) {
+        if (!b_) throw UserError("choose a second model");
+        const auto b = host_.getModel(b_->id);
+        if (!b) throw UserError("the model \"" + b_->name + "\" is no longer in the store");
+        in.bDm = b->mesh;
+    }
+    in.outlineDm = outline_;
+    in.landmarksADm = landmarksA_;
+    in.landmarksBDm = landmarksB_;
+    in.align = params_.align;
+    in.mirror = params_.mirror;
+    in.keepFraction = params_.keepFraction;
+    in.excludeMarginMm = params_.excludeMarginMm;
+    in.maxIterations = params_.maxIterations;
+    in.injectedCm3 = params_.injectedCm3;
+    in.rangeMm = params_.rangeMm;
+    if (in.injectedCm3 > 0 && in.outlineDm.empty())
+        throw UserError("the retention needs the graft's outline: place markers on the first model (step 2)");
+    dropResult();
+    lastError_.clear();
+    {
+        std::lock_guard<std::mutex> lock(jobMutex_);
+        outcome_ = Outcome{};
+        progress_ = Json{{"stage", "starting"}, {"fraction", 0.0}};
+    }
+    busy_ = true;
+    postPickMode();
+    try {
+        worker_.start([this, in = std::move(in)](const std::atomic<bool>& cancelFlag) {
+            Outcome o;
+            try {
+                auto progress = [this](const std::string& stage, double fraction) {
+                    const Json p{{"stage", stage}, {"fraction", fraction}};
+                    {
+                        std::lock_guard<std::mutex> lock(jobMutex_);
+                        progress_ = p;
+                    }
+                    Json event = p;
+                    event["type"] = "progress";
+                    host_.postEvent(event);
+                };
+                o.result = std::make_shared<CompareResult>(runCompare(in, cancelFlag, progress));
+            } catch (const Cancelled&) {
+                o.cancelled = true;
+            } catch (const std::exception& e) {
+                o.error = userMessageFor(e, "the comparison", [this](const std::string& d) { host_.logError(d); });
+            }
+            finishJob(std::move(o));
+        });
+    } catch (...) {
+        busy_ = false;
+        throw;
+    }
+    postState();
+    return stateJson();
+}
+
+Json CompareLogic::cancel() {
+    if (!busy_) throw UserError("nothing is running");
+    worker_.requestCancel();
+    return Json{{"cancelling", true}};
+}
+
+void CompareLogic::finishJob(Outcome outcome) {  // worker thread
+    {
+        std::lock_guard<std::mutex> lock(jobMutex_);
+        outcome_ = std::move(outcome);
+    }
+    std::weak_ptr<int> alive = alive_;
+    host_.runOnMainThread([this, alive]() {
+        if (alive.lock()) onJobFinished();
+    });
+}
+
+void CompareLogic::onJobFinished() {  // main thread
+    Outcome o;
+    {
+        std::lock_guard<std::mutex> lock(jobMutex_);
+        o = std::move(outcome_);
+        outcome_ = Outcome{};
+        progress_ = nullptr;
+    }
+    busy_ = false;
+    if (o.cancelled || worker_.cancelRequested()) {
+        host_.postEvent({{"type", "cancelled"}});
+    } else if (!o.error.empty() || !o.result) {
+        lastError_ = o.error.empty() ? "the comparison failed" : o.error;
+        Json event{{"type", "error"}, {"message", lastError_}};
+        if (lastError_.rfind("internal error", 0) == 0) event["exit_code"] = kExitInternal;
+        host_.postEvent(event);
+    } else {
+        try {
+            const std::string name = (b_ ? b_->name : a_->name + " mirrored") + " compared to " + a_->name;
+            Json meta = Json::object();
+            if (a_->metadata.contains("source")) meta["source"] = a_->metadata["source"];
+            meta["compare"] = Json{{"a", a_->id}, {"b", b_ ? Json(b_->id) : Json(nullptr)}, {"mirror", params_.mirror}};
+            resultModelId_ = host_.addModel(name, o.result->bAlignedDm, meta);
+            result_ = o.result;
+            step_ = 4;
+            host_.postEvent({{"type", "completed"}, {"result_model_id", resultModelId_}, {"report", result_->report}});
+            const Json range = result_->report["distance"]["colour_range_mm"];
+            host_.postEvent({{"type", "view.show"},
+                             {"model_ids", {a_->id, resultModelId_}},
+                             {"compare", true},
+                             {"scalars", {{"model_id", resultModelId_}, {"name", "signed_distance_mm"},
+                                          {"values", result_->distanceMm}, {"colormap", "diverging"}, {"range", range}}}});
+            if (params_.mirror && result_->report.contains("deficit_cm3")) {
+                // Handed to whoever listens (a fat-grafting panel, a script): the volume to graft.
+                host_.postEvent({{"type", "volume.suggested"}, {"for_module", "fat-grafting"},
+                                 {"model_id", a_->id}, {"outline", pointsJson(outline_)},
+                                 {"volume_cm3", result_->report["deficit_cm3"]}});
+            }
+        } catch (const std::exception& e) {
+            lastError_ = std::string("the result could not be stored: ") + e.what();
+            host_.postEvent({{"type", "error"}, {"message", lastError_}});
+        }
+    }
+    postPickMode();
+    postState();
+}
+
+Json CompareLogic::exportResult(const Json& args) {
+    requireIdle("export");
+    if (!result_) throw UserError("there is no result to export: run the comparison first");
+    ExportData data{result_->bAlignedDm, result_->distanceMm, result_->covered, result_->inside, result_->report,
+                    a_ ? a_->metadata.value("source", Json()) : Json()};
+    Json written = writeExport(stringArg(args, "out"), data, forceArg(args));
+    written["report"] = result_->report;
+    if (!result_->converged) {
+        written["exit_code"] = kExitNotConverged;
+        written["exit_reason"] = "the alignment did not converge within its iterations (the export is written; report.json says \"converged\": false)";
+    }
+    return written;
+}
+
+}  // namespace planner::compare

@@ -1,0 +1,21 @@
+#include "logic/error_boundary.h"
+
+#include <new>
+#include <stdexcept>
+
+namespace planner::compare {
+
+std::string userMessageFor(const std::exception& e, const std::string& where,
+                           const std::function<void(const std::string&)>& logDetail) {
+    // std::range_error/overflow_error are runtime_errors, but only the standard library throws them.
+    const bool ours = (dynamic_cast<const std::runtime_error*>(&e) != nullptr &&
+                       dynamic_cast<const std::range_error*>(&e) == nullptr &&
+                       dynamic_cast<const std::overflow_error*>(&e) == nullptr) ||
+                      dynamic_cast<const std::invalid_argument*>(&e) != nullptr;
+    if (ours) return e.what();
+    const bool memory = dynamic_cast<const std::bad_alloc*>(&e) != nullptr;
+    if (logDetail) logDetail("internal error in " + where + ": " + e.what());
+    return "internal error in " + where + (memory ? ": out of memory" : "") + " (the details are in the log)";
+}
+
+}  // namespace planner::compare

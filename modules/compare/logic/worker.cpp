@@ -1,0 +1,28 @@
+#include "logic/worker.h"
+
+
+namespace planner::compare {
+
+Worker::~Worker() { stopAndJoin(); }
+
+void Worker::start(Job job) {
+    // The previous job has reported its end: its thread is at most returning.
+    if (thread_.joinable()) thread_.join();
+    cancel_.store(false);
+    busy_.store(true);
+    thread_ = std::thread([this, job = std::move(job)]() {
+        try {
+            job(cancel_);
+        } catch (...) {
+            // A job reports its own failures; nothing may escape a thread.
+        }
+        busy_.store(false);
+    });
+}
+
+void Worker::stopAndJoin() {
+    cancel_.store(true);
+    if (thread_.joinable()) thread_.join();
+}
+
+}  // namespace planner::compare

@@ -1,0 +1,22 @@
+# compare_tests: the job on synthetic truth, the logic driven directly (fake host), the CLI plan
+# and the export. The headless run and the independent check in Python run planner-cli.
+file(GLOB COMPARE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(compare_tests ${COMPARE_TEST_SOURCES})
+target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common/geometry)
+target_link_libraries(compare_tests PRIVATE compare_logic planner_test_support GTest::gtest GTest::gtest_main)
+target_compile_options(compare_tests PRIVATE ${PLANNER_WARNINGS})
+target_compile_definitions(compare_tests PRIVATE
+  PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLANNER_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The whole pipeline headless, and its numbers checked by an independent implementation (trimesh).
+if(TARGET planner-cli)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME compare_cli_independent_check
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/independent_check.py
+                     --cli $<TARGET_FILE:planner-cli> --source ${PROJECT_SOURCE_DIR}
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/independent-check)
+    set_tests_properties(compare_cli_independent_check PROPERTIES TIMEOUT 300)
+  endif()
+endif()

@@ -1,0 +1,143 @@
+// The comparison end to end on synthetic truth (bump_scene.h): the phantom and a copy with a
+// known bump, moved by a known rigid motion, remeshed, cropped open, mirrored.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+
+#include "bump_scene.h"
+#include "logic/compare_job.h"
+#include "planner/geometry/mirror_plane.h"
+#include "planner/geometry/subdivide_midpoint.h"
+
+namespace planner::compare {
+namespace {
+
+constexpr double kDmPerMm = 0.01;
+
+TriMesh toDm(const TriMesh& mm) { return TriMesh{mm.V * kDmPerMm, mm.F}; }
+std::vector<Vec3> toDm(const std::vector<Vec3>& mm) {
+    std::vector<Vec3> out;
+    for (const Vec3& p : mm) out.push_back(p * kDmPerMm);
+    return out;
+}
+
+class CompareJob : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { scene = new test::BumpScene(test::makeBumpScene()); }
+    static void TearDownTestSuite() { delete scene; }
+    static test::BumpScene* scene;
+    std::atomic<bool> cancel{false};
+};
+test::BumpScene* CompareJob::scene = nullptr;
+
+// Aligned B (mm) against the truth (the unmoved bumped copy): RMS over the vertices away from the bump.
+double rmsAwayFromBump(const TriMesh& alignedDm, const TriMesh& truthMm, const test::BumpScene& s) {
+    double sum = 0.0;
+    int n = 0;
+    for (Eigen::Index v = 0; v < truthMm.V.rows(); ++v) {
+        if ((truthMm.V.row(v).transpose() - s.centre).norm() < 1.2 * s.radius) continue;
+        sum += (alignedDm.V.row(v) / kDmPerMm - truthMm.V.row(v)).squaredNorm();
+        ++n;
+    }
+    return std::sqrt(sum / n);
+}
+
+TEST_F(CompareJob, MovedBumpedCopyIsAlignedMeasuredAndItsVolumeFound) {
+    const test::BumpScene& s = *scene;
+    CompareInput in;
+    in.aDm = toDm(s.before);
+    in.bDm = toDm(s.motion.apply(s.after));
+    in.outlineDm = toDm(s.markers);
+    in.injectedCm3 = 2.0 * s.volume / 1000.0;  // half of it retained
+    const CompareResult r = runCompare(in, cancel);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LT(rmsAwayFromBump(r.bAlignedDm, s.after, s), 0.1);
+    EXPECT_LT(r.report["alignment"]["icp_rms_mm"].get<double>(), 0.1);
+    const double volume = r.report["volume_between_cm3"].get<double>() * 1000.0;
+    EXPECT_NEAR(volume, s.volume, 0.01 * s.volume);
+    EXPECT_NEAR(r.report["follow_up"]["retention_percent"].get<double>(), 50.0, 0.5);
+    // The map: B's vertex i moved by height(i) along the normal.
+    double worst = 0.0;
+    for (size_t i = 0; i < r.distanceMm.size(); ++i) worst = std::max(worst, std::abs(r.distanceMm[i] - s.height(static_cast<Eigen::Index>(i))));
+    EXPECT_LT(worst, 0.05);
+    EXPECT_NEAR(r.report["distance"]["inside_outline"]["max_mm"].get<double>(), s.height.maxCoeff(), 0.05);
+    EXPECT_EQ(r.report["distance"]["uncovered_vertices"].get<long long>(), 0);
+    std::cout << "volume " << volume << " mm3 of " << s.volume << "; map error max " << worst << " mm; ICP rms "
+              << r.report["alignment"]["icp_rms_mm"] << " mm, " << r.report["alignment"]["icp_iterations"] << " iterations\n";
+}
+
+TEST_F(CompareJob, RemeshedAndOpenCropsGiveTheSameNumbers) {
+    const test::BumpScene& s = *scene;
+    const TriMesh finer = geometry::subdivideMidpoint(s.after);
+    const TriMesh openB = test::cropMesh(finer, [](const Vec3& x) { return x.z() > 10.0; });
+    const TriMesh openA = test::cropMesh(s.before, [](const Vec3& x) { return x.z() > 0.0; });
+    CompareInput in;
+    in.aDm = toDm(openA);
+    in.bDm = toDm(s.motion.apply(openB));
+    in.outlineDm = toDm(s.markers);
+    const CompareResult r = runCompare(in, cancel);
+    EXPECT_TRUE(r.converged);
+    const double volume = r.report["volume_between_cm3"].get<double>() * 1000.0;
+    EXPECT_NEAR(volume, s.volume, 0.01 * s.volume);
+    // Every vertex of B back where it was before the motion, to 0.1 mm (the crop keeps B's order).
+    double worst = 0.0;
+    for (Eigen::Index v = 0; v < openB.V.rows(); ++v) {
+        if ((openB.V.row(v).transpose() - s.centre).norm() < 1.2 * s.radius) continue;
+        worst = std::max(worst, (r.bAlignedDm.V.row(v) / kDmPerMm - openB.V.row(v)).norm());
+    }
+    EXPECT_LT(worst, 0.1);
+    // A's crop is wider than B's: A lies under every vertex of B.
+    EXPECT_EQ(r.report["distance"]["uncovered_vertices"].get<long long>(), 0);
+    // The map: zero away from the bump, the bump's top at its centre.
+    EXPECT_LT(r.report["distance"]["everywhere"]["min_mm"].get<double>(), 0.05);
+    EXPECT_GT(r.report["distance"]["everywhere"]["min_mm"].get<double>(), -0.05);
+    EXPECT_NEAR(r.report["distance"]["everywhere"]["max_mm"].get<double>(), s.height.maxCoeff(), 0.05);
+    std::cout << "open, remeshed: volume " << volume << " mm3 of " << s.volume << "\n";
+}
+
+TEST_F(CompareJob, MirrorFindsTheGraftAsADeficitOnTheOtherSide) {
+    const test::BumpScene& s = *scene;
+    CompareInput in;
+    in.aDm = toDm(s.after);  // grafted left cheek; the right one lacks it
+    in.mirror = true;
+    std::vector<Vec3> right;
+    for (const Vec3& m : s.markers) right.push_back(geometry::Plane{Vec3::UnitX(), 0.0}.reflect(m));
+    in.outlineDm = toDm(right);
+    const CompareResult r = runCompare(in, cancel);
+    const double deficit = r.report["deficit_cm3"].get<double>() * 1000.0;
+    EXPECT_NEAR(deficit, s.volume, 0.05 * s.volume);
+    EXPECT_LT(std::abs(r.report["mirror"]["plane_offset_mm"].get<double>()), 0.5);
+    std::cout << "mirror deficit " << deficit << " mm3 of " << s.volume << "\n";
+}
+
+TEST_F(CompareJob, LandmarksAloneAndTheirRefusals) {
+    const test::BumpScene& s = *scene;
+    CompareInput in;
+    in.aDm = toDm(s.before);
+    in.bDm = toDm(s.motion.apply(s.after));
+    in.align = Align::Landmarks;
+    // Four points away from the bump, exactly paired.
+    for (Eigen::Index v : {0, 2000, 5000, 9000}) {
+        const Vec3 p = s.after.V.row(v).transpose();
+        in.landmarksADm.push_back(p * kDmPerMm);
+        in.landmarksBDm.push_back(s.motion.apply(p) * kDmPerMm);
+    }
+    const CompareResult r = runCompare(in, cancel);
+    EXPECT_LT(r.report["alignment"]["landmark_rms_mm"].get<double>(), 1e-6);
+    EXPECT_LT(rmsAwayFromBump(r.bAlignedDm, s.after, s), 1e-6);
+    in.landmarksBDm.pop_back();
+    EXPECT_THROW(runCompare(in, cancel), std::invalid_argument);
+}
+
+TEST_F(CompareJob, CancelStopsAtOnce) {
+    const test::BumpScene& s = *scene;
+    CompareInput in;
+    in.aDm = toDm(s.before);
+    in.bDm = toDm(s.after);
+    cancel = true;
+    EXPECT_THROW(runCompare(in, cancel), Cancelled);
+}
+
+}  // namespace
+}  // namespace planner::compare
