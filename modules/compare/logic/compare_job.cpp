@@ -286,6 +286,18 @@ CompareResult runCompare(const CompareInput& in, const std::atomic<bool>& cancel
     } else if (in.injectedCm3 > 0) {
         throw std::invalid_argument("the retention needs the graft's outline (markers on the first model)");
     }
+    {
+        // Over the whole of A as well: on two closed surfaces it is their volume difference; on
+        // open scans, the solid between them over A (the same convention as inside the outline).
+        stage("volume everywhere", 0.0);
+        check(cancel);
+        geometry::VolumeBetweenOptions vo;
+        vo.maxDistance = 50.0;
+        vo.subdivisions = a.V.rows() < 200000 ? 1 : 0;  // a big scan is fine enough as it is
+        const auto v = geometry::volumeBetweenSurfaces(a, {}, b, vo);
+        report["volume_between_everywhere_cm3"] = v.volume / kMm3PerCm3;
+        report["volume_everywhere_uncovered_samples"] = v.uncovered;
+    }
     report["converged"] = converged;
     report["vertices_b"] = b.V.rows();
     out.bAlignedDm = TriMesh{b.V / kMmPerDm, b.F};

@@ -12,11 +12,20 @@ gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # The whole pipeline headless, and its numbers checked by an independent implementation (trimesh).
 if(TARGET planner-cli)
   find_package(Python3 COMPONENTS Interpreter)
+  set(_compare_py 1)
   if(Python3_Interpreter_FOUND)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, trimesh, rtree"
+                    RESULT_VARIABLE _compare_py OUTPUT_QUIET ERROR_QUIET)
+  endif()
+  if(NOT _compare_py EQUAL 0)
+    message(STATUS "compare: python3 lacks numpy/trimesh/rtree (scripts/install-deps.sh), "
+                   "compare_cli_independent_check not registered")
+  else()
     add_test(NAME compare_cli_independent_check
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/independent_check.py
                      --cli $<TARGET_FILE:planner-cli> --source ${PROJECT_SOURCE_DIR}
                      --work ${CMAKE_CURRENT_BINARY_DIR}/independent-check)
+    # ~9 s on the busy 2-core machine: a fat-grafting run, a compare run, four refused runs, trimesh
     set_tests_properties(compare_cli_independent_check PROPERTIES TIMEOUT 300)
   endif()
 endif()

@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""The compare module's numbers against an independent implementation (trimesh), headless.
+
+A realistic bump: planner-cli's fat-grafting run on the phantom (10 cm3 into the left cheek).
+Its result is moved by a known rigid motion and compared with the phantom by planner-cli's
+compare run. Checked here, without the module's code:
+  - the alignment: the exported surface is back where the fat-grafting result was (RMS over the
+    vertices away from the graft <= 0.1 mm);
+  - the distance map: every exported "quality" (and CSV distance_mm) equals trimesh's signed
+    distance of that vertex to the phantom (trimesh's sign is positive inside: negated) within
+    1e-6 mm, and the PLY and the CSV agree;
+  - the volume: volume_between_everywhere_cm3 equals trimesh's volume difference of the two
+    closed meshes (the injected 10 cm3) within 1 %; the volume inside the outline is positive
+    and smaller than that (the feathering band lies outside the outline);
+  - the usage errors exit with 2 and an unusable --out with 1.
+Usage: independent_check.py --cli PLANNER_CLI --source REPO --work DIR
+"""
+import argparse
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import trimesh
+
+
+def run(cmd, expect=0):
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != expect:
+        sys.exit(f"FAIL: {' '.join(cmd)} exited {p.returncode}, expected {expect}\n{p.stderr[-2000:]}")
+    return p
+
+
+def rotation(axis, degrees):
+    axis = np.asarray(axis, float) / np.linalg.norm(axis)
+    a = np.radians(degrees)
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + np.sin(a) * k + (1 - np.cos(a)) * k @ k
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--cli", required=True)
+    ap.add_argument("--source", required=True)
+    ap.add_argument("--work", required=True)
+    args = ap.parse_args()
+    shutil.rmtree(args.work, ignore_errors=True)
+    os.makedirs(args.work)
+    phantom = os.path.join(args.source, "resources/models/phantom-head.ply")
+    markers = os.path.join(args.source, "resources/models/phantom-left-cheek.mrk.json")
+    fg = os.path.join(args.work, "fat-grafting")
+    run([args.cli, "run", "fat-grafting", "--model", phantom, "--units", "mm", "--markers", markers,
+         "--volume-cm3", "10", "--out", fg])
+    grafted = trimesh.load(os.path.join(fg, "result.ply"), process=False)
+    before = trimesh.load(phantom, process=False)
+
+    # The known motion: 4 degrees about a tilted axis, 5 mm off.
+    R = rotation([0.2, 1.0, 0.3], 4.0)
+    t = np.array([5.0, -2.0, 3.0])
+    moved = grafted.copy()
+    moved.vertices = grafted.vertices @ R.T + t
+    moved_path = os.path.join(args.work, "grafted-moved.ply")
+    moved.export(moved_path)
+
+    out = os.path.join(args.work, "compare")
+    run([args.cli, "run", "compare", "--a", phantom, "--b", moved_path, "--units", "mm", "--markers", markers,
+         "--injected-cm3", "10", "--out", out])
+    report = json.load(open(os.path.join(out, "report.json")))
+    ply = trimesh.load(os.path.join(out, "compared.ply"), process=False)
+    quality = np.asarray(ply.metadata["_ply_raw"]["vertex"]["data"]["quality"], float)
+    rows = list(csv.DictReader(open(os.path.join(out, "distances.csv"))))
+    csv_d = np.array([float(r["distance_mm"]) for r in rows])
+    csv_xyz = np.array([[float(r["x"]), float(r["y"]), float(r["z"])] for r in rows])
+    failures = []
+
+    # Alignment: back where the fat-grafting result was, away from the graft (the moved patch).
+    used = np.unique(grafted.faces)  # the result keeps scan vertices the remeshing took out, unused
+    away = np.zeros(len(grafted.vertices), bool)
+    away[used] = True
+    # Away from the graft: farther than 50 mm from the markers' mean (the patch is ~25 mm across).
+    cheek = np.mean([p["position"] for p in json.load(open(markers))["markups"][0]["controlPoints"]], axis=0)
+    far = np.linalg.norm(grafted.vertices - cheek, axis=1) > 50.0
+    away &= far
+    rms = float(np.sqrt(np.mean(np.sum((ply.vertices[away] - grafted.vertices[away]) ** 2, axis=1))))
+    print(f"alignment: RMS {rms:.2e} mm over {away.sum()} vertices away from the graft "
+          f"(module: icp_rms_mm {report['alignment']['icp_rms_mm']:.2e}, {report['alignment']['icp_iterations']} iterations)")
+    if not rms <= 0.1:
+        failures.append(f"alignment RMS {rms} mm > 0.1")
+
+    # Distance map: trimesh's signed distance (positive inside) of the exported vertices to the phantom.
+    sd = -trimesh.proximity.signed_distance(before, ply.vertices[used])
+    err = float(np.max(np.abs(sd - quality[used])))
+    err_csv = float(np.max(np.abs(csv_d - quality)))
+    xyz = float(np.max(np.abs(csv_xyz - ply.vertices)))
+    print(f"distance map: max |module - trimesh| {err:.2e} mm over {len(used)} vertices "
+          f"(quality is float32: ~1e-6 relative); PLY vs CSV {err_csv:.2e} mm, positions {xyz:.2e} mm")
+    tolerance = 1e-6 * max(1.0, float(np.max(np.abs(sd))))
+    if not err <= max(tolerance, 1e-5):
+        failures.append(f"distance map differs from trimesh by {err} mm")
+    if not err_csv <= 1e-5 or not xyz <= 1e-9:
+        failures.append("PLY and CSV disagree")
+
+    # Volume: the closed meshes' volume difference (trimesh) is the injected volume.
+    truth = (grafted.volume - before.volume) / 1000.0
+    everywhere = report["volume_between_everywhere_cm3"]
+    inside = report["volume_between_cm3"]
+    print(f"volume: trimesh difference {truth:.4f} cm3, module everywhere {everywhere:.4f} cm3 "
+          f"({100 * (everywhere - truth) / truth:+.3f} %), inside the outline {inside:.4f} cm3, "
+          f"retention {report['follow_up']['retention_percent']:.1f} %")
+    if abs(everywhere - truth) > 0.01 * abs(truth):
+        failures.append(f"volume everywhere {everywhere} vs trimesh {truth}")
+    if not 0 < inside < everywhere:
+        failures.append(f"volume inside the outline {inside} not in (0, {everywhere})")
+
+    # Conventions: usage errors exit 2, an unusable --out exits 1 (before any work).
+    run([args.cli, "run", "compare", "--a", phantom, "--out", out + "-x"], expect=2)  # neither --b nor --mirror
+    run([args.cli, "run", "compare", "--a", phantom, "--b", moved_path, "--keep-fraction", "2", "--out", out + "-x"], expect=2)
+    run([args.cli, "run", "compare", "--a", phantom, "--b", moved_path, "--bogus", "1", "--out", out + "-x"], expect=2)
+    open(os.path.join(args.work, "a-file"), "w").write("x")
+    run([args.cli, "run", "compare", "--a", phantom, "--b", moved_path, "--out", os.path.join(args.work, "a-file")], expect=1)
+
+    if failures:
+        sys.exit("FAIL: " + "; ".join(failures))
+    print("OK")
+
+
+if __name__ == "__main__":
+    main()
