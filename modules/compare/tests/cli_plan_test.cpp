@@ -1,0 +1,60 @@
+// `planner-cli run compare --flags` -> the script: strict flags, checked before any work.
+#include <gtest/gtest.h>
+
+#include "logic/cli_plan.h"
+
+namespace planner::compare {
+namespace {
+
+Json steps(const Json& flags) { return cliPlan(flags)["steps"]; }
+
+std::string refusal(const Json& flags) {
+    try {
+        cliPlan(flags);
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(CliPlan, TwoModelsWithAnOutline) {
+    const Json s = steps({{"a", "pre.ply"}, {"b", "post.ply"}, {"units", "mm"}, {"markers", "m.mrk.json"},
+                          {"injected-cm3", "10"}, {"out", "OUT"}});
+    EXPECT_EQ(s.front()["call"], "export.check");  // the folder first
+    EXPECT_EQ(s[1]["load_model"], "pre.ply");
+    EXPECT_EQ(s[2]["load_model"], "post.ply");
+    EXPECT_EQ(s[2]["units"], "mm");
+    EXPECT_EQ(s.back()["call"], "export");
+    bool markers = false;
+    for (const auto& step : s) markers = markers || step.value("call", "") == "markers.load";
+    EXPECT_TRUE(markers);
+}
+
+TEST(CliPlan, MirrorNeedsNoSecondModel) {
+    const Json s = steps({{"a", "face.ply"}, {"mirror", "true"}, {"out", "OUT"}});
+    int loads = 0;
+    for (const auto& step : s) loads += step.contains("load_model");
+    EXPECT_EQ(loads, 1);
+    EXPECT_EQ(s[2]["call"], "select");
+    EXPECT_FALSE(s[2]["args"].contains("b"));
+}
+
+TEST(CliPlan, StrictFlags) {
+    EXPECT_NE(refusal({{"a", "x"}, {"out", "o"}}).find("--b"), std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"mirror", "true"}, {"out", "o"}}).find("--mirror"), std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"colour", "red"}}).find("unknown flag --colour"), std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"keep-fraction", "2"}}).find("--keep-fraction"), std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"max-iterations", "2.5"}}).find("max-iterations"), std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"align", "landmarks"}}).find("--landmarks-a"), std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"landmarks-a", "l"}}).find("--align"), std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"units", "inch"}}).find("--units"), std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"scale", "0x10"}}).find("--scale"), std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"injected-cm3", "5"}}).find("--markers"), std::string::npos);
+    EXPECT_NE(refusal({{"b", "y"}, {"out", "o"}}).find("--a"), std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}}).find("--out"), std::string::npos);
+    EXPECT_EQ(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"align", "landmarks+icp"}, {"landmarks-a", "l"},
+                       {"landmarks-b", "m"}}), "");
+}
+
+}  // namespace
+}  // namespace planner::compare
