@@ -1,6 +1,7 @@
 #include "logic/parameters.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -9,12 +10,18 @@
 namespace planner::compare {
 namespace {
 
+std::string shortNumber(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", x);
+    return text;
+}
+
 double number(const Json& v, const std::string& key, double lo, double hi) {
     if (v.is_string()) return parseDecimal(v.get<std::string>(), key, lo, hi);
     if (!v.is_number()) throw std::invalid_argument(key + " must be a number");
     const double x = v.get<double>();
     if (!std::isfinite(x) || x < lo || x > hi)
-        throw std::invalid_argument(key + " must be between " + std::to_string(lo) + " and " + std::to_string(hi));
+        throw std::invalid_argument(key + " must be between " + shortNumber(lo) + " and " + shortNumber(hi));
     return x;
 }
 

@@ -61,6 +61,22 @@ test('fat-grafting: the real panel loads and reaches its module', async () => {
   }
 });
 
+// The compare module's panel, walked through by modules/compare/tests/panel/walkthrough.js.
+test('compare: the real panel walks through its steps', async () => {
+  const lib = path.join(buildDir, 'bin/modules/libcompare.so');
+  const index = path.join(buildDir, 'bin/modules/compare/web/index.html');
+  if (!fs.existsSync(lib) || !fs.existsSync(index)) throw new Skip('compare module or panel not built');
+  const server = await startPanelServer(buildDir, { module: 'compare', model: phantom, units: 'mm' });
+  const panel = await openPanel(server.url);
+  try {
+    await require(path.join(sourceDir, 'modules/compare/tests/panel/walkthrough.js'))({ panel, server, check });
+    check(panel.errors.length === 0, 'page errors: ' + panel.errors.join('; '));
+  } finally {
+    await panel.close();
+    await server.stop();
+  }
+});
+
 (async () => {
   let failed = 0;
   for (const t of tests) {
