@@ -143,11 +143,28 @@ void ModelView::rebuildModel(const std::string& id) {
             vtk::setPointScalars(a.poly, sc->second.name, sc->second.values);
             const auto [lo, hi] = std::minmax_element(sc->second.values.begin(), sc->second.values.end());
             auto lut = vtkSmartPointer<vtkLookupTable>::New();
-            lut->SetHueRange(0.667, 0.0);  // blue (none) to red (most)
-            const double low = sc->second.values.empty() ? 0.0 : *lo;
-            const double high = sc->second.values.empty() ? 1.0 : std::max(*hi, low + 1e-12);
+            const Scalars& s = sc->second;
+            const double low = s.hasRange ? s.low : s.values.empty() ? 0.0 : *lo;
+            const double high = s.hasRange ? std::max(s.high, low + 1e-12)
+                                           : s.values.empty() ? 1.0 : std::max(*hi, low + 1e-12);
             lut->SetTableRange(low, high);
-            lut->Build();
+            if (s.diverging) {
+                // Moreland's cool-warm ends through a neutral grey: signed distances read at a glance.
+                const int n = 255;
+                lut->SetNumberOfTableValues(n);
+                for (int i = 0; i < n; ++i) {
+                    const double t = static_cast<double>(i) / (n - 1), u = std::abs(2.0 * t - 1.0);
+                    const double end[3] = {t < 0.5 ? 0.23 : 0.71, t < 0.5 ? 0.30 : 0.02, t < 0.5 ? 0.75 : 0.15};
+                    lut->SetTableValue(i, 0.87 + u * (end[0] - 0.87), 0.87 + u * (end[1] - 0.87), 0.87 + u * (end[2] - 0.87), 1.0);
+                }
+                lut->SetBelowRangeColor(0.23, 0.30, 0.75, 1.0);
+                lut->SetAboveRangeColor(0.71, 0.02, 0.15, 1.0);
+                lut->UseBelowRangeColorOn();
+                lut->UseAboveRangeColorOn();
+            } else {
+                lut->SetHueRange(0.667, 0.0);  // blue (none) to red (most)
+                lut->Build();
+            }
             mapper->SetLookupTable(lut);
             mapper->SetScalarRange(low, high);
             mapper->SetScalarModeToUsePointData();
@@ -365,6 +382,14 @@ void ModelView::handleViewEvent(const Json& event) {
             Scalars s;
             s.name = sc.value("name", std::string("value"));
             for (const Json& v : sc["values"]) s.values.push_back(v.is_number() ? v.get<double>() : 0.0);
+            s.diverging = sc.value("colormap", std::string()) == "diverging";
+            const Json range = sc.value("range", Json());
+            if (range.is_array() && range.size() == 2 && range[0].is_number() && range[1].is_number() &&
+                range[0].get<double>() < range[1].get<double>()) {
+                s.hasRange = true;
+                s.low = range[0].get<double>();
+                s.high = range[1].get<double>();
+            }
             scalars_[sc["model_id"].get<std::string>()] = std::move(s);
         }
         for (const auto& [id, s] : previous) if (store_.find(id)) rebuildModel(id);

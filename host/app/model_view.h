@@ -53,6 +53,9 @@ private:
     struct Scalars {
         std::string name;
         std::vector<double> values;
+        bool diverging = false;         // "colormap": "diverging": blue (below 0), grey, red (above)
+        bool hasRange = false;          // "range": [low, high]; else the values' min and max
+        double low = 0.0, high = 1.0;
     };
     struct ModelActors {
         vtkSmartPointer<vtkPolyData> poly;
