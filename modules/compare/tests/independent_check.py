@@ -12,6 +12,10 @@ compare run. Checked here, without the module's code:
   - the volume: volume_between_everywhere_cm3 equals trimesh's volume difference of the two
     closed meshes (the injected 10 cm3) within 1 %; the volume inside the outline is positive
     and smaller than that (the feathering band lies outside the outline);
+  - the mirror: the graft on the left cheek is found as the right cheek's deficit against the
+    mirrored left, inside the mirrored outline, within 5 % of the graft's own volume inside the
+    left outline (the phantom is symmetric; on the shared head scan, where present, the deficit of
+    the scan without the graft, its natural asymmetry, is subtracted);
   - the usage errors exit with 2 and an unusable --out with 1.
 Usage: independent_check.py --cli PLANNER_CLI --source REPO --work DIR
 """
@@ -114,6 +118,48 @@ def main():
         failures.append(f"volume everywhere {everywhere} vs trimesh {truth}")
     if not 0 < inside < everywhere:
         failures.append(f"volume inside the outline {inside} not in (0, {everywhere})")
+
+    # Mirror: the left graft is the right cheek's deficit.
+    def mirrored_markers(src, dst, n, d):
+        m = json.load(open(src))
+        for p in m["markups"][0]["controlPoints"]:
+            x = np.array(p["position"], float)
+            p["position"] = list(x - 2 * (np.dot(n, x) - d) * np.asarray(n, float))
+        json.dump(m, open(dst, "w"))
+
+    def mirror_case(name, model, left, load, fg_result):
+        work = os.path.join(args.work, name)
+        os.makedirs(work)
+        plain = os.path.join(work, "plain")
+        run([args.cli, "run", "compare", "--a", model, "--mirror", *load, "--out", plain])
+        plane = json.load(open(os.path.join(plain, "report.json")))["mirror"]
+        right = os.path.join(work, "right.mrk.json")
+        mirrored_markers(left, right, plane["plane_normal"], plane["plane_offset_mm"])
+        deficits = []
+        for which, a in (("before", model), ("grafted", fg_result)):
+            o = os.path.join(work, "mirror-" + which)
+            run([args.cli, "run", "compare", "--a", a, "--mirror", "--markers", right, *load, "--out", o])
+            deficits.append(json.load(open(os.path.join(o, "report.json")))["deficit_cm3"])
+        g = os.path.join(work, "graft")
+        run([args.cli, "run", "compare", "--a", model, "--b", fg_result, "--align", "none", "--markers", left, *load, "--out", g])
+        graft = json.load(open(os.path.join(g, "report.json")))["volume_between_cm3"]
+        found = deficits[1] - deficits[0]
+        print(f"mirror ({name}): deficit {deficits[1]:.4f} cm3 - natural asymmetry {deficits[0]:.4f} = {found:.4f} cm3; "
+              f"the graft inside the left outline {graft:.4f} cm3 ({100 * (found - graft) / graft:+.2f} %)")
+        if abs(found - graft) > 0.05 * abs(graft):
+            failures.append(f"mirror ({name}): {found} vs {graft}")
+
+    mirror_case("mirror-phantom", phantom, markers, ["--units", "mm"], os.path.join(fg, "result.ply"))
+    head = os.path.join(args.source, "..", "shared", "models", "lee-perry-smith-head.ply")
+    if os.path.exists(head):
+        head_markers = os.path.join(args.source, "tests/fixtures/head-left-cheek.mrk.json")
+        load = ["--units", "dm", "--scale", "0.5"]
+        head_fg = os.path.join(args.work, "fat-grafting-head")
+        run([args.cli, "run", "fat-grafting", "--model", head, *load, "--markers", head_markers, "--volume-cm3", "10",
+             "--out", head_fg])
+        mirror_case("mirror-head", head, head_markers, load, os.path.join(head_fg, "result.ply"))
+    else:
+        print("mirror (shared head): skipped, ../shared/models/lee-perry-smith-head.ply is absent")
 
     # Conventions: usage errors exit 2, an unusable --out exits 1 (before any work).
     run([args.cli, "run", "compare", "--a", phantom, "--out", out + "-x"], expect=2)  # neither --b nor --mirror
