@@ -138,6 +138,25 @@ TEST_F(BumpedPhantom, DistanceMapIsTheBumpHeight) {
     }
 }
 
+TEST_F(BumpedPhantom, DistanceMapOnAnOpenCrop) {
+    const test::BumpScene& s = *scene;
+    const TriMesh openA = test::cropMesh(s.before, [](const Vec3& x) { return x.z() > 0.0; });
+    const SignedDistances d = signedDistanceToSurface(s.after.V, openA);
+    double worst = 0.0;
+    int covered = 0, uncoveredBehind = 0;
+    for (Eigen::Index v = 0; v < s.after.V.rows(); ++v) {
+        if (!d.covered[static_cast<size_t>(v)]) {
+            uncoveredBehind += s.after.V(v, 2) < 0.0;
+            continue;
+        }
+        ++covered;
+        if (s.after.V(v, 2) > 5.0) worst = std::max(worst, std::abs(d.distance(v) - s.height(v)));
+    }
+    EXPECT_LT(worst, 0.05);
+    EXPECT_GT(covered, 4000);
+    EXPECT_GT(uncoveredBehind, 3000);  // the back of the head lies beside the face-only crop
+}
+
 TEST_F(BumpedPhantom, VolumeBetweenInsideTheOutline) {
     const test::BumpScene& s = *scene;
     const Region region = outlineRegion(s.before, s.markers);
