@@ -87,6 +87,10 @@ Json CompareLogic::commands() const {
         cmd("export", "step 4: write compared.ply (distance as vertex quality), distances.csv, report.json, "
                       "export-manifest.json", {{"out", "folder"}, {"force", "optional boolean"}}),
         cmd("export.check", "what export would refuse, checked before any work", {{"out", "folder"}, {"force", "optional boolean"}}),
+        cmd("session.save", "what a saved session needs to continue: the models, the outline, the landmarks, the parameters"),
+        cmd("session.load", "continue a saved session (the output of session.save); the comparison is run again by the user",
+            {{"version", "1"}, {"a", "model id"}, {"b", "model id or null"}, {"outline", "[[x,y,z] dm]"},
+             {"landmarks_a", "[[x,y,z] dm]"}, {"landmarks_b", "[[x,y,z] dm]"}, {"parameters", "object"}}),
     });
 }
 
@@ -129,6 +133,8 @@ Json CompareLogic::call(const std::string& method, const Json& argsIn) {
             return Json{{"report", result_->report}, {"result_model_id", resultModelId_}};
         }
         if (method == "export") return exportResult(args);
+        if (method == "session.save") return saveSession();
+        if (method == "session.load") return loadSession(args);
         if (method == "export.check") return checkExportTarget(stringArg(args, "out"), forceArg(args));
     } catch (const UserError&) {
         throw;
@@ -376,6 +382,43 @@ void CompareLogic::onJobFinished() {  // main thread
     }
     postPickMode();
     postState();
+}
+
+Json CompareLogic::saveSession() const {
+    return Json{{"version", 1},
+                {"a", a_ ? Json(a_->id) : Json(nullptr)},
+                {"b", b_ ? Json(b_->id) : Json(nullptr)},
+                {"outline", pointsJson(outline_)},
+                {"landmarks_a", pointsJson(landmarksA_)},
+                {"landmarks_b", pointsJson(landmarksB_)},
+                {"parameters", toJson(params_)}};
+}
+
+Json CompareLogic::loadSession(const Json& args) {
+    requireIdle("load a session");
+    if (args.value("version", 0) != 1) throw UserError("this compare session has another format version (1 is read)");
+    auto points = [&](const char* key) {
+        std::vector<Vec3> out;
+        const Json list = args.value(key, Json::array());
+        if (!list.is_array()) throw UserError(std::string("the session's \"") + key + "\" is not a list of positions");
+        for (const Json& p : list) out.push_back(positionOf(p));
+        return out;
+    };
+    // Everything is checked before anything changes.
+    const Parameters params = applyParameters(Parameters{}, args.value("parameters", Json::object()));
+    std::vector<Vec3> outline = points("outline"), la = points("landmarks_a"), lb = points("landmarks_b");
+    if (args.value("a", Json()).is_string()) {
+        Json select{{"a", args["a"]}};
+        if (args.value("b", Json()).is_string()) select["b"] = args["b"];
+        this->select(select);
+    }
+    params_ = params;
+    outline_ = std::move(outline);
+    landmarksA_ = std::move(la);
+    landmarksB_ = std::move(lb);
+    postOverlay();
+    postState();
+    return stateJson();
 }
 
 Json CompareLogic::exportResult(const Json& args) {

@@ -55,6 +55,8 @@ private:
     Json start();
     Json cancel();
     Json exportResult(const Json& args);
+    Json saveSession() const;
+    Json loadSession(const Json& args);
     void requireIdle(const char* what) const;
     void finishJob(Outcome outcome);  // worker thread
     void onJobFinished();             // main thread

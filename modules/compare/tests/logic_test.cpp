@@ -117,6 +117,22 @@ TEST_F(Logic, ReadableRefusals) {
     ASSERT_TRUE(host.waitIdle(logic));
 }
 
+TEST_F(Logic, SessionRoundTrip) {
+    logic.call("select", {{"a", a}, {"b", b}});
+    logic.call("markers.set", {{"positions", pointsDm(scene->markers)}});
+    logic.call("params.set", {{"keep_fraction", 0.8}, {"align", "none"}});
+    const Json saved = logic.call("session.save", {});
+    CompareLogic other(host);
+    other.call("session.load", saved);
+    EXPECT_EQ(other.call("session.save", {}), saved);
+    Json bad = saved;
+    bad["parameters"]["keep_fraction"] = 7;
+    EXPECT_THROW(other.call("session.load", bad), UserError);
+    bad = saved;
+    bad["version"] = 2;
+    EXPECT_THROW(other.call("session.load", bad), UserError);
+}
+
 TEST_F(Logic, ExportWritesThePlyCsvReportAndManifest) {
     namespace fs = std::filesystem;
     logic.call("select", {{"a", a}, {"b", b}});
