@@ -17,7 +17,7 @@ std::string refusal(const Json& flags) {
     return "";
 }
 
-TEST(CliPlan, TwoModelsWithAnOutline) {
+TEST(CompareCliPlan, TwoModelsWithAnOutline) {
     const Json s = steps({{"a", "pre.ply"}, {"b", "post.ply"}, {"units", "mm"}, {"markers", "m.mrk.json"},
                           {"injected-cm3", "10"}, {"out", "OUT"}});
     EXPECT_EQ(s.front()["call"], "export.check");  // the folder first
@@ -30,7 +30,7 @@ TEST(CliPlan, TwoModelsWithAnOutline) {
     EXPECT_TRUE(markers);
 }
 
-TEST(CliPlan, MirrorNeedsNoSecondModel) {
+TEST(CompareCliPlan, MirrorNeedsNoSecondModel) {
     const Json s = steps({{"a", "face.ply"}, {"mirror", "true"}, {"out", "OUT"}});
     int loads = 0;
     for (const auto& step : s) loads += step.contains("load_model");
@@ -39,7 +39,7 @@ TEST(CliPlan, MirrorNeedsNoSecondModel) {
     EXPECT_FALSE(s[2]["args"].contains("b"));
 }
 
-TEST(CliPlan, StrictFlags) {
+TEST(CompareCliPlan, StrictFlags) {
     EXPECT_NE(refusal({{"a", "x"}, {"out", "o"}}).find("--b"), std::string::npos);
     EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"mirror", "true"}, {"out", "o"}}).find("--mirror"), std::string::npos);
     EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"colour", "red"}}).find("unknown flag --colour"), std::string::npos);

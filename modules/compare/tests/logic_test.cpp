@@ -19,7 +19,7 @@ Json pointsDm(const std::vector<Vec3>& mm) {
     return out;
 }
 
-class Logic : public ::testing::Test {
+class CompareModuleLogic : public ::testing::Test {
 protected:
     static void SetUpTestSuite() { scene = new planner::test::BumpScene(planner::test::makeBumpScene()); }
     static void TearDownTestSuite() { delete scene; }
@@ -33,9 +33,9 @@ protected:
     CompareLogic logic{host};
     std::string a, b;
 };
-planner::test::BumpScene* Logic::scene = nullptr;
+planner::test::BumpScene* CompareModuleLogic::scene = nullptr;
 
-TEST_F(Logic, StepsToAResultModelWithItsDistances) {
+TEST_F(CompareModuleLogic, StepsToAResultModelWithItsDistances) {
     EXPECT_EQ(logic.call("state", {})["step"], 1);
     EXPECT_THROW(logic.call("compare.start", {}), UserError);  // no models yet
     logic.call("select", {{"a", a}, {"b", b}});
@@ -68,7 +68,7 @@ TEST_F(Logic, StepsToAResultModelWithItsDistances) {
     EXPECT_EQ(host.badEvents_, 0);
 }
 
-TEST_F(Logic, MirrorSuggestsTheDeficitForFatGrafting) {
+TEST_F(CompareModuleLogic, MirrorSuggestsTheDeficitForFatGrafting) {
     std::vector<Vec3> right;
     for (const Vec3& m : scene->markers) right.push_back(Vec3(-m.x(), m.y(), m.z()));
     const std::string grafted = host.add("grafted", TriMesh{scene->after.V * kDmPerMm, scene->after.F});
@@ -84,7 +84,7 @@ TEST_F(Logic, MirrorSuggestsTheDeficitForFatGrafting) {
     ASSERT_TRUE(host.waitIdle(logic));
 }
 
-TEST_F(Logic, CancelReturnsAtOnceAndKeepsNothing) {
+TEST_F(CompareModuleLogic, CancelReturnsAtOnceAndKeepsNothing) {
     logic.call("select", {{"a", a}, {"b", b}});
     const auto models = host.modelCount();
     logic.call("compare.start", {});
@@ -98,7 +98,7 @@ TEST_F(Logic, CancelReturnsAtOnceAndKeepsNothing) {
     EXPECT_THROW(logic.call("compare.cancel", {}), UserError);  // nothing runs
 }
 
-TEST_F(Logic, ReadableRefusals) {
+TEST_F(CompareModuleLogic, ReadableRefusals) {
     EXPECT_THROW(logic.call("select", {{"a", "nope"}}), UserError);
     EXPECT_THROW(logic.call("select", {{"a", a}, {"b", a}}), UserError);
     logic.call("select", {{"a", a}, {"b", b}});
@@ -117,7 +117,7 @@ TEST_F(Logic, ReadableRefusals) {
     ASSERT_TRUE(host.waitIdle(logic));
 }
 
-TEST_F(Logic, SessionRoundTrip) {
+TEST_F(CompareModuleLogic, SessionRoundTrip) {
     logic.call("select", {{"a", a}, {"b", b}});
     logic.call("markers.set", {{"positions", pointsDm(scene->markers)}});
     logic.call("params.set", {{"keep_fraction", 0.8}, {"align", "none"}});
@@ -133,7 +133,7 @@ TEST_F(Logic, SessionRoundTrip) {
     EXPECT_THROW(other.call("session.load", bad), UserError);
 }
 
-TEST_F(Logic, ExportWritesThePlyCsvReportAndManifest) {
+TEST_F(CompareModuleLogic, ExportWritesThePlyCsvReportAndManifest) {
     namespace fs = std::filesystem;
     logic.call("select", {{"a", a}, {"b", b}});
     logic.call("compare.start", {});
