@@ -67,6 +67,30 @@ TEST_F(CompareJob, MovedBumpedCopyIsAlignedMeasuredAndItsVolumeFound) {
               << r.report["alignment"]["icp_rms_mm"] << " mm, " << r.report["alignment"]["icp_iterations"] << " iterations\n";
 }
 
+// The same on the real head scan (skipped where ../shared is absent): an open, irregular scan.
+TEST(CompareJobHeadScan, MovedBumpedCopyIsAlignedMeasuredAndItsVolumeFound) {
+    const auto path = planner::test::sharedHeadScan();
+    if (!path) GTEST_SKIP() << "the shared head scan is not available";
+    const planner::test::BumpScene s = planner::test::makeBumpScene(
+        2.0, 0.85, *path, planner::test::sourceDir() + "/tests/fixtures/head-left-cheek.mrk.json", 50.0);
+    std::atomic<bool> cancel{false};
+    CompareInput in;
+    in.aDm = toDm(s.before);
+    in.bDm = toDm(s.motion.apply(s.after));
+    in.outlineDm = toDm(s.markers);
+    const CompareResult r = runCompare(in, cancel);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LT(rmsAwayFromBump(r.bAlignedDm, s.after, s), 0.1);
+    const double volume = r.report["volume_between_cm3"].get<double>() * 1000.0;
+    EXPECT_NEAR(volume, s.volume, 0.01 * s.volume);
+    double worst = 0.0;
+    for (size_t i = 0; i < r.distanceMm.size(); ++i)
+        if (r.covered[i]) worst = std::max(worst, std::abs(r.distanceMm[i] - s.height(static_cast<Eigen::Index>(i))));
+    EXPECT_LT(worst, 0.05);
+    std::cout << "head scan: volume " << volume << " mm3 of " << s.volume << "; map error max " << worst
+              << " mm; aligned RMS " << rmsAwayFromBump(r.bAlignedDm, s.after, s) << " mm\n";
+}
+
 TEST_F(CompareJob, RemeshedAndOpenCropsGiveTheSameNumbers) {
     const test::BumpScene& s = *scene;
     const TriMesh finer = geometry::subdivideMidpoint(s.after);

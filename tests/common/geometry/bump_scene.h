@@ -7,6 +7,7 @@
 
 #include "planner/geometry/markups.h"
 #include "planner/geometry/pseudo_normals.h"
+#include "planner/geometry/region.h"
 #include "planner/geometry/rigid_transform.h"
 #include "planner/geometry/snap_to_surface.h"
 #include "planner/geometry/volume_between.h"
@@ -21,32 +22,56 @@ struct BumpScene {
     Eigen::VectorXd height;         // #V: the bump's height at each vertex, mm
     std::vector<Vec3> markers;      // the left-cheek markers, mm, on `before`
     Vec3 centre = Vec3::Zero();     // the bump's centre, on the surface
-    double radius = 0.0;            // its support radius, mm (inside the outline)
+    double radius = 0.0;            // its support radius, mm (radiusFraction of the outline's nearest point)
     double volume = 0.0;            // volume between before and after, mm³ (closed-surface truth)
     geometry::RigidTransform motion;  // what the tests apply to `after` to make a second pose
 };
 
 // h(x) = H (1 - r²/R²)², r = |x - centre| < R: smooth (C¹), slopes at most ~1.54 H/R.
-inline BumpScene makeBumpScene(double heightMm = 2.0, double radiusFraction = 0.85) {
+// `meshPath` read with `mmPerUnit` (the phantom: 1; the shared head scan: 50), markers in mm.
+inline BumpScene makeBumpScene(double heightMm = 2.0, double radiusFraction = 0.85, const std::string& meshPath = "",
+                               const std::string& markersPath = "", double mmPerUnit = 1.0) {
     BumpScene s;
-    s.before = readPlyForTests(phantomHead());
-    const auto markups = geometry::readMarkups(sourceDir() + "/resources/models/phantom-left-cheek.mrk.json");
+    s.before = readPlyForTests(meshPath.empty() ? phantomHead() : meshPath);
+    s.before.V *= mmPerUnit;
+    const auto markups = geometry::readMarkups(
+        markersPath.empty() ? sourceDir() + "/resources/models/phantom-left-cheek.mrk.json" : markersPath);
     Vec3 mean = Vec3::Zero();
     std::vector<Vec3> raw;
     for (const auto& p : markups.points) raw.push_back(p.positionMm);
     for (const auto& p : raw) mean += p;
     mean /= static_cast<double>(raw.size());
-    for (const auto& sp : geometry::snapToSurface(s.before, raw, 5.0)) s.markers.push_back(sp.position);
+    const auto snapped = geometry::snapToSurface(s.before, raw, 5.0);
+    for (const auto& sp : snapped) s.markers.push_back(sp.position);
     s.centre = geometry::snapToSurface(s.before, {mean}, 50.0).front().position;
+    // The bump stays inside the outline as the module draws it (the smooth curve's cut).
+    const geometry::Region region = geometry::buildRegion(s.before, snapped, geometry::RegionOptions{});
+    // The moved copy is piecewise linear over the input's triangles: a bumped vertex tilts every
+    // triangle it has, and one the outline cuts would carry the bump past the outline. So only
+    // "deep" vertices move: inside the region, off its border, and so are all their neighbours;
+    // the support ends before the nearest region vertex that is not deep.
+    const Eigen::Index count = s.before.V.rows();
+    std::vector<char> interior(static_cast<size_t>(count), 0), deep(static_cast<size_t>(count), 0);
+    for (const int v : region.vertices)
+        if (v < count) interior[static_cast<size_t>(v)] = 1;
+    for (const int v : region.fixed)
+        if (v < count) interior[static_cast<size_t>(v)] = 0;
+    deep = interior;
+    for (Eigen::Index t = 0; t < s.before.F.rows(); ++t)
+        for (int k = 0; k < 3; ++k)
+            for (int l = 0; l < 3; ++l)
+                if (!interior[static_cast<size_t>(s.before.F(t, l))]) deep[static_cast<size_t>(s.before.F(t, k))] = 0;
     double nearest = 1e300;
-    for (const auto& m : s.markers) nearest = std::min(nearest, (m - s.centre).norm());
+    for (const int v : region.vertices)
+        if (v < count && !deep[static_cast<size_t>(v)]) nearest = std::min(nearest, (s.before.V.row(v).transpose() - s.centre).norm());
     s.radius = radiusFraction * nearest;
     const geometry::PseudoNormals n = geometry::pseudoNormals(s.before);
     s.after = s.before;
     s.height = Eigen::VectorXd::Zero(s.before.V.rows());
+    // Only on the outlined sheet: a ball round the cheek can also reach the nose or an eyelid.
     for (Eigen::Index v = 0; v < s.before.V.rows(); ++v) {
         const double r = (s.before.V.row(v).transpose() - s.centre).norm();
-        if (r >= s.radius) continue;
+        if (r >= s.radius || !deep[static_cast<size_t>(v)]) continue;
         const double q = 1.0 - (r * r) / (s.radius * s.radius);
         s.height(v) = heightMm * q * q;
         s.after.V.row(v) += s.height(v) * n.vertex.row(v);
