@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "bump_scene.h"
 #include "planner/geometry/graft_retention.h"
@@ -126,6 +127,24 @@ TEST_F(BumpedPhantom, IcpAfterRemeshingAndOnAnOpenCrop) {
     // Truth: the crop of `finer` before the motion.
     const Vertices back = r.transform.apply(moved.V);
     EXPECT_LT(rmsOver(back, face.V, o.excluded), 0.1);
+}
+
+// Noise on the fixed surface tilts its normals; with B's normals alone the rotation drifted 0.4°
+// (0.6 mm at the face), with the symmetric normals it stays under 0.1°.
+TEST_F(BumpedPhantom, IcpWithNoiseOnTheFixedSurfaceStaysPut) {
+    const test::BumpScene& s = *scene;
+    std::mt19937 rng(1);
+    std::normal_distribution<double> noise(0.0, 0.2);  // mm
+    TriMesh noisy = s.after;
+    for (Eigen::Index v = 0; v < noisy.V.rows(); ++v)
+        for (int k = 0; k < 3; ++k) noisy.V(v, k) += noise(rng);
+    IcpOptions o;
+    o.excluded = nearBump(s.before, s);
+    const IcpResult r = rigidAlignIcp(s.before, noisy, o);
+    EXPECT_TRUE(r.converged);
+    EXPECT_LT(r.transform.angleRadians() * 180.0 / M_PI, 0.1);
+    EXPECT_LT(r.transform.translation.norm(), 0.05);
+    EXPECT_NEAR(r.rmsResidual, 0.15, 0.05);  // the noise, seen from the clean surface
 }
 
 TEST_F(BumpedPhantom, DistanceMapIsTheBumpHeight) {
