@@ -100,7 +100,12 @@ VolumeBetweenSurfaces volumeBetweenSurfaces(const TriMesh& a, const std::vector<
             ++out.fallbacks;
             bool onBoundary = false;
             const Vec3 nb = pseudoNormalAt(b, normalsB, cp.point.triangle, cp.point.barycentric, &onBoundary);
-            if (onBoundary && cp.distance > 0 && std::abs((p - hit).dot(nb)) < 0.999 * cp.distance) ++out.uncovered;
+            if (onBoundary && cp.distance > 0 && std::abs((p - hit).dot(nb)) < 0.999 * cp.distance) {
+                // B does not reach under p: nothing is known there, so nothing is counted (rather
+                // than a sliver fanned out to B's border).
+                ++out.uncovered;
+                hit = p;
+            }
         }
         projected.V.row(v) = hit.transpose();
     }

@@ -202,6 +202,18 @@ TEST_F(BumpedPhantom, VolumeBetweenInsideTheOutline) {
               << ", A remeshed " << finerA.volume << ", open " << open.volume << "\n";
 }
 
+TEST_F(BumpedPhantom, WhereBEndsInsideTheOutlineNothingIsCounted) {
+    const test::BumpScene& s = *scene;
+    const Region region = outlineRegion(s.before, s.markers);
+    // B cut through the bump's middle: only the part of A's region under what is left of B counts.
+    const double cut = s.centre.y();
+    const TriMesh half = test::cropMesh(s.after, [cut](const Vec3& x) { return x.y() > cut; });
+    const VolumeBetweenSurfaces v = volumeBetweenSurfaces(region.surface, region.triangles, half);
+    EXPECT_GT(v.uncovered, 100);
+    EXPECT_GT(v.volume, 0.3 * s.volume);
+    EXPECT_LT(v.volume, 0.7 * s.volume);
+}
+
 TEST_F(BumpedPhantom, TheDeficitOnTheOtherSideAfterMirroring) {
     const test::BumpScene& s = *scene;
     // The phantom itself is symmetric about x = 0.

@@ -37,8 +37,8 @@ struct VolumeBetweenSurfaces {
 // spacing relative to B's curvature (the tests' 2 mm high, 19 mm radius bump on the phantom's
 // 4 mm facets, one subdivision: within 0.1 %); a hit farther than 4x B's closest distance is
 // taken for another sheet of B and ignored; where the line misses, B's closest point is used
-// (`fallbacks`), and where B ends beside the region those are counted in `uncovered` (the
-// volume there is then not meaningful).
+// (`fallbacks`), and where B ends beside the region those are counted in `uncovered` and stay
+// where they are (they add nothing: the volume covers only where B reaches under A's region).
 // regionTriangles: rows of a.F; empty = every triangle. Throws std::invalid_argument for an empty
 // mesh or a triangle index out of range.
 PLANNER_API VolumeBetweenSurfaces volumeBetweenSurfaces(const TriMesh& a, const std::vector<int>& regionTriangles,
