@@ -25,7 +25,7 @@ if(TARGET planner-cli)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/independent_check.py
                      --cli $<TARGET_FILE:planner-cli> --source ${PROJECT_SOURCE_DIR}
                      --work ${CMAKE_CURRENT_BINARY_DIR}/independent-check)
-    # ~18 s on the busy 2-core machine (12 planner-cli runs of ~1 s, trimesh); ~11 s without the shared head
+    # ~11 s on the 2-core machine shared by three sessions (8 planner-cli runs of ~1 s, trimesh)
     set_tests_properties(compare_cli_independent_check PROPERTIES TIMEOUT 300)
   endif()
 endif()

@@ -14,10 +14,11 @@ compare run. Checked here, without the module's code:
     and smaller than that (the feathering band lies outside the outline);
   - the mirror: the graft on the left cheek is found as the right cheek's deficit against the
     mirrored left, inside the mirrored outline, within 5 % of the graft's own volume inside the
-    left outline (the phantom is symmetric; on the shared head scan, where present, the deficit of
-    the scan without the graft, its natural asymmetry, is subtracted);
+    left outline (the phantom is symmetric; with --with-head, also on the shared head scan, where
+    the deficit of the scan without the graft, its natural asymmetry, is subtracted: about 10 s
+    more, so not in CTest, where job_test.cpp measures the same on the head with a known bump);
   - the usage errors exit with 2 and an unusable --out with 1.
-Usage: independent_check.py --cli PLANNER_CLI --source REPO --work DIR
+Usage: independent_check.py --cli PLANNER_CLI --source REPO --work DIR [--with-head]
 """
 import argparse
 import csv
@@ -50,6 +51,7 @@ def main():
     ap.add_argument("--cli", required=True)
     ap.add_argument("--source", required=True)
     ap.add_argument("--work", required=True)
+    ap.add_argument("--with-head", action="store_true")
     args = ap.parse_args()
     shutil.rmtree(args.work, ignore_errors=True)
     os.makedirs(args.work)
@@ -151,7 +153,7 @@ def main():
 
     mirror_case("mirror-phantom", phantom, markers, ["--units", "mm"], os.path.join(fg, "result.ply"))
     head = os.path.join(args.source, "..", "shared", "models", "lee-perry-smith-head.ply")
-    if os.path.exists(head):
+    if args.with_head and os.path.exists(head):
         head_markers = os.path.join(args.source, "tests/fixtures/head-left-cheek.mrk.json")
         load = ["--units", "dm", "--scale", "0.5"]
         head_fg = os.path.join(args.work, "fat-grafting-head")
@@ -159,7 +161,7 @@ def main():
              "--out", head_fg])
         mirror_case("mirror-head", head, head_markers, load, os.path.join(head_fg, "result.ply"))
     else:
-        print("mirror (shared head): skipped, ../shared/models/lee-perry-smith-head.ply is absent")
+        print("mirror (shared head): not run (--with-head, and ../shared/models/lee-perry-smith-head.ply)")
 
     # Conventions: usage errors exit 2, an unusable --out exits 1 (before any work).
     run([args.cli, "run", "compare", "--a", phantom, "--out", out + "-x"], expect=2)  # neither --b nor --mirror

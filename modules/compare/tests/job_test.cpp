@@ -91,6 +91,30 @@ TEST(CompareJobHeadScan, MovedBumpedCopyIsAlignedMeasuredAndItsVolumeFound) {
               << " mm; aligned RMS " << rmsAwayFromBump(r.bAlignedDm, s.after, s) << " mm\n";
 }
 
+// Mirror on the real head scan: the bump on the left cheek is found as the right cheek's deficit,
+// once the scan's own asymmetry there (the same measure without the bump) is subtracted.
+TEST(CompareJobHeadScan, MirrorFindsTheGraftAsADeficitOnTheOtherSide) {
+    const auto path = planner::test::sharedHeadScan();
+    if (!path) GTEST_SKIP() << "the shared head scan is not available";
+    const planner::test::BumpScene s = planner::test::makeBumpScene(
+        3.0, 0.85, *path, planner::test::sourceDir() + "/tests/fixtures/head-left-cheek.mrk.json", 50.0);
+    std::atomic<bool> cancel{false};
+    const geometry::MirrorPlaneFit plane = geometry::mirrorPlaneAutomatic(s.before, Vec3::UnitX());
+    std::vector<Vec3> right;
+    for (const Vec3& m : s.markers) right.push_back(plane.plane.reflect(m));
+    auto deficit = [&](const TriMesh& mm) {
+        CompareInput in;
+        in.aDm = toDm(mm);
+        in.mirror = true;
+        in.outlineDm = toDm(right);
+        return runCompare(in, cancel).report["deficit_cm3"].get<double>() * 1000.0;
+    };
+    const double natural = deficit(s.before), grafted = deficit(s.after);
+    EXPECT_NEAR(grafted - natural, s.volume, 0.05 * s.volume);
+    std::cout << "head scan mirror: deficit " << grafted << " - natural " << natural << " = " << grafted - natural
+              << " mm3; the bump " << s.volume << " mm3\n";
+}
+
 TEST_F(CompareJob, RemeshedAndOpenCropsGiveTheSameNumbers) {
     const test::BumpScene& s = *scene;
     const TriMesh finer = geometry::subdivideMidpoint(s.after);
