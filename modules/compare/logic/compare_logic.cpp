@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "logic/cli_plan.h"
-#include "logic/error_boundary.h"
+#include "planner/sdk/error_boundary.h"
 #include "logic/export_files.h"
 #include "planner/geometry/markups.h"
 
@@ -139,7 +139,7 @@ Json CompareLogic::call(const std::string& method, const Json& argsIn) {
     } catch (const UserError&) {
         throw;
     } catch (const std::exception& e) {
-        throw UserError(userMessageFor(e, "compare " + method, [this](const std::string& d) { host_.logError(d); }));
+        throw UserError(sdk::userMessageFor(e, "compare " + method, [this](const std::string& d) { host_.logError(d); }));
     } catch (...) {
         host_.logError("internal error in compare " + method + ": an unknown exception");
         throw UserError("internal error in compare " + method + " (the details are in the log)");
@@ -308,7 +308,7 @@ Json CompareLogic::start() {
             } catch (const Cancelled&) {
                 o.cancelled = true;
             } catch (const std::exception& e) {
-                o.error = userMessageFor(e, "the comparison", [this](const std::string& d) { host_.logError(d); });
+                o.error = sdk::userMessageFor(e, "the comparison", [this](const std::string& d) { host_.logError(d); });
             }
             finishJob(std::move(o));
         });

@@ -13,12 +13,16 @@
 #include <vector>
 
 #include "logic/compare_job.h"
-#include "logic/logic_host.h"
 #include "logic/parameters.h"
-#include "logic/worker.h"
 #include "planner/json.h"
+#include "planner/sdk/logic_host.h"
+#include "planner/sdk/worker.h"
 
 namespace planner::compare {
+
+// The module kit of the SDK (one implementation for every module).
+using sdk::LogicHost;
+using sdk::Worker;
 
 // A failure the user reads; the SDK adapter turns it into sdk::CommandError.
 class UserError : public std::runtime_error {

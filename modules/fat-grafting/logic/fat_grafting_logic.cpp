@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "logic/cli_plan.h"
-#include "logic/error_boundary.h"
+#include "planner/sdk/error_boundary.h"
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
 #include "logic/unit_conversion.h"
@@ -190,7 +190,7 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
         throw UserError(std::string("not possible now: ") + e.what());
     } catch (const std::exception& e) {
         // The module call's error boundary: no library's exception text reaches the user.
-        throw UserError(userMessageFor(e, "fat-grafting " + method, [this](const std::string& d) { host_.logError(d); }));
+        throw UserError(sdk::userMessageFor(e, "fat-grafting " + method, [this](const std::string& d) { host_.logError(d); }));
     } catch (...) {
         host_.logError("internal error in fat-grafting " + method + ": an unknown exception");
         throw UserError("internal error in fat-grafting " + method + " (the details are in the log)");
@@ -377,7 +377,7 @@ Json FatGraftingLogic::markersCommand(const std::string& method, const Json& arg
     } catch (const UserError&) {
         throw;
     } catch (const std::exception& e) {
-        throw UserError(userMessageFor(e, "fat-grafting " + method, [this](const std::string& d) { host_.logError(d); }));
+        throw UserError(sdk::userMessageFor(e, "fat-grafting " + method, [this](const std::string& d) { host_.logError(d); }));
     }
     markersChanged();
     return Json{{"markers", markersJson(markers_.markers())}, {"can_undo", markers_.canUndo()},
@@ -408,7 +408,7 @@ Json FatGraftingLogic::confirmRegion(const Json& args) {
         } catch (const JobCancelled&) {
             o.cancelled = true;
         } catch (const std::exception& e) {
-            o.error = userMessageFor(e, "the region", [this](const std::string& d) { host_.logError(d); });
+            o.error = sdk::userMessageFor(e, "the region", [this](const std::string& d) { host_.logError(d); });
         }
         finishJob(std::move(o));
     });
@@ -506,7 +506,7 @@ Json FatGraftingLogic::startSimulation(const Json& args) {
                 }
             }
         } catch (const std::exception& e) {
-            o.error = userMessageFor(e, "the simulation", [this](const std::string& d) { host_.logError(d); });
+            o.error = sdk::userMessageFor(e, "the simulation", [this](const std::string& d) { host_.logError(d); });
         }
         finishJob(std::move(o));
     });

@@ -8,16 +8,20 @@
 #include <mutex>
 #include <string>
 
-#include "logic/logic_host.h"
 #include "logic/marker_editor.h"
 #include "logic/parameters.h"
 #include "logic/prepared_region.h"
 #include "logic/result_builder.h"
 #include "logic/state_machine.h"
-#include "logic/worker.h"
 #include "planner/json.h"
+#include "planner/sdk/logic_host.h"
+#include "planner/sdk/worker.h"
 
 namespace planner::fat_grafting {
+
+// The module kit of the SDK (one implementation for every module).
+using sdk::LogicHost;
+using sdk::Worker;
 
 // A failure the surgeon reads; the SDK adapter turns it into sdk::CommandError.
 class UserError : public std::runtime_error {

@@ -4,12 +4,13 @@
 #include <new>
 
 #include "fake_host.h"
-#include "logic/error_boundary.h"
 #include "logic/fat_grafting_logic.h"
+#include "planner/sdk/error_boundary.h"
 #include "test_scenes.h"
 
 using namespace planner;
 using namespace planner::fat_grafting;
+using planner::sdk::userMessageFor;
 
 TEST(ErrorBoundary, OurErrorsAreMessagesAndLibraryErrorsAreInternal) {
     std::string logged;
@@ -30,9 +31,9 @@ TEST(ErrorBoundary, OurErrorsAreMessagesAndLibraryErrorsAreInternal) {
 
 // A wrongly typed argument used to come back as "[json.exception.type_error.302] type must be string".
 TEST(ErrorBoundary, AModuleCallNeverShowsAJsonLibraryMessage) {
-    test::FakeHost host;
+    fat_grafting::test::FakeHost host;
     FatGraftingLogic logic(host);
-    const std::string id = host.add("sphere", test::sphereDm(2));
+    const std::string id = host.add("sphere", fat_grafting::test::sphereDm(2));
     logic.call("select_model", {{"model_id", id}});
     try {
         logic.call("markers.add", {{"position", {0.0, 0.0, 1.0}}, {"label", 5}});

@@ -1,9 +1,9 @@
-#include "logic/error_boundary.h"
+#include "planner/sdk/error_boundary.h"
 
 #include <new>
 #include <stdexcept>
 
-namespace planner::compare {
+namespace planner::sdk {
 
 std::string userMessageFor(const std::exception& e, const std::string& where,
                            const std::function<void(const std::string&)>& logDetail) {
@@ -18,4 +18,4 @@ std::string userMessageFor(const std::exception& e, const std::string& where,
     return "internal error in " + where + (memory ? ": out of memory" : "") + " (the details are in the log)";
 }
 
-}  // namespace planner::compare
+}  // namespace planner::sdk

@@ -1,7 +1,6 @@
-#include "logic/worker.h"
+#include "planner/sdk/worker.h"
 
-
-namespace planner::fat_grafting {
+namespace planner::sdk {
 
 Worker::~Worker() { stopAndJoin(); }
 
@@ -25,4 +24,4 @@ void Worker::stopAndJoin() {
     if (thread_.joinable()) thread_.join();
 }
 
-}  // namespace planner::fat_grafting
+}  // namespace planner::sdk

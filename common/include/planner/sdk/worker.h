@@ -1,14 +1,16 @@
 #pragma once
-// The one worker thread of the module, owned by the logic (never by a view). A job polls the
+// The one worker thread of a module, owned by its logic (never by a view). A job polls the
 // cancel flag; nobody joins a busy thread without having raised it first, so the main thread
 // never waits for a computation.
 #include <atomic>
 #include <functional>
 #include <thread>
 
-namespace planner::fat_grafting {
+#include "planner/export.h"
 
-class Worker {
+namespace planner::sdk {
+
+class PLANNER_API Worker {
 public:
     using Job = std::function<void(const std::atomic<bool>& cancel)>;
 
@@ -35,4 +37,4 @@ private:
     std::atomic<bool> busy_{false};
 };
 
-}  // namespace planner::fat_grafting
+}  // namespace planner::sdk
