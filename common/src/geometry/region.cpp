@@ -127,6 +127,8 @@ struct Side {
     double area = 0.0;
     bool touchesOpenBoundary = false;
     Vec3 openBoundaryPoint = Vec3::Zero();  // a point of the first open edge it touches
+    bool hasNonManifoldEdge = false;        // an edge of 3 or more triangles: a fin, a doubled triangle
+    Vec3 nonManifoldPoint = Vec3::Zero();   // the middle of the first such edge
 };
 
 // Flood fill over triangles, never crossing an outline edge.
@@ -152,6 +154,10 @@ Side floodFill(const EditableMesh& mesh, const std::vector<int>& seeds, const st
             if (across.size() == 1 && !side.touchesOpenBoundary) {
                 side.touchesOpenBoundary = true;
                 side.openBoundaryPoint = 0.5 * (mesh.V[static_cast<size_t>(a)] + mesh.V[static_cast<size_t>(b)]);
+            }
+            if (across.size() > 2 && !side.hasNonManifoldEdge) {
+                side.hasNonManifoldEdge = true;
+                side.nonManifoldPoint = 0.5 * (mesh.V[static_cast<size_t>(a)] + mesh.V[static_cast<size_t>(b)]);
             }
             for (int n : across)
                 if (label[static_cast<size_t>(n)] == 0) {
@@ -190,6 +196,14 @@ size_t nearestMarker(const std::vector<SurfacePoint>& markers, const Vec3& p) {
     for (size_t i = 1; i < markers.size(); ++i)
         if ((markers[i].position - p).squaredNorm() < (markers[best].position - p).squaredNorm()) best = i;
     return best;
+}
+
+// ", 4.2 mm from it" when the options give the unit, else nothing.
+std::string distanceText(const Vec3& p, const Vec3& marker, const RegionOptions& options) {
+    if (!(options.mmPerUnit > 0)) return "";
+    char text[48];
+    std::snprintf(text, sizeof text, ", %.1f mm from it", (p - marker).norm() * options.mmPerUnit);
+    return text;
 }
 
 std::string areaText(double area, double mmPerUnit) {
@@ -535,16 +549,34 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
         throw RegionError("The outline encloses no part of the surface.");
     const Side& inside = chooseLeft ? left : right;
 
-    // Plausibility: no hole inside, no leak.
-    if (inside.touchesOpenBoundary) {
-        const size_t near = nearestMarker(markers, inside.openBoundaryPoint);
+    // Plausibility: no hole or fin inside, no leak.
+    const double spanning = spanningFanArea(mesh, loop);
+    const auto implausible = [&](const Side& side) {
+        return options.maxAreaRatio > 0 && side.area > options.maxAreaRatio * spanning;
+    };
+    // A hole or a fin (whose free edges are open edges too) inside the outline of a closed head
+    // makes the outside the only side without an open edge, and the whole head the region: when
+    // that side is implausibly large and the other one is not, the defect is the other side's.
+    const Side& outside = chooseLeft ? right : left;
+    const bool defectOutside = implausible(inside) && !inside.touchesOpenBoundary && !inside.hasNonManifoldEdge &&
+                               !outside.triangles.empty() && outside.touchesOpenBoundary && !implausible(outside);
+    const Side& defective = defectOutside ? outside : inside;
+    if (defective.hasNonManifoldEdge) {
+        const size_t near = nearestMarker(markers, defective.nonManifoldPoint);
+        throw RegionError("The outlined region contains a non-manifold edge of the scan, where three or more "
+                          "triangles meet (a fin, or a triangle stored twice), nearest to " +
+                          markerName(near) + distanceText(defective.nonManifoldPoint, markers[near].position, options) +
+                          ": its surface has no single inside. Repair the scan there (e.g. MeshLab: Repair non "
+                          "manifold edges, Remove duplicate faces), or outline a patch that does not contain it.");
+    }
+    if (defective.touchesOpenBoundary) {
+        const size_t near = nearestMarker(markers, defective.openBoundaryPoint);
         throw RegionError("The outlined region contains a hole or an open edge of the scan (nearest to " +
-                          markerName(near) +
+                          markerName(near) + distanceText(defective.openBoundaryPoint, markers[near].position, options) +
                           "): its volume would not be defined. Move the outline off the hole, or outline a patch "
                           "that does not contain it.");
     }
-    const double spanning = spanningFanArea(mesh, loop);
-    if (options.maxAreaRatio > 0 && inside.area > options.maxAreaRatio * spanning) {
+    if (implausible(inside)) {
         const bool units = options.mmPerUnit > 0;
         char ratio[32];
         std::snprintf(ratio, sizeof ratio, "%.0f", spanning > 0 ? inside.area / spanning : 0.0);

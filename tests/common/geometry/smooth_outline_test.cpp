@@ -119,6 +119,89 @@ TEST(RegionPlausibility, AHoleInsideTheOutlineIsRefusedNamingAMarker) {
     }
 }
 
+// Issue 12: on a closed head a hole or a fin inside the outline left the rest of the head as the
+// only side without an open edge, and the whole head became the region. Each is refused naming
+// its cause (and a marker near it), whatever the outline's shape.
+namespace {
+
+// A loop of 8 markers 0.9 rad from the pole of the unit sphere (the cap ~2.4, the rest ~10.2).
+std::vector<Vec3> capLoop() {
+    std::vector<Vec3> pts;
+    for (int i = 0; i < 8; ++i) {
+        const double a = 2 * kPi * (i + 0.3) / 8, polar = 0.9;
+        pts.push_back(Vec3(std::sin(polar) * std::cos(a), std::sin(polar) * std::sin(a), std::cos(polar)));
+    }
+    return pts;
+}
+
+// The triangle of `m` whose centroid is nearest to p.
+Eigen::Index triangleNear(const TriMesh& m, const Vec3& p) {
+    Eigen::Index best = 0;
+    double bestDistance = 1e300;
+    for (Eigen::Index t = 0; t < m.F.rows(); ++t) {
+        const Vec3 c = (m.V.row(m.F(t, 0)) + m.V.row(m.F(t, 1)) + m.V.row(m.F(t, 2))) / 3.0;
+        if ((c - p).norm() < bestDistance) bestDistance = (c - p).norm(), best = t;
+    }
+    return best;
+}
+
+void expectRefused(const TriMesh& mesh, const std::string& cause) {
+    for (OutlineShape shape : {OutlineShape::Smooth, OutlineShape::Polygon}) {
+        RegionOptions o;
+        o.shape = shape;
+        o.spacing = 0.05;
+        o.mmPerUnit = 100.0;
+        try {
+            const Region r = buildRegion(mesh, snapToSurface(mesh, capLoop(), 0.05), o);
+            ADD_FAILURE() << "accepted, area " << r.area << " (" << (shape == OutlineShape::Smooth ? "smooth" : "polygon")
+                          << ")";
+        } catch (const RegionError& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find(cause), std::string::npos) << what;
+            EXPECT_NE(what.find("marker "), std::string::npos) << what;
+            EXPECT_NE(what.find(" mm from it"), std::string::npos) << what;
+        }
+    }
+}
+
+}  // namespace
+
+TEST(RegionPlausibility, AHoleInsideTheOutlineOfAClosedSurfaceIsRefusedAsAHole) {
+    const TriMesh ball = icosphere(4, 1.0);
+    TriMesh holed = ball;
+    Eigen::Index kept = 0;
+    for (Eigen::Index t = 0; t < ball.F.rows(); ++t) {
+        const Vec3 c = (ball.V.row(ball.F(t, 0)) + ball.V.row(ball.F(t, 1)) + ball.V.row(ball.F(t, 2))) / 3.0;
+        if ((c - Vec3(0, 0, 1)).norm() > 0.2) holed.F.row(kept++) = ball.F.row(t);
+    }
+    ASSERT_LT(kept, ball.F.rows());
+    holed.F.conservativeResize(kept, 3);
+    expectRefused(holed, "contains a hole");
+}
+
+TEST(RegionPlausibility, AFinInsideTheOutlineOfAClosedSurfaceIsRefusedAsNonManifold) {
+    // A flap standing on an edge near the pole: that edge has three triangles.
+    TriMesh fin = icosphere(4, 1.0);
+    const Eigen::Index t = triangleNear(fin, Vec3(0.1, 0.1, 1.0));
+    const int a = fin.F(t, 0), b = fin.F(t, 1);
+    const Vec3 tip = 0.5 * (fin.V.row(a) + fin.V.row(b)).transpose() + Vec3(0, 0, 0.15);
+    fin.V.conservativeResize(fin.V.rows() + 1, 3);
+    fin.V.row(fin.V.rows() - 1) = tip.transpose();
+    fin.F.conservativeResize(fin.F.rows() + 1, 3);
+    fin.F.row(fin.F.rows() - 1) << a, b, static_cast<int>(fin.V.rows() - 1);
+    expectRefused(fin, "non-manifold edge");
+}
+
+TEST(RegionPlausibility, ATriangleStoredTwiceInsideTheOutlineIsRefusedAsNonManifold) {
+    // A scan's doubled triangle (the copy facing the other way): no open edge, three triangles on
+    // each of its edges. Without the check it passed into the region unnoticed.
+    TriMesh doubled = icosphere(4, 1.0);
+    const Eigen::Index t = triangleNear(doubled, Vec3(0, 0, 1.0));
+    doubled.F.conservativeResize(doubled.F.rows() + 1, 3);
+    doubled.F.row(doubled.F.rows() - 1) << doubled.F(t, 0), doubled.F(t, 2), doubled.F(t, 1);
+    expectRefused(doubled, "non-manifold edge");
+}
+
 TEST(RegionPlausibility, AnOutlineThatEnclosesFarMoreThanItSpansIsRefused) {
     // On a sphere, a small loop near the pole whose "inside" is forced to be the large side: a
     // cap cut away by removing its triangles' neighbourhood is not needed; instead ask for a

@@ -80,7 +80,11 @@ struct RegionOptions {
 //   strays from its curve (round a fold or a thin part) is refused naming the two markers.
 // - An inside that touches an open edge of the scan (a hole, or the border of a face-only
 //   scan) while the outside does too is refused: the region would contain a hole, and no
-//   volume of a region with a hole is meaningful.
+//   volume of a region with a hole is meaningful. So is an inside with a non-manifold edge (three
+//   or more triangles: a fin, a triangle stored twice), which has no single inside either.
+// - On a closed surface a hole or fin inside the outline leaves the outside as the only side
+//   without an open edge; when that side is implausibly large (below) and the other one is not,
+//   the other side's hole or fin is what is refused, not the outline.
 // - An inside far larger than a surface spanning the outline (maxAreaRatio) is refused: the
 //   outline did not close around a patch ("leaks").
 //
