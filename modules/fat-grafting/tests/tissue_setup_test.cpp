@@ -74,3 +74,27 @@ TEST(TissueSetup, ClinicalProblemClampsTheRimWithFixedOutsideVerticesAndSolves) 
         EXPECT_GT(res.report["strain"]["median"].get<double>(), 0.0);  // the double layer's copy is not counted
     }
 }
+
+// Issue 12: a run stopped at its time or iteration limit before the volume was reached is no
+// result: nothing to store or export, and the report says it did not converge and why (the
+// module's error event then carries exit code 3 for planner-cli). No real run stops so early
+// (the volume constraint is met from the first iteration), so the solver's answer is made here.
+TEST(TissueSetup, ALimitReachedBeforeTheVolumeIsNoResultAndNotConverged) {
+    const PreparedRegion region = capRegion();
+    const Parameters params = applyParameters(Parameters{}, Json{{"volume_cm3", 1.0}});
+    const InjectionSetup s = makeInjection(region, params);
+    for (auto status : {physics::SolveStatus::IterationLimit, physics::SolveStatus::TimeLimit}) {
+        physics::SolveResult stopped;
+        stopped.status = status;
+        stopped.x = s.problem.closed.V;  // not moved: no volume injected
+        stopped.iterations = 1;
+        EXPECT_FALSE(acceptable(s, stopped));
+        const SimulationResult res = buildResult(region, s, stopped, params);
+        EXPECT_FALSE(res.ok);
+        EXPECT_NE(res.message.find(std::string("did not reach the volume (") + physics::statusName(status) + ")"), std::string::npos)
+            << res.message;
+        EXPECT_EQ(res.report.value("converged", true), false) << res.report.dump();
+        EXPECT_EQ(res.report.value("status", std::string()), physics::statusName(status));
+        EXPECT_EQ(res.report.value("state", std::string()), "RESET");
+    }
+}
