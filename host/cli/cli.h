@@ -22,9 +22,17 @@ public:
     using std::invalid_argument::invalid_argument;
 };
 
+class ChildChannel;
+
+// The limit of a contained run (--timeout-s): above any time budget a module takes (fat-grafting's
+// is at most 1 h), so that only a module that never returns meets it.
+constexpr double kDefaultRunTimeoutSeconds = 7200;
+
 std::string executableDir();
 int listModules(const Args& args);
 int probeLibrary(const Args& args);
-int run(const Args& args);
+// The work of `planner-cli run` (in the child of runContained): its printed values and the
+// module's id go to `out`.
+int run(const Args& args, const ChildChannel& out);
 
 }  // namespace planner::cli

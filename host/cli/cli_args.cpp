@@ -52,4 +52,34 @@ FlagParse parseFlagArgs(const std::vector<std::string>& args) {
     return out;
 }
 
+HostFlag takeHostFlag(const std::vector<std::string>& args, const std::string& name) {
+    HostFlag out;
+    const std::string flag = "--" + name;
+    bool seen = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        const bool inlineValue = arg.rfind(flag + "=", 0) == 0;
+        if (arg != flag && !inlineValue) {
+            out.rest.push_back(arg);
+            continue;
+        }
+        if (seen) {
+            out.error = flag + " is given more than once";
+            return out;
+        }
+        seen = true;
+        if (inlineValue) {
+            out.value = arg.substr(flag.size() + 1);
+        } else if (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) {
+            out.value = args[++i];
+        }
+        if (out.value.empty()) {
+            out.error = flag + " needs a value";
+            return out;
+        }
+    }
+    out.ok = true;
+    return out;
+}
+
 }  // namespace planner::cli

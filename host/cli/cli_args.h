@@ -19,4 +19,16 @@ struct FlagParse {
 
 FlagParse parseFlagArgs(const std::vector<std::string>& args);
 
+// planner-cli's own flag `--NAME value` or `--NAME=value` (e.g. --timeout-s), taken out of a
+// module's flags before the module sees them. `value` is empty when the flag is absent; given
+// twice or without a value it is an error. `rest` is `args` without it.
+struct HostFlag {
+    bool ok = false;
+    std::string value;
+    std::vector<std::string> rest;
+    std::string error;
+};
+
+HostFlag takeHostFlag(const std::vector<std::string>& args, const std::string& name);
+
 }  // namespace planner::cli

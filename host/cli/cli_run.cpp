@@ -5,6 +5,7 @@
 
 #include "cli.h"
 #include "cli_args.h"
+#include "contained_run.h"
 #include "planner/host/blocking_queue.h"
 #include "planner/host/module_instance.h"
 #include "planner/host/module_library.h"
@@ -40,7 +41,7 @@ std::shared_ptr<host::ModuleLibrary> openModule(const std::string& id) {
 
 }  // namespace
 
-int run(const Args& args) {
+int run(const Args& args, const ChildChannel& out) {
     if (args.empty()) {
         std::cerr << "usage: planner-cli run SCRIPT.json | planner-cli run MODULE --flag value ...\n";
         return kExitUsage;
@@ -56,7 +57,9 @@ int run(const Args& args) {
         std::lock_guard<std::mutex> lock(logMutex);
         std::cerr << "[" << names[std::clamp(level, 0, 3)] << "] " << message << "\n";
     };
-    host::ModuleInstance module(openModule(script["module"].get<std::string>()), store, queue, log);
+    const std::string id = script["module"].get<std::string>();
+    out.moduleOpened(id);
+    host::ModuleInstance module(openModule(id), store, queue, log);
 
     if (!isScript) {
         const Args flagArgs(args.begin() + 1, args.end());
@@ -72,7 +75,7 @@ int run(const Args& args) {
     }
     host::ScriptRunner runner(module, store, [&queue](double seconds) { queue.pump(seconds); });
     const host::ScriptOutcome outcome =
-        runner.run(script["steps"], [](const Json& printed) { std::cout << printed.dump(2) << std::endl; });
+        runner.run(script["steps"], [&out](const Json& printed) { out.print(printed); });
     if (!outcome.ok) {
         std::cerr << "planner-cli: " << outcome.message << "\n";
         return outcome.exitCode != 0 ? outcome.exitCode : kExitRefused;

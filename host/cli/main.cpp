@@ -1,9 +1,13 @@
 // planner-cli: drive modules without a window (automated module tests, batch jobs, CI).
+#include <functional>
 #include <iostream>
 #include <new>
 #include <stdexcept>
 
 #include "cli.h"
+#include "cli_args.h"
+#include "contained_run.h"
+#include "planner/parse_number.h"
 
 namespace {
 
@@ -13,9 +17,62 @@ void usage() {
                  "  planner-cli probe LIBRARY.so          check one library out of process\n"
                  "  planner-cli run SCRIPT.json           run a script of module commands\n"
                  "  planner-cli run MODULE --flag value   run a module's own headless job (e.g. fat-grafting)\n"
+                 "    run ... --timeout-s S                stop a run that takes longer (default 7200 s)\n"
                  "Flags: --name value or --name=value, each once.\n"
                  "Modules are searched in the modules folder beside this program and in $PLANNER_MODULE_PATH.\n"
                  "Exit codes: 0 done, 1 refused input, 2 usage error, 3 not converged, 4 internal error.\n";
+}
+
+// The one error boundary of a command: our errors are messages for the user; anything else
+// (a JSON library's type error, bad_alloc, ...) is a bug, reported as such with its detail.
+int guarded(const std::string& command, const std::function<int()>& body) {
+    using namespace planner::cli;
+    try {
+        return body();
+    } catch (const UsageError& e) {
+        std::cerr << "planner-cli: " << e.what() << "\n";
+        return kExitUsage;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "[error] planner-cli " << command << ": out of memory (std::bad_alloc)\n"
+                  << "planner-cli: internal error in '" << command << "': out of memory\n";
+        return kExitInternal;
+    } catch (const std::runtime_error& e) {
+        std::cerr << "planner-cli: " << e.what() << "\n";
+        return kExitRefused;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "planner-cli: " << e.what() << "\n";
+        return kExitRefused;
+    } catch (const std::exception& e) {
+        std::cerr << "[error] planner-cli " << command << ": " << e.what() << "\n"
+                  << "planner-cli: internal error in '" << command << "' (details above)\n";
+        return kExitInternal;
+    } catch (...) {
+        std::cerr << "planner-cli: internal error in '" << command << "'\n";
+        return kExitInternal;
+    }
+}
+
+// `run`: the module's work in a child process (contained_run.h), with planner-cli's own flag
+// --timeout-s taken out of the module's flags.
+int containedRun(const planner::cli::Args& rest) {
+    using namespace planner::cli;
+    double timeout = kDefaultRunTimeoutSeconds;
+    Args runArgs;
+    const int usage = guarded("run", [&] {
+        HostFlag flag = takeHostFlag(rest, "timeout-s");
+        if (!flag.ok) throw UsageError(flag.error);
+        try {
+            if (!flag.value.empty()) timeout = planner::parseDecimal(flag.value, "--timeout-s", 1, 1e6, "s");
+        } catch (const planner::NumberError& e) {
+            throw UsageError(e.what());
+        }
+        runArgs = std::move(flag.rest);
+        return kExitOk;
+    });
+    if (usage != kExitOk) return usage;
+    return guarded("run", [&] {
+        return runContained(timeout, [&](const ChildChannel& out) { return guarded("run", [&] { return run(runArgs, out); }); });
+    });
 }
 
 }  // namespace
@@ -27,34 +84,10 @@ int main(int argc, char** argv) {
         return args.empty() ? 2 : 0;
     }
     const planner::cli::Args rest(args.begin() + 1, args.end());
-    // The one error boundary of a command: our errors are messages for the user; anything else
-    // (a JSON library's type error, bad_alloc, ...) is a bug, reported as such with its detail.
     using namespace planner::cli;
-    try {
-        if (args[0] == "modules") return listModules(rest);
-        if (args[0] == "probe") return probeLibrary(rest);
-        if (args[0] == "run") return run(rest);
-    } catch (const UsageError& e) {
-        std::cerr << "planner-cli: " << e.what() << "\n";
-        return kExitUsage;
-    } catch (const std::bad_alloc&) {
-        std::cerr << "[error] planner-cli " << args[0] << ": out of memory (std::bad_alloc)\n"
-                  << "planner-cli: internal error in '" << args[0] << "': out of memory\n";
-        return kExitInternal;
-    } catch (const std::runtime_error& e) {
-        std::cerr << "planner-cli: " << e.what() << "\n";
-        return kExitRefused;
-    } catch (const std::invalid_argument& e) {
-        std::cerr << "planner-cli: " << e.what() << "\n";
-        return kExitRefused;
-    } catch (const std::exception& e) {
-        std::cerr << "[error] planner-cli " << args[0] << ": " << e.what() << "\n"
-                  << "planner-cli: internal error in '" << args[0] << "' (details above)\n";
-        return kExitInternal;
-    } catch (...) {
-        std::cerr << "planner-cli: internal error in '" << args[0] << "'\n";
-        return kExitInternal;
-    }
+    if (args[0] == "modules") return guarded(args[0], [&] { return listModules(rest); });
+    if (args[0] == "probe") return guarded(args[0], [&] { return probeLibrary(rest); });
+    if (args[0] == "run") return containedRun(rest);
     std::cerr << "planner-cli: unknown command '" << args[0] << "'\n";
     usage();
     return kExitUsage;

@@ -1,6 +1,7 @@
 #include "module_crash_report.h"
 
 #include <dlfcn.h>
+#include <errno.h>
 #include <signal.h>
 #include <string.h>
 #include <ucontext.h>
@@ -9,9 +10,26 @@
 #include <algorithm>
 #include <atomic>
 #include <mutex>
+#include <string>
+
+#include "planner/host/module_call_notes.h"
 
 namespace planner::host {
 namespace {
+
+std::atomic<int> gNoteFd{-1};
+
+// A whole line to the notes pipe, as one write when it fits the pipe's atomic size. Async-signal-safe.
+void writeNote(const char* text, size_t n) {
+    const int fd = gNoteFd.load();
+    while (fd >= 0 && n > 0) {
+        const ssize_t done = ::write(fd, text, n);
+        if (done < 0 && errno == EINTR) continue;
+        if (done <= 0) return;
+        text += done;
+        n -= static_cast<size_t>(done);
+    }
+}
 
 thread_local const ModuleCallScope* tCurrent = nullptr;
 thread_local const char* tModule = nullptr;
@@ -34,10 +52,11 @@ bool isModuleLibrary(const char* file) {
 
 // Async-signal-safe appending into a fixed buffer.
 struct Line {
-    char text[768];
+    char text[768] = {};
     size_t n = 0;
     void add(const char* s) {
         while (s && *s && n + 1 < sizeof text) text[n++] = *s++;
+        text[n] = '\0';
     }
 };
 
@@ -112,6 +131,10 @@ void report(int sig, const char* file) {
     }
     line.add("\n");
     [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, line.text, line.n);
+    Line note;
+    note.add("crash ");
+    note.add(line.text + 9);  // without "planner: "
+    writeNote(note.text, note.n);
 }
 
 }  // namespace
@@ -121,13 +144,20 @@ ModuleCallScope::ModuleCallScope(const std::string& moduleId, const std::string&
     tCurrent = this;
     tModule = module_.c_str();
     tWhat = what_.c_str();
+    if (outer_ == nullptr && gNoteFd.load() >= 0) {
+        const std::string note = "enter " + module_ + "\t" + what_ + "\n";
+        writeNote(note.data(), note.size());
+    }
 }
 
 ModuleCallScope::~ModuleCallScope() {
     tCurrent = outer_;
     tModule = outer_ ? outer_->module_.c_str() : nullptr;
     tWhat = outer_ ? outer_->what_.c_str() : nullptr;
+    if (outer_ == nullptr) writeNote("leave\n", 6);
 }
+
+void setModuleCallNoteFd(int fd) { gNoteFd = fd; }
 
 void installModuleCrashReport() {
     static std::once_flag once;

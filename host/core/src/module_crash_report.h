@@ -1,6 +1,6 @@
 #pragma once
-// A module's code runs in the host's process; a crash in it takes the host down. This cannot be
-// contained, but it is reported: "planner: module 'X' crashed (segmentation fault) in its
+// A module's code runs in the host's process; a crash in it takes the host down (planner-cli
+// runs its modules in a child process for that: host/cli/contained_run.h). It is reported: "planner: module 'X' crashed (segmentation fault) in its
 // command 'Y'" on stderr, before the crash goes on as it would have (core dump, a sanitizer's
 // report). A crash on a module's own thread names the library the faulting code is in.
 #include <string>

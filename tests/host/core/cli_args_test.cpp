@@ -38,3 +38,26 @@ TEST(CliArgs, MalformedArgumentsAreNamed) {
     }
     EXPECT_TRUE(parseFlagArgs({}).ok);
 }
+
+// planner-cli's own --timeout-s is taken out before the module's flags are parsed.
+TEST(CliArgs, AHostFlagIsTakenOutOfTheModulesFlags) {
+    using planner::cli::takeHostFlag;
+    const auto spaced = takeHostFlag({"--model", "a.ply", "--timeout-s", "60", "--force"}, "timeout-s");
+    ASSERT_TRUE(spaced.ok) << spaced.error;
+    EXPECT_EQ(spaced.value, "60");
+    EXPECT_EQ(spaced.rest, (std::vector<std::string>{"--model", "a.ply", "--force"}));
+    const auto inlined = takeHostFlag({"--timeout-s=5", "--out", "o"}, "timeout-s");
+    ASSERT_TRUE(inlined.ok) << inlined.error;
+    EXPECT_EQ(inlined.value, "5");
+    EXPECT_EQ(inlined.rest, (std::vector<std::string>{"--out", "o"}));
+    const auto absent = takeHostFlag({"--timeout-sx", "1", "--out=--timeout-s"}, "timeout-s");
+    ASSERT_TRUE(absent.ok) << absent.error;
+    EXPECT_TRUE(absent.value.empty());
+    EXPECT_EQ(absent.rest.size(), 3u);
+    for (const auto& bad : std::vector<std::vector<std::string>>{
+             {"--timeout-s", "1", "--timeout-s=2"}, {"--timeout-s"}, {"--timeout-s", "--force"}, {"--timeout-s="}}) {
+        const auto p = takeHostFlag(bad, "timeout-s");
+        EXPECT_FALSE(p.ok) << bad.size();
+        EXPECT_NE(p.error.find("--timeout-s"), std::string::npos) << p.error;
+    }
+}

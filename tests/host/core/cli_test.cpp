@@ -155,3 +155,76 @@ TEST(PlannerCli, AScriptValueOfTheWrongTypeIsNamed) {
     EXPECT_EQ(out.find("json.exception"), std::string::npos) << out;
     fs::remove_all(dir);
 }
+
+// ------------------------------------------------------------------ issue 12: module crashes contained
+
+namespace {
+
+// Runs `command` with stdout and stderr apart.
+std::string runSplit(const std::string& command, const fs::path& dir, int& exitCode, std::string& errors) {
+    const fs::path errFile = dir / "stderr.txt";
+    std::string output;
+    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen((command + " 2>" + errFile.string()).c_str(), "r"), pclose);
+    char buffer[4096];
+    while (size_t n = fread(buffer, 1, sizeof buffer, pipe.get())) output.append(buffer, n);
+    exitCode = WEXITSTATUS(pclose(pipe.release()));
+    std::ifstream in(errFile);
+    errors.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return output;
+}
+
+// A folder holding only the crashing module, and a script that prints its "hello" and then
+// calls `method`.
+std::string crashingScript(const fs::path& dir, const std::string& method) {
+    fs::create_directories(dir / "modules");
+    fs::copy_file(std::string(PLANNER_HOSTILE_MODULE_DIR) + "/libhostile-crashing_call.so",
+                  dir / "modules" / "libhostile-crashing_call.so", fs::copy_options::overwrite_existing);
+    const fs::path script = dir / (method + ".json");
+    std::ofstream(script) << R"({"module": "crashing-call", "steps": [{"call": "hello", "print": true}, {"call": ")"
+                          << method << R"("}]})";
+    return "PLANNER_MODULE_PATH=" + (dir / "modules").string() + " PLANNER_PROBE_CACHE=" + (dir / "cache.json").string() +
+           " " + PLANNER_BIN_DIR + "/planner-cli run " + script.string();
+}
+
+}  // namespace
+
+// A crash in a module's call used to take planner-cli down with it (only the crash report was
+// printed). The run is now a child process: the CLI survives, names the module and its call,
+// exits 4, and stdout holds only whole values (not the half value the module printed itself).
+TEST(PlannerCli, AModuleCrashingInItsCallIsContainedAndNamed) {
+    const fs::path dir = freshDir("crash");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"crash", "planner-cli: module 'crashing-call' crashed with a segmentation fault in its command 'crash'"},
+        {"crash-thread", "planner-cli: module 'crashing-call' crashed with a segmentation fault (in code of "
+                         "libhostile-crashing_call.so)"}};
+    for (const auto& [method, expected] : cases) {
+        int code = -1;
+        std::string errors;
+        const std::string out = runSplit(crashingScript(dir, method), dir, code, errors);
+        EXPECT_EQ(code, 4) << method << "\n" << errors;
+        EXPECT_NE(errors.find(expected), std::string::npos) << errors;
+        EXPECT_NE(errors.find("the run was stopped"), std::string::npos) << errors;
+        const planner::Json printed = planner::Json::parse(out, nullptr, false);
+        EXPECT_EQ(printed, planner::Json({{"hello", "world"}})) << out;
+    }
+    fs::remove_all(dir);
+}
+
+// A module call that never returns is stopped at --timeout-s (its whole process group), named.
+TEST(PlannerCli, AModuleThatNeverReturnsIsStoppedAtTheTimeout) {
+    const fs::path dir = freshDir("loop");
+    int code = -1;
+    std::string errors;
+    const std::string out = runSplit(crashingScript(dir, "loop") + " --timeout-s 1", dir, code, errors);
+    EXPECT_EQ(code, 4) << errors;
+    EXPECT_NE(errors.find("planner-cli: module 'crashing-call' did not finish within 1 s (it was in its command 'loop')"),
+              std::string::npos)
+        << errors;
+    EXPECT_EQ(planner::Json::parse(out, nullptr, false), planner::Json({{"hello", "world"}})) << out;
+    for (const char* bad : {" --timeout-s 0x10", " --timeout-s 0", " --timeout-s 1 --timeout-s 2"}) {
+        const std::string usage = runSplit(crashingScript(dir, "loop") + bad, dir, code, errors);
+        EXPECT_EQ(code, 2) << bad << "\n" << errors;
+        EXPECT_NE(errors.find("--timeout-s"), std::string::npos) << errors;
+    }
+    fs::remove_all(dir);
+}

@@ -1,5 +1,6 @@
 /* A minimal well-formed module in C, for the hostile fixtures: each defines HOSTILE_ID and the
  * hooks it misbehaves in (hostile_create, hostile_call) before including this file. */
+#include <stdio.h>
 #include <string.h>
 
 #include "planner/abi/module_abi.h"
@@ -13,6 +14,13 @@ static void hostile_list(void* instance, void* ctx, PlannerReplyFn reply) {
 static void hostile_call_entry(void* instance, const char* method, const char* args, void* ctx, PlannerReplyFn reply) {
     (void)instance;
     (void)args;
+    if (strcmp(method, "hello") == 0) {
+        /* Answers, after printing half a JSON value on stdout: that must not reach the host's stdout. */
+        fputs("{\"forged\": ", stdout);
+        fflush(stdout);
+        reply(ctx, 1, "{\"hello\":\"world\"}");
+        return;
+    }
     hostile_call(method);
     reply(ctx, 0, "{\"error\":\"unknown command\"}");
 }
