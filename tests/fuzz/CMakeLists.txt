@@ -15,6 +15,7 @@ file(GLOB _io CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/thirdparty-wrappers/src/io
 add_library(planner_fuzz_inputs STATIC ${_core} ${_io}
   ${PROJECT_SOURCE_DIR}/common/src/geometry/markups.cpp
   ${PROJECT_SOURCE_DIR}/common/src/geometry/orientation.cpp
+  ${PROJECT_SOURCE_DIR}/common/src/geometry/triangle_defects.cpp
   ${PROJECT_SOURCE_DIR}/common/src/geometry/is_closed_manifold.cpp
   ${PROJECT_SOURCE_DIR}/common/src/geometry/adjacency.cpp
   ${PROJECT_SOURCE_DIR}/host/app/session/session_file.cpp

@@ -129,6 +129,8 @@ struct Side {
     Vec3 openBoundaryPoint = Vec3::Zero();  // a point of the first open edge it touches
     bool hasNonManifoldEdge = false;        // an edge of 3 or more triangles: a fin, a doubled triangle
     Vec3 nonManifoldPoint = Vec3::Zero();   // the middle of the first such edge
+    bool hasRepeatedCorner = false;         // a triangle with two corners on one vertex
+    Vec3 repeatedCornerPoint = Vec3::Zero();
 };
 
 // Flood fill over triangles, never crossing an outline edge.
@@ -147,6 +149,10 @@ Side floodFill(const EditableMesh& mesh, const std::vector<int>& seeds, const st
         side.triangles.push_back(t);
         side.area += mesh.area(t);
         const auto& f = mesh.F[static_cast<size_t>(t)];
+        if ((f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) && !side.hasRepeatedCorner) {
+            side.hasRepeatedCorner = true;
+            side.repeatedCornerPoint = mesh.V[static_cast<size_t>(f[0] == f[1] ? f[0] : f[2])];
+        }
         for (int k = 0; k < 3; ++k) {
             const int a = f[k], b = f[(k + 1) % 3];
             if (cut.count(edgeKey(a, b))) continue;  // (an outline edge on the open boundary does not count)
@@ -561,6 +567,14 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
     const bool defectOutside = implausible(inside) && !inside.touchesOpenBoundary && !inside.hasNonManifoldEdge &&
                                !outside.triangles.empty() && outside.touchesOpenBoundary && !implausible(outside);
     const Side& defective = defectOutside ? outside : inside;
+    if (inside.hasRepeatedCorner) {  // (its edges are non-manifold too: the cause, named first)
+        const size_t near = nearestMarker(markers, inside.repeatedCornerPoint);
+        throw RegionError("The outlined region contains a degenerate triangle of the scan (two of its corners are "
+                          "one vertex), nearest to " +
+                          markerName(near) + distanceText(inside.repeatedCornerPoint, markers[near].position, options) +
+                          ". Repair the scan there (e.g. MeshLab: Remove Zero Area Faces), or outline a patch that "
+                          "does not contain it.");
+    }
     if (defective.hasNonManifoldEdge) {
         const size_t near = nearestMarker(markers, defective.nonManifoldPoint);
         throw RegionError("The outlined region contains a non-manifold edge of the scan, where three or more "

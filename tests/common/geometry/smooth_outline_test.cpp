@@ -202,6 +202,35 @@ TEST(RegionPlausibility, ATriangleStoredTwiceInsideTheOutlineIsRefusedAsNonManif
     expectRefused(doubled, "non-manifold edge");
 }
 
+TEST(RegionPlausibility, ATriangleWithARepeatedCornerInsideTheOutlineIsRefusedAsDegenerate) {
+    TriMesh degenerate = icosphere(4, 1.0);
+    const Eigen::Index t = triangleNear(degenerate, Vec3(0, 0, 1.0));
+    degenerate.F.conservativeResize(degenerate.F.rows() + 1, 3);
+    degenerate.F.row(degenerate.F.rows() - 1) << degenerate.F(t, 0), degenerate.F(t, 0), degenerate.F(t, 1);
+    expectRefused(degenerate, "degenerate triangle");
+}
+
+// A sliver of no area with three corners (a T-junction closed by a flat triangle) inside the
+// outline is kept: it breaks neither the region nor the result (triangle_defects.h).
+TEST(RegionPlausibility, ATriangleOfNoAreaInsideTheOutlineIsKept) {
+    TriMesh sliver = icosphere(4, 1.0);
+    const Eigen::Index t = triangleNear(sliver, Vec3(0, 0, 1.0));
+    const int a = sliver.F(t, 0), b = sliver.F(t, 1), c = sliver.F(t, 2);
+    const int m = static_cast<int>(sliver.V.rows());
+    sliver.V.conservativeResize(m + 1, 3);
+    sliver.V.row(m) = 0.5 * (sliver.V.row(a) + sliver.V.row(b));
+    sliver.F.row(t) << a, m, c;
+    sliver.F.conservativeResize(sliver.F.rows() + 2, 3);
+    sliver.F.row(sliver.F.rows() - 2) << m, b, c;
+    sliver.F.row(sliver.F.rows() - 1) << m, a, b;  // the flat one, closing a-b against its neighbour
+    const TriMesh ball = icosphere(4, 1.0);
+    RegionOptions o;
+    o.spacing = 0.05;
+    const Region with = buildRegion(sliver, snapToSurface(sliver, capLoop(), 0.05), o);
+    const Region without = buildRegion(ball, snapToSurface(ball, capLoop(), 0.05), o);
+    EXPECT_NEAR(with.area, without.area, 1e-9 * without.area);
+}
+
 TEST(RegionPlausibility, AnOutlineThatEnclosesFarMoreThanItSpansIsRefused) {
     // On a sphere, a small loop near the pole whose "inside" is forced to be the large side: a
     // cap cut away by removing its triangles' neighbourhood is not needed; instead ask for a

@@ -42,6 +42,9 @@ void validateMesh(const std::string& name, const TriMesh& mesh);
 // Triangles that face both ways are refused (MeshFileError naming an edge where they flip); a
 // closed surface whose triangles all face inward is turned outward, and `warnings` says so.
 void orientOutward(const std::string& name, TriMesh& mesh, std::vector<std::string>& warnings);
+// Degenerate and duplicate triangles (geometry/triangle_defects.h): counted, one named, in
+// `warnings`; the mesh is read as it is.
+void warnOfTriangleDefects(const std::string& name, const TriMesh& mesh, std::vector<std::string>& warnings);
 
 std::string encodePly(const TriMesh& fileCoordinates, LengthUnit unit, double scale);
 std::string encodeStl(const std::string& name, const TriMesh& fileCoordinates, LengthUnit unit,

@@ -71,6 +71,7 @@ ImportedMesh readMesh(const std::string& path, const ImportOptions& options) {
     }
     detail::validateMesh(path, parsed.mesh);
     detail::orientOutward(path, parsed.mesh, parsed.warnings);
+    detail::warnOfTriangleDefects(path, parsed.mesh, parsed.warnings);
 
     ImportedMesh imported;
     imported.format = parsed.format;

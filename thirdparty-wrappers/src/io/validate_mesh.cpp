@@ -4,6 +4,7 @@
 #include "mesh_io_detail.h"
 #include "planner/geometry/is_closed_manifold.h"
 #include "planner/geometry/orientation.h"
+#include "planner/geometry/triangle_defects.h"
 
 namespace planner::io::detail {
 
@@ -27,6 +28,29 @@ void validateMesh(const std::string& name, const TriMesh& mesh) {
                                     std::to_string(index) + ", but there are only " +
                                     std::to_string(vertexCount) + " vertices");
         }
+}
+
+void warnOfTriangleDefects(const std::string& name, const TriMesh& mesh, std::vector<std::string>& warnings) {
+    const geometry::TriangleDefects d = geometry::findTriangleDefects(mesh.V, mesh.F);
+    const auto some = [](int n, const char* what) {
+        return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+    };
+    if (d.repeatedCorner > 0)
+        warnings.push_back(name + ": " + some(d.repeatedCorner, "degenerate triangle") +
+                           " with a corner repeated (e.g. triangle " + std::to_string(d.firstRepeatedCorner) +
+                           "): an outline around one is refused; repair the scan (e.g. MeshLab: Remove Zero Area "
+                           "Faces) or outline elsewhere");
+    if (d.zeroArea > 0)
+        warnings.push_back(name + ": " + some(d.zeroArea, "degenerate triangle") +
+                           " of no area, corners on a line (e.g. triangle " + std::to_string(d.firstZeroArea) +
+                           "): inside a region it stays as thin in the result; MeshLab: Remove Zero Area Faces "
+                           "repairs it");
+    if (d.duplicate > 0)
+        warnings.push_back(name + ": " + some(d.duplicate, "duplicate triangle") +
+                           " on the same three vertices as another (e.g. triangle " +
+                           std::to_string(d.firstDuplicate) + " repeats triangle " + std::to_string(d.duplicateOf) +
+                           "): an outline around one is refused; repair the scan (e.g. MeshLab: Remove Duplicate "
+                           "Faces) or outline elsewhere");
 }
 
 void orientOutward(const std::string& name, TriMesh& mesh, std::vector<std::string>& warnings) {

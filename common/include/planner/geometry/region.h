@@ -82,6 +82,8 @@ struct RegionOptions {
 //   scan) while the outside does too is refused: the region would contain a hole, and no
 //   volume of a region with a hole is meaningful. So is an inside with a non-manifold edge (three
 //   or more triangles: a fin, a triangle stored twice), which has no single inside either.
+//   A triangle with a repeated corner inside is refused as degenerate (a triangle of no area
+//   with three corners is not: it does not change the result, triangle_defects.h).
 // - On a closed surface a hole or fin inside the outline leaves the outside as the only side
 //   without an open edge; when that side is implausibly large (below) and the other one is not,
 //   the other side's hole or fin is what is refused, not the outline.
