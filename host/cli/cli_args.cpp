@@ -38,10 +38,16 @@ FlagParse parseFlagArgs(const std::vector<std::string>& args) {
             return out;
         }
         if (!inlineValue) {
-            if (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0)
+            if (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) {
                 value = args[++i];
-            else
+                // As --name= is: an empty value is no value (and would not read back the same).
+                if (value.empty()) {
+                    out.error = "--" + name + " needs a value (it is given an empty one)";
+                    return out;
+                }
+            } else {
                 value = "true";
+            }
         }
         if (!out.flags.emplace(name, value).second) {
             out.error = "--" + name + " is given more than once";

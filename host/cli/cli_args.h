@@ -4,7 +4,8 @@
 //   --name value      a value (one that does not start with "--"; "-5" is a value)
 //   --name=value      the same; the value may start with "--"
 //   --name            followed by another flag or by nothing: the switch "true"
-// A name is [a-z0-9] and inner '-'. A repeated flag, a bare word, "--", "--=x", "--name=" are errors.
+// A name is [a-z0-9] and inner '-'. A repeated flag, a bare word, "--", "--=x", "--name=" and
+// "--name ''" (an empty value) are errors.
 #include <map>
 #include <string>
 #include <vector>

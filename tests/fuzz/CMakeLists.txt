@@ -1,5 +1,5 @@
 # libFuzzer harnesses for every reader of untrusted input: meshes (PLY, OBJ, STL), markups,
-# sessions and scripts. A build of its own (PLANNER_FUZZ=ON, clang, build-fuzz/): the readers'
+# sessions, scripts and planner-cli's arguments. A build of its own (PLANNER_FUZZ=ON, clang, build-fuzz/): the readers'
 # sources are compiled here with -fsanitize=fuzzer-no-link,address,undefined, without the
 # geometry and physics (but the three small geometry files the mesh reader checks orientation
 # with), so the build takes a minute. scripts/fuzz.sh builds and runs them.
@@ -33,3 +33,9 @@ foreach(name ply obj stl markups session script)
   target_link_libraries(fuzz_${name} PRIVATE planner_fuzz_inputs)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
+
+# planner-cli's flag parser: pure, its one source file and the standard library only.
+add_executable(fuzz_args fuzz_args.cpp ${PROJECT_SOURCE_DIR}/host/cli/cli_args.cpp)
+target_include_directories(fuzz_args PRIVATE ${PROJECT_SOURCE_DIR}/host/cli)
+target_compile_options(fuzz_args PRIVATE ${PLANNER_FUZZ_FLAGS})
+target_link_options(fuzz_args PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -61,3 +61,13 @@ TEST(CliArgs, AHostFlagIsTakenOutOfTheModulesFlags) {
         EXPECT_NE(p.error.find("--timeout-s"), std::string::npos) << p.error;
     }
 }
+
+// Seen writing the argument fuzzer's read-back check: `--out ""` was accepted with an empty value,
+// while `--out=` is refused.
+TEST(CliArgs, AnEmptyValueIsRefusedInBothForms) {
+    for (const auto& args : std::vector<std::vector<std::string>>{{"--out", ""}, {"--out="}, {"--force", "--out", ""}}) {
+        const auto p = parseFlagArgs(args);
+        EXPECT_FALSE(p.ok);
+        EXPECT_NE(p.error.find("--out"), std::string::npos) << p.error;
+    }
+}

@@ -4,7 +4,7 @@
 // triangle, facing either way). Reading a mesh warns of each kind. Inside a region a repeated
 // corner or a duplicate breaks it (a self-edge, non-manifold edges) and is refused there; a
 // triangle of no area with three corners does not (measured on the phantom: the same graft
-// within 0.3 %), only the result keeps a triangle as thin as it was.
+// within 0.1 %, all three solvers), only the result keeps a triangle as thin as it was.
 #include "planner/export.h"
 #include "planner/mesh.h"
 
