@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -115,9 +116,13 @@ int runContained(double timeoutSeconds, const std::function<int(const ChildChann
     std::cout.flush();
     std::cerr.flush();
     std::fflush(nullptr);
+    const pid_t parent = getpid();
     const pid_t pid = fork();
     if (pid < 0) throw std::runtime_error(std::string("cannot start a process: ") + std::strerror(errno));
     if (pid == 0) {
+        // A parent killed outright (kill -9) takes the run with it, as before the child existed.
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(kExitInternal);
         setpgid(0, 0);
         ::close(fds[0]);
         dup2(STDERR_FILENO, STDOUT_FILENO);  // a module's printf never mixes into the JSON on stdout
