@@ -145,7 +145,9 @@ ModuleCallScope::ModuleCallScope(const std::string& moduleId, const std::string&
     tModule = module_.c_str();
     tWhat = what_.c_str();
     if (outer_ == nullptr && gNoteFd.load() >= 0) {
-        const std::string note = "enter " + module_ + "\t" + what_ + "\n";
+        std::string note = "enter " + module_ + "\t" + what_;
+        std::replace(note.begin(), note.end(), '\n', ' ');  // one line, whatever a command is called
+        note += "\n";
         writeNote(note.data(), note.size());
     }
 }
