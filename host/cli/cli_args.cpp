@@ -38,13 +38,49 @@ FlagParse parseFlagArgs(const std::vector<std::string>& args) {
             return out;
         }
         if (!inlineValue) {
-            if (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0)
+            if (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) {
                 value = args[++i];
-            else
+                // As --name= is: an empty value is no value (and would not read back the same).
+                if (value.empty()) {
+                    out.error = "--" + name + " needs a value (it is given an empty one)";
+                    return out;
+                }
+            } else {
                 value = "true";
+            }
         }
         if (!out.flags.emplace(name, value).second) {
             out.error = "--" + name + " is given more than once";
+            return out;
+        }
+    }
+    out.ok = true;
+    return out;
+}
+
+HostFlag takeHostFlag(const std::vector<std::string>& args, const std::string& name) {
+    HostFlag out;
+    const std::string flag = "--" + name;
+    bool seen = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        const bool inlineValue = arg.rfind(flag + "=", 0) == 0;
+        if (arg != flag && !inlineValue) {
+            out.rest.push_back(arg);
+            continue;
+        }
+        if (seen) {
+            out.error = flag + " is given more than once";
+            return out;
+        }
+        seen = true;
+        if (inlineValue) {
+            out.value = arg.substr(flag.size() + 1);
+        } else if (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) {
+            out.value = args[++i];
+        }
+        if (out.value.empty()) {
+            out.error = flag + " needs a value";
             return out;
         }
     }
