@@ -8,7 +8,7 @@ packages=(cmake ninja-build g++ ccache pkg-config
   qtbase5-dev qtwebengine5-dev libqt5webchannel5-dev libqt5websockets5-dev libqt5opengl5-dev
   libvtk9-dev libvtk9-qt-dev
   libbenchmark-dev libgtest-dev
-  xvfb xauth libgl1-mesa-dri
+  xvfb xauth libgl1-mesa-dri xdotool imagemagick
   chromium
   clang  # scripts/fuzz.sh: libFuzzer harnesses (tests/fuzz)
   python3-numpy)  # scripts/graft-shape-metrics.py

@@ -33,7 +33,8 @@ add_executable(planner
   model_view.cpp
   view_interaction.cpp
   panel_scheme_handler.cpp
-  session_io.cpp)
+  session_io.cpp
+  unit_scale_dialog.cpp)
 set_target_properties(planner PROPERTIES AUTOMOC ON)
 target_link_libraries(planner PRIVATE planner_app_bridge planner_session planner_vtk
   Qt5::Widgets Qt5::WebEngineWidgets

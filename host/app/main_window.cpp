@@ -23,6 +23,7 @@
 #include "panel_scheme_handler.h"
 #include "session_file.h"
 #include "session_io.h"
+#include "unit_scale_dialog.h"
 
 namespace planner::app {
 
@@ -189,18 +190,24 @@ void MainWindow::runViewCommand(const QString& command, const QString& argsJson)
 
 std::optional<std::string> MainWindow::importFile(const std::string& path, std::optional<LengthUnit> unit, double scale,
                                                   bool mayAsk) {
-    AskUnit ask = [this, mayAsk](const std::string& file) -> std::optional<LengthUnit> {
-        if (!mayAsk) return LengthUnit::Decimetre;
-        bool ok = false;
-        const QString choice = QInputDialog::getItem(
-            this, tr("Unit"),
-            tr("%1 does not say its unit. One unit in the file is:").arg(QFileInfo(QString::fromStdString(file)).fileName()),
-            kUnitNames, 0, false, &ok);
-        if (!ok) return std::nullopt;
-        return parseLengthUnit(choice.toStdString());
+    AskUnit ask = [this, mayAsk](const std::string& file, double extentUnits) -> std::optional<UnitAndScale> {
+        if (!mayAsk) return UnitAndScale{LengthUnit::Decimetre, 1.0};
+        return askUnitAndScale(this, std::filesystem::path(file).filename().string(),
+                               extentUnits > 0 ? std::optional<double>(extentUnits) : std::nullopt);
     };
     auto id = importModel(store_, path, unit, scale, ask);
-    if (id) view_->resetCamera(), view_->render();
+    if (id) {
+        view_->resetCamera();
+        view_->render();
+        if (const host::StoredModel* m = store_.find(*id); m && m->mesh.V.rows() > 0) {
+            const Eigen::RowVector3d size = m->mesh.V.colwise().maxCoeff() - m->mesh.V.colwise().minCoeff();
+            statusBar()->showMessage(tr("Opened %1: %2 × %3 × %4 mm")
+                                         .arg(QString::fromStdString(m->name))
+                                         .arg(size.x() * 100, 0, 'f', 0)
+                                         .arg(size.y() * 100, 0, 'f', 0)
+                                         .arg(size.z() * 100, 0, 'f', 0), 15000);
+        }
+    }
     return id;
 }
 

@@ -8,6 +8,16 @@
 
 namespace planner::app {
 
+namespace {
+
+double extentInFileUnits(const io::ImportedMesh& imported) {
+    if (imported.mesh.V.rows() == 0 || !(imported.toDecimetres > 0)) return 0.0;
+    const Eigen::RowVector3d size = imported.mesh.V.colwise().maxCoeff() - imported.mesh.V.colwise().minCoeff();
+    return size.maxCoeff() / imported.toDecimetres;
+}
+
+}  // namespace
+
 std::optional<std::string> importModel(host::ModelStore& store, const std::string& path,
                                        std::optional<LengthUnit> unit, double scale, const AskUnit& askUnit) {
     if (!(scale > 0.0) || !std::isfinite(scale)) throw std::invalid_argument("the scale must be a positive number");
@@ -17,21 +27,25 @@ std::optional<std::string> importModel(host::ModelStore& store, const std::strin
     options.useStatedUnit = !unit.has_value();
     io::ImportedMesh imported = io::readMesh(path, options);
     LengthUnit used = options.unit;
+    double usedScale = scale;
     if (!unit) {
         if (imported.statedUnit) {
             used = *imported.statedUnit;
         } else {
-            const std::optional<LengthUnit> asked = askUnit ? askUnit(path) : std::optional<LengthUnit>();
+            const std::optional<UnitAndScale> asked = askUnit ? askUnit(path, extentInFileUnits(imported)) : std::optional<UnitAndScale>();
             if (!asked) return std::nullopt;
-            used = *asked;
-            // Read as decimetres above; rescale to what the person said the file is in.
-            const double factor = lengthFactor(used, LengthUnit::Decimetre);
+            if (!(asked->scale > 0.0) || !std::isfinite(asked->scale))
+                throw std::invalid_argument("the scale must be a positive number");
+            used = asked->unit;
+            usedScale = asked->scale;
+            // Read as `scale` decimetres above; rescale to what the person said one unit is.
+            const double factor = lengthFactor(used, LengthUnit::Decimetre) * usedScale / scale;
             imported.mesh.V *= factor;
             imported.toDecimetres *= factor;
         }
     }
     Json metadata{{"source", {{"path", path}, {"format", imported.format}, {"unit", unitName(used)},
-                              {"scale", scale}, {"to_dm", imported.toDecimetres}}}};
+                              {"scale", usedScale}, {"to_dm", imported.toDecimetres}}}};
     if (!imported.warnings.empty()) metadata["source"]["warnings"] = imported.warnings;
     return store.add(std::filesystem::path(path).stem().string(), std::move(imported.mesh), std::move(metadata));
 }

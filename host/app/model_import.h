@@ -10,11 +10,19 @@
 
 namespace planner::app {
 
-// Asked when neither the caller nor the file gives a unit; nullopt cancels the import.
-using AskUnit = std::function<std::optional<LengthUnit>(const std::string& path)>;
+// What one unit of a file is: `scale` times `unit` (the shared head scan: 0.5 dm).
+struct UnitAndScale {
+    LengthUnit unit = LengthUnit::Millimetre;
+    double scale = 1.0;
+};
 
-// Reads `path` through planner_io into the store. `unit` given: it wins. Not given: the
-// file's stated unit, else askUnit's answer. Returns the new id, or nullopt if cancelled.
+// Asked when neither the caller nor the file gives a unit; nullopt cancels the import.
+// `extentUnits`: the model's largest bounding-box side in the file's own units.
+using AskUnit = std::function<std::optional<UnitAndScale>(const std::string& path, double extentUnits)>;
+
+// Reads `path` through planner_io into the store. `unit` given: it wins (with `scale`). Not
+// given: the file's stated unit (with `scale`), else askUnit's unit and scale. Returns the new
+// id, or nullopt if cancelled.
 // Throws io::MeshFileError / std::invalid_argument with a readable message.
 std::optional<std::string> importModel(host::ModelStore& store, const std::string& path,
                                        std::optional<LengthUnit> unit, double scale, const AskUnit& askUnit);

@@ -60,3 +60,13 @@ if(TARGET Qt5::Test AND TARGET module_fat_grafting AND TARGET VTK::GUISupportQt)
   add_dependencies(host_pick_tests module_fat_grafting planner-module-probe)
   gtest_discover_tests(host_pick_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
+
+# The real window driven by xdotool (dialogs, clicks, drags); skips without a DISPLAY or xdotool.
+add_executable(host_window_tests window_test.cpp)
+target_link_libraries(host_window_tests PRIVATE planner_session planner_test_support GTest::gtest GTest::gtest_main)
+target_compile_options(host_window_tests PRIVATE ${PLANNER_WARNINGS})
+target_compile_definitions(host_window_tests PRIVATE
+  PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+  PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(host_window_tests planner planner-module-probe)
+gtest_discover_tests(host_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,89 @@
+// The real `planner` window driven by xdotool under xvfb-run, as a person would: dialogs
+// answered by keys, the result checked in what the window saved (a session file) and in
+// screenshots kept in the temp folder. Each test costs a few seconds.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "session_file.h"
+#include "xdo_window.h"
+
+using namespace planner;
+
+namespace {
+
+std::filesystem::path outDir() {
+    auto dir = std::filesystem::temp_directory_path() / ("planner-window-test-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+// A cube `side` units across, in a PLY that names no unit (as the shared head scan).
+std::string cubeWithoutUnit(double side) {
+    const auto path = (outDir() / "cube.ply").string();
+    std::ofstream f(path);
+    f << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 12\nproperty list uchar int vertex_indices\nend_header\n";
+    for (int i = 0; i < 8; ++i) f << side * (i & 1) << " " << side * ((i >> 1) & 1) << " " << side * ((i >> 2) & 1) << "\n";
+    const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                              {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    for (const auto& t : faces) f << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+    return path;
+}
+
+double largestSideDm(const session::Session& s) {
+    const auto& V = s.models.at(0).mesh.V;
+    return (V.colwise().maxCoeff() - V.colwise().minCoeff()).maxCoeff();
+}
+
+class Window : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
+        if (!test::haveXdotool()) GTEST_SKIP() << "xdotool is not installed (scripts/install-deps.sh)";
+    }
+    // PLANNER_TEST_PLANNER: another build's planner (to see a test fail on an older main).
+    const std::string planner = std::getenv("PLANNER_TEST_PLANNER") ? std::getenv("PLANNER_TEST_PLANNER")
+                                                                   : PLANNER_BIN_DIR "/planner";
+};
+
+}  // namespace
+
+// Issue 14, defect 1: the unit dialog asks a scale too, so a scan whose unit is 0.5 dm (the
+// shared head) loads at true size; the answer is remembered for the next file.
+TEST_F(Window, UnitDialogAsksTheScaleAndRemembersIt) {
+    const std::string cube = cubeWithoutUnit(2.0);
+    const auto home = outDir() / "config";
+    {
+        const auto saved = (outDir() / "first.planner").string();
+        test::PlannerProcess p(planner, {"--model", cube, "--save-session", saved}, home, (outDir() / "first.log").string());
+        ASSERT_TRUE(p.started());
+        const std::string dialog = test::waitForWindow("^Unit and scale$");
+        ASSERT_FALSE(dialog.empty()) << "no \"Unit and scale\" dialog for a file without a unit";
+        test::focus(dialog);
+        test::xdo("type --delay 50 d");  // the unit box has the focus: "d" chooses dm
+        test::xdo("key --delay 50 Tab ctrl+a");
+        test::xdo("type --delay 50 0.5");
+        test::screenshot((outDir() / "unit-dialog.png").string());
+        test::xdo("key Return");
+        ASSERT_EQ(0, p.waitExit(60)) << "see " << (outDir() / "first.log").string();
+        // 2 units of 0.5 dm: 1 dm (100 mm), not the 2 dm the unit alone gives.
+        EXPECT_NEAR(1.0, largestSideDm(session::loadSession(saved)), 1e-9);
+    }
+    {
+        const auto saved = (outDir() / "second.planner").string();
+        test::PlannerProcess p(planner, {"--model", cube, "--save-session", saved}, home, (outDir() / "second.log").string());
+        const std::string dialog = test::waitForWindow("^Unit and scale$");
+        ASSERT_FALSE(dialog.empty());
+        test::focus(dialog);
+        test::screenshot((outDir() / "unit-dialog-remembered.png").string());
+        test::xdo("key Return");  // the last answer, unchanged
+        ASSERT_EQ(0, p.waitExit(60)) << "see " << (outDir() / "second.log").string();
+        EXPECT_NEAR(1.0, largestSideDm(session::loadSession(saved)), 1e-9) << "the last unit and scale were not remembered";
+    }
+    std::cout << "screenshots in " << outDir() << std::endl;
+}
