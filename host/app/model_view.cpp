@@ -143,17 +143,37 @@ void ModelView::rebuildModel(const std::string& id) {
             vtk::setPointScalars(a.poly, sc->second.name, sc->second.values);
             const auto [lo, hi] = std::minmax_element(sc->second.values.begin(), sc->second.values.end());
             auto lut = vtkSmartPointer<vtkLookupTable>::New();
-            lut->SetHueRange(0.667, 0.0);  // blue (none) to red (most)
-            const double low = sc->second.values.empty() ? 0.0 : *lo;
-            const double high = sc->second.values.empty() ? 1.0 : std::max(*hi, low + 1e-12);
-            lut->SetTableRange(low, high);
-            lut->Build();
+            double low = sc->second.values.empty() ? 0.0 : *lo;
+            double high = sc->second.values.empty() ? 1.0 : std::max(*hi, low + 1e-12);
+            std::string title = scalarTitle(sc->second.name);
+            if (sc->second.diverging || low < 0.0) {
+                // Signed: blue (negative) - white (0) - red (positive), symmetric, so a dent and
+                // a bump of the same size get the same strength of opposite colours.
+                const double m = std::max({std::abs(low), std::abs(high), 1e-12});
+                low = -m;
+                high = m;
+                lut->SetNumberOfTableValues(256);
+                for (int i = 0; i < 256; ++i) {
+                    const double t = i / 255.0 * 2.0 - 1.0;  // -1 .. 1
+                    const double w = 1.0 - std::abs(t);
+                    if (t < 0) lut->SetTableValue(i, 0.13 + 0.87 * w, 0.35 + 0.65 * w, 0.85 + 0.15 * w, 1.0);
+                    else lut->SetTableValue(i, 0.85 + 0.15 * w, 0.16 + 0.84 * w, 0.12 + 0.88 * w, 1.0);
+                }
+                lut->SetTableRange(low, high);
+                if (!sc->second.negative.empty() || !sc->second.positive.empty())
+                    title = "- " + (sc->second.negative.empty() ? std::string("negative") : sc->second.negative) + "   " +
+                            title + "   + " + (sc->second.positive.empty() ? std::string("positive") : sc->second.positive);
+            } else {
+                lut->SetHueRange(0.667, 0.0);  // blue (none) to red (most)
+                lut->SetTableRange(low, high);
+                lut->Build();
+            }
             mapper->SetLookupTable(lut);
             mapper->SetScalarRange(low, high);
             mapper->SetScalarModeToUsePointData();
             mapper->ScalarVisibilityOn();
             scalarBar_->SetLookupTable(lut);
-            scalarBar_->SetTitle(scalarTitle(sc->second.name).c_str());
+            scalarBar_->SetTitle(title.c_str());
         } catch (const std::exception& e) {
             emit statusMessage(QString::fromStdString(e.what()));
             scalars_.erase(id);
@@ -364,6 +384,9 @@ void ModelView::handleViewEvent(const Json& event) {
         if (sc.is_object() && sc.value("model_id", Json()).is_string() && sc.value("values", Json()).is_array()) {
             Scalars s;
             s.name = sc.value("name", std::string("value"));
+            s.diverging = sc.value("diverging", false);
+            s.negative = sc.value("negative", std::string());
+            s.positive = sc.value("positive", std::string());
             for (const Json& v : sc["values"]) s.values.push_back(v.is_number() ? v.get<double>() : 0.0);
             scalars_[sc["model_id"].get<std::string>()] = std::move(s);
         }

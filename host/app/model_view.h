@@ -53,6 +53,9 @@ private:
     struct Scalars {
         std::string name;
         std::vector<double> values;
+        // Signed values: a diverging map, symmetric about 0 (white), with what each side means.
+        bool diverging = false;
+        std::string negative, positive;
     };
     struct ModelActors {
         vtkSmartPointer<vtkPolyData> poly;

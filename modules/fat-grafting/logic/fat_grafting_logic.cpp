@@ -62,12 +62,15 @@ Json markersJson(const std::vector<Marker>& markers) {
     return out;
 }
 
-// Before and after side by side, the result coloured by how far each vertex moved.
+// Before and after side by side, the result coloured by how far each vertex moved, with its
+// sign (+ outward, - inward): a diverging map, white where nothing moved.
 Json resultViewEvent(const std::string& beforeId, const std::string& resultId, const SimulationResult& result) {
     return Json{{"type", "view.show"},
                 {"model_ids", {beforeId, resultId}},
                 {"compare", true},
-                {"scalars", {{"model_id", resultId}, {"name", "displacement_mm"}, {"values", result.displacementMm}}}};
+                {"scalars", {{"model_id", resultId}, {"name", "displacement_mm"}, {"diverging", true},
+                             {"negative", "inward"}, {"positive", "outward"},
+                             {"values", result.signedDisplacementMm}}}};
 }
 
 Json cmd(const char* name, const char* description, Json args = Json::object()) {
@@ -556,8 +559,9 @@ void FatGraftingLogic::onJobFinished() {  // main thread
         } else {
             try {
                 char volume[32];
-                std::snprintf(volume, sizeof volume, "%g", params_.volumeCm3);
-                const std::string name = modelName_ + " + " + volume + " cm³";
+                std::snprintf(volume, sizeof volume, "%g", std::abs(params_.volumeCm3));
+                // Liposuction: "− 3 cm³", never "+ -3 cm³".
+                const std::string name = modelName_ + (params_.volumeCm3 < 0 ? " − " : " + ") + volume + " cm³";
                 const Json meta = resultMetadata(*prepared_, *o.result, modelMetadata_);
                 const std::string id = host_.addModel(name, o.result->meshDm, meta);
                 result_ = o.result;

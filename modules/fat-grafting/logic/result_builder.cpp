@@ -21,6 +21,36 @@ Json markersJson(const std::vector<Marker>& markers) {
     return out;
 }
 
+// Area-weighted vertex normals of `mesh` (#V x 3, unnormalised; zero for an unused vertex).
+Eigen::MatrixXd vertexNormals(const TriMesh& mesh) {
+    Eigen::MatrixXd N = Eigen::MatrixXd::Zero(mesh.vertexCount(), 3);
+    for (Eigen::Index t = 0; t < mesh.triangleCount(); ++t) {
+        const Vec3 a = mesh.V.row(mesh.F(t, 0)), b = mesh.V.row(mesh.F(t, 1)), c = mesh.V.row(mesh.F(t, 2));
+        const Vec3 n = (b - a).cross(c - a);
+        for (int k = 0; k < 3; ++k) N.row(mesh.F(t, k)) += n.transpose();
+    }
+    return N;
+}
+
+// r.displacementMm and r.signedDisplacementMm of r.meshDm: the scan's own vertices against
+// the scan as loaded (the remeshed rim may have slid some of them along the surface before the
+// run: what a surgeon compares the result with), the region's new vertices against the
+// remeshed surface; the sign along the normal before the run (+ outward).
+void setDisplacements(const PreparedRegion& prepared, SimulationResult& r) {
+    const TriMesh& surface = prepared.region.surface;
+    const Eigen::MatrixXd N = vertexNormals(surface);
+    const auto n = static_cast<std::size_t>(r.meshDm.vertexCount());
+    r.displacementMm.assign(n, 0.0);
+    r.signedDisplacementMm.assign(n, 0.0);
+    for (Eigen::Index i = 0; i < r.meshDm.vertexCount() && i < surface.vertexCount(); ++i) {
+        const Vec3 before = i < prepared.input.vertexCount() ? Vec3(prepared.input.V.row(i)) : Vec3(surface.V.row(i));
+        const Vec3 move = Vec3(r.meshDm.V.row(i)) - before;
+        const double mm = units::dmToMm(move.norm());
+        r.displacementMm[static_cast<std::size_t>(i)] = mm;
+        r.signedDisplacementMm[static_cast<std::size_t>(i)] = move.dot(Vec3(N.row(i))) < 0 ? -mm : mm;
+    }
+}
+
 double finiteOr(double x, double fallback) { return std::isfinite(x) ? x : fallback; }
 
 Json baseReport(const PreparedRegion& prepared, const InjectionSetup& setup, const Parameters& params) {
@@ -88,28 +118,19 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
     r.closedAfterM.V = solve.x;
     const geometry::ClosedRegion& closed = prepared.closed(params.closing);
     r.meshDm = prepared.region.surface;
-    r.displacementMm.assign(static_cast<std::size_t>(r.meshDm.vertexCount()), 0.0);
-    double maxMoveMm = 0;
     for (int local : closed.movable) {
         const int global = closed.toSurface[static_cast<std::size_t>(local)];
         if (global < 0) continue;
-        const Vec3 dm = solve.x.row(local).transpose() / units::kMetresPerDm;
-        const double moveMm = units::dmToMm((dm - r.meshDm.V.row(global).transpose()).norm());
-        r.displacementMm[static_cast<std::size_t>(global)] = moveMm;
-        maxMoveMm = std::max(maxMoveMm, moveMm);
-        r.meshDm.V.row(global) = dm.transpose();
+        r.meshDm.V.row(global) = solve.x.row(local) / units::kMetresPerDm;
     }
-    // The scan's own vertices against the scan as loaded (the remeshed rim may have slid some
-    // of them along the surface before the run): what a surgeon compares the result with.
-    for (Eigen::Index i = 0; i < std::min(prepared.input.vertexCount(), r.meshDm.vertexCount()); ++i) {
-        const double moveMm = units::dmToMm((r.meshDm.V.row(i) - prepared.input.V.row(i)).norm());
-        r.displacementMm[static_cast<std::size_t>(i)] = moveMm;
-    }
-    maxMoveMm = *std::max_element(r.displacementMm.begin(), r.displacementMm.end());
+    setDisplacements(prepared, r);
+    const double maxMoveMm = r.displacementMm.empty() ? 0.0 : *std::max_element(r.displacementMm.begin(), r.displacementMm.end());
     const double afterM3 = geometry::signedVolume(r.closedAfterM);
     r.report["volume_after_cm3"] = units::m3ToCm3(afterM3);
     r.report["injected_cm3"] = units::m3ToCm3(afterM3 - setup.v0M3) + prepared.refinementVolumeCm3;
     r.report["max_displacement_mm"] = maxMoveMm;
+    // Liposuction in the words of the procedure: what was taken out, a positive number.
+    if (params.volumeCm3 < 0) r.report["removed_cm3"] = -r.report["injected_cm3"].get<double>();
     // The rim's quality after the run: slivers that the simulation stretched show as a jagged rim.
     r.report["min_angle_after_deg"] = {
         {"region", geometry::minAngleDegrees(r.meshDm.V, r.meshDm.F, prepared.region.triangles)},
@@ -142,6 +163,7 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
             r.message = text;
             r.meshDm = TriMesh{};
             r.displacementMm.clear();
+            r.signedDisplacementMm.clear();
             r.report["status"] = "infeasible";
             r.report["message"] = r.message;
             r.report["state"] = "RESET";
@@ -164,6 +186,7 @@ SimulationResult identityResult(const PreparedRegion& prepared, const InjectionS
     r.energy = energyJson(setup, params);
     r.meshDm = prepared.input;
     r.displacementMm.assign(static_cast<std::size_t>(r.meshDm.vertexCount()), 0.0);
+    r.signedDisplacementMm = r.displacementMm;
     r.report = baseReport(prepared, setup, params);
     r.report["status"] = physics::statusName(physics::SolveStatus::Converged);
     r.report["converged"] = true;

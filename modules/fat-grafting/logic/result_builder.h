@@ -20,6 +20,9 @@ struct SimulationResult {
     TriMesh meshDm;              // the new model (empty unless ok)
     // Per vertex of meshDm: how far it moved (mm), 0 outside the region; what the view colours.
     std::vector<double> displacementMm;
+    // The same with a sign: + outward (along the surface normal before the run), - inward. What
+    // the view colours with a diverging map, so a dent is not told as a bump.
+    std::vector<double> signedDisplacementMm;
     TriMesh closedBeforeM;       // the closed region as simulated, before and after (metres)
     TriMesh closedAfterM;
     Json report;                 // every number of step 4 (see buildResult)

@@ -122,18 +122,28 @@
     var table = $('report');
     table.textContent = '';
     if (!r) return;
-    var rows = [
-      ['Status', r.status],
-      ['Region area', fmt(r.area_cm2) + ' cm²'],
-      ['Requested', fmt(r.requested_cm3) + ' cm³'],
-      ['Injected', fmt(r.injected_cm3, 3) + ' cm³'],
-      ['Closed volume before', fmt(r.volume_before_cm3, 3) + ' cm³'],
-      ['Closed volume after', fmt(r.volume_after_cm3, 3) + ' cm³'],
+    // Liposuction (a negative volume) in its own words: what was removed, a positive number.
+    // The closed patch's volume can go below zero when the skin sinks under its rim plane; it
+    // is a solver's quantity, not the patient's, so a negative one is never shown.
+    var removal = r.procedure === 'liposuction' || (typeof r.requested_cm3 === 'number' && r.requested_cm3 < 0);
+    var closedRow = function (label, v) { return typeof v === 'number' && v >= 0 ? [[label, fmt(v, 3) + ' cm³']] : []; };
+    var rows = [['Status', r.status], ['Region area', fmt(r.area_cm2) + ' cm²']];
+    if (removal) {
+      rows.push(['Procedure', 'liposuction']);
+      rows.push(['Requested removal', fmt(-r.requested_cm3) + ' cm³']);
+      rows.push(['Removed', fmt(typeof r.removed_cm3 === 'number' ? r.removed_cm3 : -r.injected_cm3, 3) + ' cm³']);
+    } else {
+      rows.push(['Requested', fmt(r.requested_cm3) + ' cm³']);
+      rows.push(['Injected', fmt(r.injected_cm3, 3) + ' cm³']);
+    }
+    rows = rows.concat(closedRow('Closed volume before', r.volume_before_cm3),
+                       closedRow('Closed volume after', r.volume_after_cm3));
+    rows = rows.concat([
       ['Largest displacement', fmt(r.max_displacement_mm, 1) + ' mm'],
       ['Internal pressure', fmt(r.pressure_pa, 0) + ' Pa'],
       ['Solver', r.solver + ', ' + r.iterations + ' iterations, ' + fmt(r.seconds, 3) + ' s'],
       ['Residual', typeof r.residual === 'number' ? r.residual.toExponential(2) : '–']
-    ];
+    ]);
     if (r.message) rows.push(['Note', r.message]);
     rows.forEach(function (row) {
       var tr = document.createElement('tr');

@@ -28,8 +28,10 @@ std::filesystem::path outDir() {
 std::string headModel() { return planner::test::sharedHeadScan().value_or(planner::test::phantomHead()); }
 
 int runPlanner(const std::string& args) {
-    const std::string command = "env PLANNER_MODULE_PATH=" PLANNER_GUI_FIXTURE_MODULE_DIR " " PLANNER_BIN_DIR
-                                "/planner " + args + " > " + (outDir() / "planner.log").string() + " 2>&1";
+    // PLANNER_TEST_BIN_DIR: another build's planner and modules (to see a test fail on an older main).
+    const std::string bin = std::getenv("PLANNER_TEST_BIN_DIR") ? std::getenv("PLANNER_TEST_BIN_DIR") : PLANNER_BIN_DIR;
+    const std::string command = "env PLANNER_MODULE_PATH=" PLANNER_GUI_FIXTURE_MODULE_DIR " " + bin + "/planner " + args +
+                                " > " + (outDir() / "planner.log").string() + " 2>&1";
     return std::system(command.c_str());
 }
 
@@ -131,14 +133,14 @@ TEST_F(Screenshot, SessionSaveQuitLoadGivesTheSameModelsAndMarkers) {
 // inject 10 cm³). The PNG must show the model with its markers (left viewport), the result
 // coloured by displacement (right viewport) and the panel on step 4 with the report.
 static void checkFatGraftingScreenshot(const std::string& model, const std::string& load, const std::string& markers,
-                                       const std::string& tag) {
+                                       const std::string& tag, double volumeCm3 = 10) {
     const auto script = (outDir() / ("fat-grafting-" + tag + ".json")).string();
     std::ofstream(script) << R"({"module": "fat-grafting", "steps": [
         {"call": "select_model", "args": {"model_id": "m1"}},
         {"call": "markers.load", "args": {"path": ")" << markers << R"("}},
         {"call": "region.confirm", "args": {}},
         {"wait_for": "region.ready", "timeout_s": 120, "fail_on": ["error"]},
-        {"call": "params.set", "args": {"volume_cm3": 10}},
+        {"call": "params.set", "args": {"volume_cm3": )" << volumeCm3 << R"(}},
         {"call": "simulate.start", "args": {}},
         {"wait_for": "completed", "timeout_s": 300, "fail_on": ["error"]}]})";
     const auto shot = (outDir() / ("fat-grafting-" + tag + ".png")).string();
@@ -154,16 +156,21 @@ static void checkFatGraftingScreenshot(const std::string& model, const std::stri
     // Markers: the host's marker blue (0.15, 0.45, 1.0) — green well above red, unlike the
     // colour map's deep blue.
     auto marker = [](QColor c) { return c.blue() > 170 && c.red() < 90 && c.green() > 60 && c.green() < 180; };
+    // The diverging map (issue 14, defect 2): white where nothing moved, red outward, blue inward.
     auto mapRed = [](QColor c) { return c.red() > 190 && c.green() < 90 && c.blue() < 70; };
-    auto mapYellowGreen = [](QColor c) { return c.green() > 150 && c.blue() < 90; };
-    auto mapBlue = [](QColor c) { return c.blue() > 150 && c.red() < 40 && c.green() < 40; };
+    auto mapWhite = [](QColor c) { return c.red() > 200 && c.green() > 200 && c.blue() > 200 && std::abs(c.red() - c.blue()) < 25; };
+    auto mapBlue = [](QColor c) { return c.blue() > 170 && c.red() < 80 && c.blue() > c.green() + 70; };
+    auto rainbowBlue = [](QColor c) { return c.blue() > 150 && c.red() < 40 && c.green() < 40; };
     EXPECT_GT(count(image, viewLeft, split, 0.1, 0.8, skin), 8000) << "the model is not visible in " << shot;
     EXPECT_GT(count(image, viewLeft, split, 0.1, 0.8, marker), 150) << "no markers in " << shot;
-    EXPECT_LT(count(image, split, viewRight, 0.1, 0.8, skin), 2000) << "the result is not coloured in " << shot;
-    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapBlue), 8000) << "no 0-displacement blue in " << shot;
-    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapRed), 10) << "no large-displacement red in " << shot;
-    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapYellowGreen), 50) << "no mid-displacement hues in " << shot;
-    // The scalar bar shows the whole map, red to blue.
+    // Skin tone (green well above blue), not the map's pinks (green close to blue).
+    auto skinTone = [](QColor c) { return skin(c) && c.green() > c.blue() + 15; };
+    EXPECT_LT(count(image, split, viewRight, 0.1, 0.8, skinTone), 2000) << "the result is not coloured in " << shot;
+    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapWhite), 3000) << "no white (0 mm) in " << shot;
+    EXPECT_LT(count(image, split, viewRight, 0.1, 0.8, rainbowBlue), 200) << "a rainbow map's blue for 0 mm in " << shot;
+    if (volumeCm3 > 0) EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapRed), 10) << "no outward red in " << shot;
+    else EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapBlue), 10) << "no inward blue in " << shot;
+    // The scalar bar (the legend) shows both sides, inward blue and outward red.
     EXPECT_GT(count(image, split, viewRight, 0.8, 0.95, mapRed), 100) << "no scalar bar in " << shot;
     EXPECT_GT(count(image, split, viewRight, 0.8, 0.95, mapBlue), 100) << "no scalar bar in " << shot;
 
@@ -174,9 +181,9 @@ static void checkFatGraftingScreenshot(const std::string& model, const std::stri
     EXPECT_GT(count(image, panelLeft, 1.0, 0.1, 0.6, ink), 1500) << "the panel is blank in " << shot;
     const int stepButton = count(image, panelLeft, 1.0, 0.0, 0.15, stepBlue);
     std::cout << "pixels in " << shot << ": model " << count(image, viewLeft, split, 0.1, 0.8, skin) << ", markers "
-              << count(image, viewLeft, split, 0.1, 0.8, marker) << ", map blue/red/yellow-green "
-              << count(image, split, viewRight, 0.1, 0.8, mapBlue) << "/" << count(image, split, viewRight, 0.1, 0.8, mapRed)
-              << "/" << count(image, split, viewRight, 0.1, 0.8, mapYellowGreen) << ", panel ink "
+              << count(image, viewLeft, split, 0.1, 0.8, marker) << ", map white/red "
+              << count(image, split, viewRight, 0.1, 0.8, mapWhite) << "/" << count(image, split, viewRight, 0.1, 0.8, mapRed)
+              << ", panel ink "
               << count(image, panelLeft, 1.0, 0.1, 0.6, ink) << ", step button " << stepButton << std::endl;
     EXPECT_GT(stepButton, 2000) << "no current-step button in the panel in " << shot;
     EXPECT_GT(count(image, 0.92, 1.0, 0.0, 0.15, stepBlue), stepButton / 2)
@@ -189,6 +196,14 @@ TEST_F(Screenshot, FatGraftingOnThePhantom) {
     if (!fatGraftingBuilt()) GTEST_SKIP() << "the fat-grafting module is not built";
     checkFatGraftingScreenshot(planner::test::phantomHead(), " --units mm",
                                std::string(PLANNER_SOURCE_DIR) + "/resources/models/phantom-left-cheek.mrk.json", "phantom");
+}
+
+// Liposuction: the skin sinks, and the map says so in blue (a rainbow map painted it red as a bump).
+TEST_F(Screenshot, FatGraftingLiposuctionOnThePhantomIsInward) {
+    if (!fatGraftingBuilt()) GTEST_SKIP() << "the fat-grafting module is not built";
+    checkFatGraftingScreenshot(planner::test::phantomHead(), " --units mm",
+                               std::string(PLANNER_SOURCE_DIR) + "/resources/models/phantom-left-cheek.mrk.json",
+                               "phantom-liposuction", -2);
 }
 
 TEST_F(Screenshot, FatGraftingOnTheHeadScan) {

@@ -146,4 +146,25 @@ module.exports = async ({ panel, server, check, headScan }) => {
   await pageShown(3);
   await page.click('#step-4');
   await pageShown(4);
+
+  // ---- liposuction (issue 14, defect 2): a negative volume is allowed by the module (within
+  // the tissue under the outline) and reported as what was removed: never a negative "Injected"
+  // or a negative closed volume.
+  await page.click('#step-3');
+  await pageShown(3);
+  await page.fill('#volume-cm3', '-2');
+  await page.click('#run');
+  await waitFor(() => /Removed/.test(document.getElementById('report').textContent) &&
+    document.getElementById('busy').hidden, null, 120000);
+  await pageShown(4);
+  const removal = (await text('#report')).replace(/\s+/g, ' ');
+  check(/Procedure ?liposuction/.test(removal), 'the report names the procedure: ' + removal);
+  check(/Requested removal ?2\.00 cm³/.test(removal), 'the requested removal, positive: ' + removal);
+  check(/Removed ?(1\.99\d|2\.00\d) cm³/.test(removal), 'what was removed, positive: ' + removal);
+  check(!/Injected/.test(removal), 'no "Injected" for a removal: ' + removal);
+  check(!/(Removed|removal|Closed volume (before|after)) ?-/.test(removal), 'no negative volume in the report: ' + removal);
+  const models = (await panel.call('models.list', {})).result;
+  const lipo = models[models.length - 1].name;
+  check(/ − 2 cm³$/.test(lipo) && !/\+ -/.test(lipo), 'the result model is named as a removal: ' + lipo);
+  check(await errorText() === '', 'no error after the removal: ' + await errorText());
 };
