@@ -125,8 +125,8 @@ Json FatGraftingLogic::commands() const {
                       "injected_cm3, seconds, iterations, residual, pressure_pa, status, ...)"),
         cmd("session.save", "what a saved session needs to continue: the chosen model, the markers, the parameters, "
                             "the result model"),
-        cmd("session.load", "continue a saved session (the output of session.save); the region is confirmed again "
-                            "by the surgeon", {{"version", "1"}, {"model_id", "string"}, {"markers", "[{label, position dm}]"},
+        cmd("session.load", "continue a saved session (the output of session.save); with a result, the region is "
+                            "built again (worker) and the result restored on it (event session.restored)", {{"version", "1"}, {"model_id", "string"}, {"markers", "[{label, position dm}]"},
                             {"parameters", "object"}}),
         cmd("export", "step 4: write result.ply (input's unit), report.json, region-before.ply, region-after.ply "
                       "(m), region.json (the energy), markers.mrk.json and export-manifest.json (the files written)",
@@ -416,7 +416,45 @@ Json FatGraftingLogic::loadSession(const Json& args) {
     params_ = params;
     markers_.replaceAll(std::move(markers));
     markersChanged();
-    return Json{{"model_id", modelId}, {"markers", markers_.markers().size()}};
+    const Json resultId = args.value("result_model_id", Json());
+    const bool restoring = modelId.is_string() && resultId.is_string() && markers_.size() >= 3;
+    if (restoring) restoreResult(resultId.get<std::string>());
+    return Json{{"model_id", modelId}, {"markers", markers_.markers().size()}, {"restoring_result", restoring}};
+}
+
+void FatGraftingLogic::restoreResult(const std::string& resultModelId) {
+    std::optional<sdk::Model> stored = host_.getModel(resultModelId);
+    std::optional<sdk::Model> model = host_.getModel(modelId_);
+    if (!stored || !model || !stored->metadata.is_object() || !stored->metadata.contains("fat_grafting") ||
+        stored->metadata.value("derived_from", std::string()) != modelId_)
+        return;  // nothing to restore: the region is confirmed again by the surgeon
+    auto mesh = std::make_shared<TriMesh>(std::move(model->mesh));
+    auto resultMesh = std::make_shared<TriMesh>(std::move(stored->mesh));
+    const Json report = stored->metadata["fat_grafting"];
+    const std::vector<Marker> markers = markers_.markers();
+    const std::string id = modelId_;
+    const Parameters params = params_;
+    restoringResultId_ = resultModelId;
+    startJob(Job::Region, [this, mesh, resultMesh, report, markers, id, params](const std::atomic<bool>& cancelFlag) {
+        Outcome o;
+        o.job = Job::Region;
+        try {
+            postProgress({{"job", "region"}, {"stage", "restoring the session's result"}, {"fraction", 0.1}});
+            o.region = std::make_shared<PreparedRegion>(prepareRegion(id, *mesh, markers, params, &cancelFlag));
+            try {
+                const InjectionSetup setup = makeInjection(*o.region, params);
+                o.result = std::make_shared<SimulationResult>(restoredResult(*o.region, setup, *resultMesh, report, params));
+            } catch (const std::exception& e) {
+                o.restoreNote = e.what();
+            }
+            postProgress({{"job", "region"}, {"stage", "done"}, {"fraction", 1.0}});
+        } catch (const JobCancelled&) {
+            o.cancelled = true;
+        } catch (const std::exception& e) {
+            o.error = userMessageFor(e, "the region", [this](const std::string& d) { host_.logError(d); });
+        }
+        finishJob(std::move(o));
+    });
 }
 
 Json FatGraftingLogic::setParameters(const Json& args) {
@@ -556,6 +594,22 @@ void FatGraftingLogic::onJobFinished() {  // main thread
             step_ = 3;
             postOverlay();
             host_.postEvent({{"type", "region.ready"}, {"region", regionStats(*prepared_)}});
+            const std::string restoring = std::move(restoringResultId_);
+            restoringResultId_.clear();
+            if (!restoring.empty() && o.result && host_.getModel(restoring)) {
+                // A reopened session: its result again, shown as it was (before and after).
+                result_ = o.result;
+                resultModelId_ = restoring;
+                step_ = 4;
+                host_.postEvent(resultViewEvent(prepared_->modelId, resultModelId_, *result_));
+                host_.postEvent({{"type", "session.restored"}, {"restored", true}, {"result_model_id", resultModelId_}});
+            } else if (!restoring.empty()) {
+                lastError_ = "the saved result could not be restored: " +
+                             (o.restoreNote.empty() ? std::string("its model is gone") : o.restoreNote);
+                host_.logWarning(lastError_);
+                host_.postEvent({{"type", "session.restored"}, {"restored", false}, {"result_model_id", nullptr},
+                                 {"message", lastError_}});
+            }
         } else {
             try {
                 char volume[32];
@@ -576,6 +630,7 @@ void FatGraftingLogic::onJobFinished() {  // main thread
             }
         }
     } else {
+        restoringResultId_.clear();
         // COMPLETE overtaken by a cancel, RESET or DELETE: nothing is saved.
         if (s == State::Complete) machine_.transition(State::Ready);
         else if (s == State::Reset) machine_.transition(machine_.beforeProcess());

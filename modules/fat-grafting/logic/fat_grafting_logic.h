@@ -49,6 +49,7 @@ private:
         std::string error;
         std::shared_ptr<PreparedRegion> region;
         std::shared_ptr<SimulationResult> result;
+        std::string restoreNote;  // a region job restoring a session's result: why it could not
     };
 
     // commands
@@ -62,6 +63,9 @@ private:
     Json exportResult(const Json& args);
     Json saveSession() const;
     Json loadSession(const Json& args);
+    // A reopened session's result: the region is built again from the session's markers and
+    // parameters (worker), then the stored result model and its report are matched to it.
+    void restoreResult(const std::string& resultModelId);
 
     // helpers
     void requireIdle(const char* what) const;
@@ -89,6 +93,7 @@ private:
     std::shared_ptr<const PreparedRegion> prepared_;
     std::shared_ptr<const SimulationResult> result_;
     std::string resultModelId_;
+    std::string restoringResultId_;  // set while a region job restores that result
     std::string pickModelId_;  // the model clicks place markers on now (empty: pick mode off)
     Json lastFailure_;  // the report of a run that gave no result
     std::string lastError_;

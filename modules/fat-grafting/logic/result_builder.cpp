@@ -178,6 +178,30 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
     return r;
 }
 
+SimulationResult restoredResult(const PreparedRegion& prepared, const InjectionSetup& setup, const TriMesh& resultDm,
+                                const Json& report, const Parameters& params) {
+    const TriMesh& surface = prepared.region.surface;
+    if (resultDm.vertexCount() != surface.vertexCount() || resultDm.F != surface.F)
+        throw std::runtime_error("the saved result does not belong to this region (" +
+                                 std::to_string(resultDm.vertexCount()) + " vertices, the region's model has " +
+                                 std::to_string(surface.vertexCount()) + "): run the simulation again");
+    SimulationResult r;
+    r.ok = true;
+    r.meshDm = resultDm;
+    r.report = report;
+    r.report.erase("input_source");
+    r.energy = energyJson(setup, params);
+    r.closedBeforeM = setup.problem.closed;
+    r.closedAfterM = setup.problem.closed;
+    const geometry::ClosedRegion& closed = prepared.closed(params.closing);
+    for (int local : closed.movable) {
+        const int global = closed.toSurface[static_cast<std::size_t>(local)];
+        if (global >= 0) r.closedAfterM.V.row(local) = resultDm.V.row(global) * units::kMetresPerDm;
+    }
+    setDisplacements(prepared, r);
+    return r;
+}
+
 SimulationResult identityResult(const PreparedRegion& prepared, const InjectionSetup& setup, const Parameters& params) {
     SimulationResult r;
     r.ok = true;

@@ -35,6 +35,12 @@ bool acceptable(const InjectionSetup& setup, const physics::SolveResult& solve);
 SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetup& setup,
                              const physics::SolveResult& solve, const Parameters& params);
 
+// A saved session's result again, from its stored model (`resultDm`, the new model as
+// buildResult made it) and report, on the region prepared again from the same markers and
+// parameters. Throws std::runtime_error when the mesh is not that region's.
+SimulationResult restoredResult(const PreparedRegion& prepared, const InjectionSetup& setup, const TriMesh& resultDm,
+                                const Json& report, const Parameters& params);
+
 // ΔV = 0: the result is the input itself, without solving.
 SimulationResult identityResult(const PreparedRegion& prepared, const InjectionSetup& setup, const Parameters& params);
 

@@ -213,3 +213,53 @@ TEST_F(Screenshot, FatGraftingOnTheHeadScan) {
     checkFatGraftingScreenshot(*scan, " --units dm --scale 0.5",
                                std::string(PLANNER_SOURCE_DIR) + "/tests/fixtures/head-left-cheek.mrk.json", "head");
 }
+
+// Issue 14, defect 3: a reopened session has its result. Run 10 cm³ and save; open the session
+// in a new window: the module builds the region again and restores the result on it, so the
+// panel is on step 4 with the report, and the view shows before and after side by side (not
+// every model on top of each other), the result coloured by displacement.
+TEST_F(Screenshot, ReopenedSessionHasItsResult) {
+    if (!fatGraftingBuilt()) GTEST_SKIP() << "the fat-grafting module is not built";
+    const auto script = (outDir() / "run-for-session.json").string();
+    std::ofstream(script) << R"({"module": "fat-grafting", "steps": [
+        {"call": "select_model", "args": {"model_id": "m1"}},
+        {"call": "markers.load", "args": {"path": ")" << PLANNER_SOURCE_DIR << R"(/resources/models/phantom-left-cheek.mrk.json"}},
+        {"call": "region.confirm", "args": {}},
+        {"wait_for": "region.ready", "timeout_s": 120, "fail_on": ["error"]},
+        {"call": "params.set", "args": {"volume_cm3": 10}},
+        {"call": "simulate.start", "args": {}},
+        {"wait_for": "completed", "timeout_s": 300, "fail_on": ["error"]}]})";
+    const auto first = (outDir() / "with-result.planner").string();
+    ASSERT_EQ(0, runPlanner("--model " + planner::test::phantomHead() + " --units mm --script " + script +
+                            " --save-session " + first))
+        << "see " << (outDir() / "planner.log").string();
+    const auto wait = (outDir() / "wait-restored.json").string();
+    std::ofstream(wait) << R"({"module": "fat-grafting", "steps": [
+        {"wait_for": "session.restored", "where": {"restored": true}, "timeout_s": 60, "fail_on": ["error"]},
+        {"call": "state", "args": {}}]})";
+    const auto second = (outDir() / "reopened.planner").string();
+    const auto shot = (outDir() / "reopened.png").string();
+    ASSERT_EQ(0, runPlanner("--session " + first + " --script " + wait + " --save-session " + second + " --screenshot " + shot))
+        << "the reopened session did not restore its result; see " << (outDir() / "planner.log").string();
+
+    const auto a = planner::session::loadSession(first);
+    const auto b = planner::session::loadSession(second);
+    ASSERT_EQ(2u, b.models.size());
+    EXPECT_TRUE(a.moduleState.value("result_model_id", planner::Json()).is_string());
+    EXPECT_EQ(a.moduleState.value("result_model_id", planner::Json()), b.moduleState.value("result_model_id", planner::Json()));
+
+    const QImage image(QString::fromStdString(shot));
+    ASSERT_FALSE(image.isNull());
+    const double viewLeft = 0.21, split = 0.455, viewRight = 0.695, panelLeft = 0.71;
+    auto stepBlue = [](QColor c) { return std::abs(c.red() - 58) < 12 && std::abs(c.green() - 110) < 12 && std::abs(c.blue() - 165) < 12; };
+    auto mapRed = [](QColor c) { return c.red() > 190 && c.green() < 90 && c.blue() < 70; };
+    auto mapWhite = [](QColor c) { return c.red() > 200 && c.green() > 200 && c.blue() > 200 && std::abs(c.red() - c.blue()) < 25; };
+    auto ink = [](QColor c) { return c.red() < 120 && c.green() < 120 && c.blue() < 120; };
+    // Before (skin) on the left, after (coloured) on the right: side by side as before saving.
+    EXPECT_GT(count(image, viewLeft, split, 0.1, 0.8, skin), 8000) << "no 'before' model in " << shot;
+    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapWhite), 3000) << "the result is not coloured in " << shot;
+    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapRed), 10) << "no displacement on the result in " << shot;
+    // The panel on step 4 (the rightmost step button current) with its report.
+    EXPECT_GT(count(image, 0.92, 1.0, 0.0, 0.15, stepBlue), 1000) << "the panel is not on step 4 in " << shot;
+    EXPECT_GT(count(image, panelLeft, 1.0, 0.1, 0.6, ink), 1500) << "no report in the panel in " << shot;
+}
