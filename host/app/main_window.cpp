@@ -104,7 +104,15 @@ void MainWindow::buildMenus() {
 
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
     viewMenu->addAction(tr("&Reset camera"), this, [this] { view_->resetCamera(); view_->render(); });
-    viewMenu->addAction(tr("&Single view, no overlays"), this, [this] { view_->resetViewState(); });
+    viewMenu->addAction(tr("&Single view, no overlays"), this, [this] {
+        // The module may still be waiting for markers: clicks keep placing them.
+        view_->resetViewState(true);
+        statusBar()->showMessage(view_->pickModeActive()
+                                     ? tr("Single view: overlays hidden until the module draws them again; a click on "
+                                          "the model still places a marker")
+                                     : tr("Single view, no overlays"),
+                                 10000);
+    });
     viewMenu->addAction(panelDock_->toggleViewAction());
 }
 

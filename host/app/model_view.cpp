@@ -81,6 +81,7 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
     style->onPress = [this](int x, int y) { return onPress(x, y); };
     style->onDrag = [this](int x, int y) { onDrag(x, y); };
     style->onRelease = [this](int x, int y) { onRelease(x, y); };
+    style->onClick = [this](int x, int y) { onClick(x, y); };
     window_->GetInteractor()->SetInteractorStyle(style);
 
     // Horizontal along the bottom: a narrow side-by-side viewport has room across, not beside.
@@ -322,12 +323,12 @@ void ModelView::render() {
     widget_->update();
 }
 
-void ModelView::resetViewState() {
+void ModelView::resetViewState(bool keepPickMode) {
     overlays_.clear();
     scalars_.clear();
     shownIds_.clear();
     compare_ = false;
-    pickCommand_.clear();
+    if (!keepPickMode) pickCommand_.clear();
     for (const std::string& id : store_.ids()) rebuildModel(id);
     rebuildScene();
     render();
@@ -419,26 +420,35 @@ int ModelView::markerNear(const std::string& id, int x, int y) const {
     return best;
 }
 
-bool ModelView::onPress(int x, int y) {
-    if (pickCommand_.empty()) return false;
+PickingTrackballStyle::Press ModelView::onPress(int x, int y) {
+    using Press = PickingTrackballStyle::Press;
+    if (pickCommand_.empty()) return Press::Ignore;
     const auto a = actors_.find(pickModel_);
     vtkRenderer* r = rendererOf(pickModel_);
-    if (a == actors_.end() || !r) return false;
+    if (a == actors_.end() || !r) return Press::Ignore;
     if (!dragCommand_.empty()) {
         const int index = markerNear(pickModel_, x, y);
         if (index >= 0) {
             dragIndex_ = index;
             dragPosition_ = overlays_[pickModel_].points[static_cast<size_t>(index)];
             dragTriangle_ = -1;
-            return true;
+            return Press::Take;
         }
     }
+    // On the surface: a marker if released here (onClick), a rotation if dragged. A miss rotates.
+    dragIndex_ = -1;
+    return picker_.pick(r, x, y, {a->second.surface.GetPointer()}) ? Press::Click : Press::Ignore;
+}
+
+void ModelView::onClick(int x, int y) {
+    if (pickCommand_.empty()) return;
+    const auto a = actors_.find(pickModel_);
+    vtkRenderer* r = rendererOf(pickModel_);
+    if (a == actors_.end() || !r) return;
     const auto hit = picker_.pick(r, x, y, {a->second.surface.GetPointer()});
-    if (!hit) return false;  // a miss rotates as usual
+    if (!hit) return;
     const Json args{{"model_id", pickModel_}, {"position", positionJson(hit->position)}, {"triangle", hit->triangle}};
     emit commandRequested(QString::fromStdString(pickCommand_), toQString(args));
-    dragIndex_ = -1;
-    return true;
 }
 
 void ModelView::onDrag(int x, int y) {

@@ -11,6 +11,7 @@
 #include "planner/host/model_store.h"
 #include "planner/json.h"
 #include "planner/vtk/surface_picker.h"
+#include "view_interaction.h"
 
 class QVTKOpenGLNativeWidget;
 class vtkActor;
@@ -35,8 +36,9 @@ public:
     void render();
     // A view.pick / view.overlay / view.show event; other events are ignored.
     void handleViewEvent(const Json& event);
-    // Back to one viewport with every visible model, no overlays, no pick mode.
-    void resetViewState();
+    // Back to one viewport with every visible model, no overlays; no pick mode unless
+    // `keepPickMode` (the menu's "Single view": the module still waits for markers).
+    void resetViewState(bool keepPickMode = false);
     bool pickModeActive() const { return !pickCommand_.empty(); }
 
 signals:
@@ -70,7 +72,8 @@ private:
     vtkRenderer* rendererOf(const std::string& id) const;
     int markerNear(const std::string& id, int x, int y) const;
 
-    bool onPress(int x, int y);
+    PickingTrackballStyle::Press onPress(int x, int y);
+    void onClick(int x, int y);
     void onDrag(int x, int y);
     void onRelease(int x, int y);
 

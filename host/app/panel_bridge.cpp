@@ -11,9 +11,16 @@ QString toQString(const Json& value) {
 PanelBridge::PanelBridge(ActiveModule& module, host::ModelStore& store, QObject* parent)
     : QObject(parent), module_(module), store_(store) {
     token_ = module_.subscribe([this](const Json& e) { emit event(toQString(e)); });
+    storeToken_ = store_.subscribe([this](host::ModelChange change, const std::string& id) {
+        const char* name = change == host::ModelChange::Added ? "added" : change == host::ModelChange::Removed ? "removed" : "changed";
+        emit event(toQString(Json{{"type", "host.models_changed"}, {"change", name}, {"model_id", id}}));
+    });
 }
 
-PanelBridge::~PanelBridge() { module_.unsubscribe(token_); }
+PanelBridge::~PanelBridge() {
+    module_.unsubscribe(token_);
+    store_.unsubscribe(storeToken_);
+}
 
 QString PanelBridge::call(const QString& method, const QString& argsJson) {
     Json args = Json::object();

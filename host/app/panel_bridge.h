@@ -3,6 +3,8 @@
 // qt.webChannelTransport in the window and over a WebSocket in --panel-server mode).
 // It knows no module: "host.*" methods are the host's own, every other method is forwarded
 // to the active module's JSON command of that name, and every module event is re-emitted.
+// The host's own event: {"type": "host.models_changed", "change": "added"|"removed"|"changed",
+// "model_id"} whenever the model store changes (a panel's model list stays current).
 #include <QObject>
 #include <QString>
 
@@ -36,6 +38,7 @@ private:
     ActiveModule& module_;
     host::ModelStore& store_;
     int token_ = 0;
+    int storeToken_ = 0;
 };
 
 // nlohmann's dump, but never throwing on invalid UTF-8 from a module.

@@ -1,6 +1,8 @@
 #pragma once
-// VTK's trackball camera (left rotate, middle pan, wheel zoom, `r` resets) with one hook:
-// a left press the view wants (a pick, a marker drag) is consumed and does not rotate.
+// VTK's trackball camera (left rotate, middle pan, wheel zoom, `r` resets) with hooks: a left
+// press on a marker is taken (the marker is dragged, the camera stays); a left press on the
+// surface is a click only if the mouse is released without moving: a drag that starts on the
+// face rotates, as everywhere else.
 #include <functional>
 
 #include <vtkInteractorStyleTrackballCamera.h>
@@ -12,10 +14,14 @@ public:
     static PickingTrackballStyle* New();
     vtkTypeMacro(PickingTrackballStyle, vtkInteractorStyleTrackballCamera)
 
-    // Display coordinates (VTK's: origin bottom-left). onPress returns true to take the press.
-    std::function<bool(int x, int y)> onPress;
+    enum class Press { Ignore, Take, Click };
+    // Display coordinates (VTK's: origin bottom-left). onPress: Take (onDrag, onRelease
+    // follow), Click (onClick at the press position if released within a few pixels, else
+    // the drag rotates) or Ignore (rotate).
+    std::function<Press(int x, int y)> onPress;
     std::function<void(int x, int y)> onDrag;
     std::function<void(int x, int y)> onRelease;
+    std::function<void(int x, int y)> onClick;
 
     void OnLeftButtonDown() override;
     void OnMouseMove() override;
@@ -23,6 +29,8 @@ public:
 
 private:
     bool taken_ = false;
+    bool clickPending_ = false;  // a press on the surface: a click unless it moves
+    int pressX_ = 0, pressY_ = 0;
 };
 
 }  // namespace planner::app

@@ -246,6 +246,8 @@
     else if (e.type === 'progress') renderProgress(e);
     else if (e.type === 'error') showError(e.message);
     else if (e.type === 'completed' || e.type === 'region.ready' || e.type === 'cancelled') refresh();
+    // A model opened (or removed, renamed) in the host after the panel drew its list.
+    else if (e.type === 'host.models_changed' && current && current.step === 1) refreshModels();
   }
 
   document.addEventListener('DOMContentLoaded', function () {

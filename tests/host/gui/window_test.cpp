@@ -6,10 +6,12 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
 #include "session_file.h"
+#include "test_paths.h"
 #include "xdo_window.h"
 
 using namespace planner;
@@ -86,4 +88,67 @@ TEST_F(Window, UnitDialogAsksTheScaleAndRemembersIt) {
         EXPECT_NEAR(1.0, largestSideDm(session::loadSession(saved)), 1e-9) << "the last unit and scale were not remembered";
     }
     std::cout << "screenshots in " << outDir() << std::endl;
+}
+
+namespace {
+
+// File > Save session (Ctrl+S) in the window, the path typed into Qt's file dialog.
+bool saveSessionByKeys(const std::string& mainWindow, const std::string& path) {
+    test::focus(mainWindow);
+    test::xdo("key --delay 50 ctrl+s");
+    const std::string dialog = test::waitForWindow("^Save session$", 20);
+    if (dialog.empty()) return false;
+    test::focus(dialog);
+    test::xdo("type --delay 20 '" + path + "'");
+    test::xdo("key Return");
+    for (int i = 0; i < 100 && !std::filesystem::exists(path); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return std::filesystem::exists(path);
+}
+
+size_t markersIn(const std::string& sessionPath) {
+    return session::loadSession(sessionPath).moduleState.value("markers", Json::array()).size();
+}
+
+}  // namespace
+
+// Issue 14, defect 4, in the real window with the real fat-grafting module (step 2, pick mode
+// on): a left drag that starts on the face rotates and places no marker; a click places one;
+// View > "Single view, no overlays" keeps marker placement working (and says so).
+TEST_F(Window, DragRotatesClickPlacesAndSingleViewKeepsPicking) {
+    if (!std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so")) GTEST_SKIP() << "no fat-grafting module";
+    const auto script = (outDir() / "select.json").string();
+    std::ofstream(script) << R"({"module": "fat-grafting", "steps": [{"call": "select_model", "args": {"model_id": "m1"}}]})";
+    test::PlannerProcess p(planner, {"--model", test::phantomHead(), "--units", "mm", "--script", script}, outDir() / "config2",
+                           (outDir() / "picking.log").string());
+    ASSERT_TRUE(p.started());
+    const std::string window = test::waitForWindow("^Surgery Planner$");
+    ASSERT_FALSE(window.empty());
+    std::this_thread::sleep_for(std::chrono::seconds(3));  // the panel loads, the script selects the model
+    // The window is 1280 x 800 at the origin (no window manager): the view spans x 262..893
+    // (model list left, panel right), the phantom's face at its centre.
+    const std::string face = "577 420";
+    test::focus(window);
+    test::xdo("mousemove " + face + " mousedown 1");
+    for (int dx = 10; dx <= 80; dx += 10) test::xdo("mousemove " + std::to_string(577 + dx) + " 420");
+    test::xdo("mouseup 1");
+    test::screenshot((outDir() / "after-drag.png").string());
+    const auto afterDrag = (outDir() / "after-drag.planner").string();
+    ASSERT_TRUE(saveSessionByKeys(window, afterDrag)) << "see " << (outDir() / "picking.log").string();
+    EXPECT_EQ(0u, markersIn(afterDrag)) << "a drag that starts on the face placed a marker";
+
+    test::xdo("mousemove " + face + " click 1");
+    const auto afterClick = (outDir() / "after-click.planner").string();
+    ASSERT_TRUE(saveSessionByKeys(window, afterClick));
+    EXPECT_EQ(1u, markersIn(afterClick)) << "a click on the face placed no marker";
+
+    // View > Single view, no overlays (by its mnemonics), then a click: still a marker.
+    test::focus(window);
+    test::xdo("key --delay 100 alt+v s");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    test::screenshot((outDir() / "single-view.png").string());
+    test::xdo("mousemove 600 380 click 1");
+    const auto afterSingle = (outDir() / "after-single-view.planner").string();
+    ASSERT_TRUE(saveSessionByKeys(window, afterSingle));
+    EXPECT_EQ(2u, markersIn(afterSingle)) << "after \"Single view, no overlays\" a click placed no marker";
+    test::screenshot((outDir() / "after-single-view.png").string());
 }

@@ -35,6 +35,12 @@ module.exports = async ({ panel, server, check, headScan }) => {
   const modelButton = '#model-' + server.modelId;
   await page.waitForSelector(modelButton, { timeout: 20000 });
   check(/\(\d+ vertices\)/.test(await text(modelButton)), 'the model button names its size: ' + await text(modelButton));
+  // A model opened in the host after the panel drew step 1 joins the list (issue 14, defect 4).
+  const listed = await page.$$eval('#models li', (items) => items.length);
+  const opened = await panel.call('host.load_model', { path: path.join(sourceDir, 'resources/models/phantom-head.ply'), units: 'mm' });
+  check(opened.ok, 'host.load_model: ' + JSON.stringify(opened));
+  await waitFor((n) => document.querySelectorAll('#models li').length === n, listed + 1, 10000);
+  check(await page.isVisible('#model-' + opened.result.id), 'the newly opened model has its button');
   await page.click(modelButton);
 
   // ---- step 2: markers from the marker file through the panel's own path field and Load.
