@@ -2,10 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -70,7 +78,10 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
       widget_(new QVTKOpenGLNativeWidget(this)),
       window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
       camera_(vtkSmartPointer<vtkCamera>::New()),
-      scalarBar_(vtkSmartPointer<vtkScalarBarActor>::New()) {
+      scalarBar_(vtkSmartPointer<vtkScalarBarActor>::New()),
+      scaleBarLine_(vtkSmartPointer<vtkPolyData>::New()),
+      scaleBar_(vtkSmartPointer<vtkActor2D>::New()),
+      scaleBarText_(vtkSmartPointer<vtkTextActor>::New()) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(widget_);
@@ -95,6 +106,19 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
     scalarBar_->UnconstrainedFontSizeOn();  // readable in a narrow side-by-side viewport
     scalarBar_->GetTitleTextProperty()->SetFontSize(14);
     scalarBar_->GetLabelTextProperty()->SetFontSize(13);
+
+    // A scale bar, top left of the (first) viewport: models are in dm, the surgeon reads mm.
+    auto mapper2d = vtkSmartPointer<vtkPolyDataMapper2D>::New();
+    mapper2d->SetInputData(scaleBarLine_);
+    scaleBar_->SetMapper(mapper2d);
+    scaleBar_->GetProperty()->SetColor(1.0, 1.0, 1.0);
+    scaleBar_->GetProperty()->SetLineWidth(3);
+    scaleBarText_->GetTextProperty()->SetFontSize(15);
+    scaleBarText_->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
+    auto beforeRender = vtkSmartPointer<vtkCallbackCommand>::New();
+    beforeRender->SetClientData(this);
+    beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ModelView*>(self)->updateScaleBar(); });
+    window_->AddObserver(vtkCommand::StartEvent, beforeRender);
     rebuildScene();
 }
 
@@ -262,6 +286,8 @@ void ModelView::rebuildScene() {
         window_->AddRenderer(r);
         renderers_.push_back(r);
     }
+    renderers_.front()->AddActor2D(scaleBar_);
+    renderers_.front()->AddActor2D(scaleBarText_);
     std::string scalarModel;
     for (const std::string& id : store_.ids()) {
         const auto a = actors_.find(id);
@@ -315,6 +341,42 @@ void ModelView::resetCamera() {
     // viewports that leaves the models small.
     if (compare_ && renderers_.size() > 1) camera_->Zoom(1.25);
     for (auto& r : renderers_) r->ResetCameraClippingRange();
+}
+
+void ModelView::updateScaleBar() {
+    if (renderers_.empty()) return;
+    vtkRenderer* r = renderers_.front();
+    const int* size = r->GetSize();
+    const bool any = !actors_.empty();
+    scaleBar_->SetVisibility(any);
+    scaleBarText_->SetVisibility(any);
+    if (!any || size[1] <= 0) return;
+    // Visible height at the focal point, in dm (the store's unit).
+    const double heightDm = camera_->GetParallelProjection()
+                                ? 2.0 * camera_->GetParallelScale()
+                                : 2.0 * camera_->GetDistance() * std::tan(camera_->GetViewAngle() * M_PI / 360.0);
+    const double mmPerPixel = heightDm * 100.0 / size[1];
+    if (!(mmPerPixel > 0) || !std::isfinite(mmPerPixel)) return;
+    // The longest 1, 2 or 5 x 10^k mm that fits in ~120 pixels.
+    const double raw = 120.0 * mmPerPixel;
+    const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+    const double mm = raw >= 5 * decade ? 5 * decade : raw >= 2 * decade ? 2 * decade : decade;
+    const double px = mm / mmPerPixel;
+    const double x0 = 16, y0 = size[1] - 24.0;
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    const double ends[6][2] = {{x0, y0 - 6}, {x0, y0}, {x0 + px, y0}, {x0 + px, y0 - 6}, {x0 + px / 2, y0}, {x0 + px / 2, y0 - 4}};
+    for (const auto& e : ends) points->InsertNextPoint(e[0], e[1], 0.0);
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    const vtkIdType bar[4] = {0, 1, 2, 3}, tick[2] = {4, 5};
+    lines->InsertNextCell(4, bar);
+    lines->InsertNextCell(2, tick);
+    scaleBarLine_->SetPoints(points);
+    scaleBarLine_->SetLines(lines);
+    scaleBarLine_->Modified();
+    char text[32];
+    std::snprintf(text, sizeof text, mm >= 1 ? "%.0f mm" : "%.1f mm", mm);
+    scaleBarText_->SetInput(text);
+    scaleBarText_->SetDisplayPosition(static_cast<int>(x0 + px + 8), static_cast<int>(y0 - 12));
 }
 
 void ModelView::render() {

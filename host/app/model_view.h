@@ -15,6 +15,7 @@
 
 class QVTKOpenGLNativeWidget;
 class vtkActor;
+class vtkActor2D;
 class vtkCamera;
 class vtkGenericOpenGLRenderWindow;
 class vtkPolyData;
@@ -66,6 +67,7 @@ private:
     };
 
     void rebuildModel(const std::string& id);
+    void updateScaleBar();  // before every render: its length in mm at the camera's focal point
     void rebuildOverlay(const std::string& id);
     void rebuildScene();
     double modelSize(const std::string& id) const;
@@ -84,6 +86,9 @@ private:
     std::vector<vtkSmartPointer<vtkRenderer>> renderers_;
     vtkSmartPointer<vtkScalarBarActor> scalarBar_;
     std::vector<vtkSmartPointer<vtkTextActor>> labels_;
+    vtkSmartPointer<vtkPolyData> scaleBarLine_;
+    vtkSmartPointer<vtkActor2D> scaleBar_;
+    vtkSmartPointer<vtkTextActor> scaleBarText_;
     std::map<std::string, ModelActors> actors_;
     std::map<std::string, Overlay> overlays_;
     std::map<std::string, Scalars> scalars_;

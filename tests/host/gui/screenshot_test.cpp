@@ -64,11 +64,15 @@ TEST_F(Screenshot, ShowsTheLoadedModelInTheView) {
     // The view is the middle of the window (model list left, no panel without a module).
     const int modelPixels = count(image, 0.25, 0.95, 0.1, 0.9, skin);
     EXPECT_GT(modelPixels, 20000) << "the model is not visible in " << withModel;
+    // The scale bar (issue 14, defect 1): a white bar and its "N mm" top left of the view.
+    auto white = [](QColor c) { return c.red() > 225 && c.green() > 225 && c.blue() > 225; };
+    EXPECT_GT(count(image, 0.21, 0.45, 0.03, 0.09, white), 150) << "no scale bar in " << withModel;
 
     const auto empty = (outDir() / "empty.png").string();
     ASSERT_EQ(0, runPlanner("--screenshot " + empty));
     EXPECT_LT(count(QImage(QString::fromStdString(empty)), 0.25, 0.95, 0.1, 0.9, skin), 100)
         << "an empty view has model-coloured pixels: the check above proves nothing";
+    EXPECT_LT(count(QImage(QString::fromStdString(empty)), 0.21, 0.45, 0.03, 0.09, white), 20) << "a scale bar without a model";
 }
 
 TEST_F(Screenshot, ShowsModuleOverlaysScalarsAndPanel) {
