@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <random>
 
+#include <unistd.h>
+
 #include "fake_host.h"
 #include "logic/fat_grafting_logic.h"
 #include "logic/unit_conversion.h"
@@ -275,12 +277,18 @@ TEST_F(Fixture, ResultViewCarriesDisplacementScalars) {
     const TriMesh& result = host.model(resultId).mesh;
     ASSERT_EQ(sc["values"].size(), static_cast<std::size_t>(result.vertexCount()));
 
-    // Where the result equals the input (every original vertex outside the region), 0; inside, > 0.
+    // Signed (issue 14): + outward, - inward, for a diverging map.
+    EXPECT_EQ(sc["diverging"], true);
+    // Where the result equals the input (every original vertex outside the region), 0; inside,
+    // the distance moved with its sign; a graft moves the skin mostly outward.
     double maxMm = 0;
-    int outside = 0, inside = 0;
+    int outside = 0, inside = 0, outward = 0, inward = 0;
     for (Eigen::Index i = 0; i < result.vertexCount(); ++i) {
-        const double v = sc["values"][static_cast<std::size_t>(i)].get<double>();
-        ASSERT_TRUE(std::isfinite(v) && v >= 0) << i;
+        const double signedMm = sc["values"][static_cast<std::size_t>(i)].get<double>();
+        ASSERT_TRUE(std::isfinite(signedMm)) << i;
+        const double v = std::abs(signedMm);
+        outward += signedMm > 0;
+        inward += signedMm < 0;
         maxMm = std::max(maxMm, v);
         if (i < input.vertexCount()) {
             const double moved = units::dmToMm((result.V.row(i) - input.V.row(i)).norm());
@@ -295,8 +303,39 @@ TEST_F(Fixture, ResultViewCarriesDisplacementScalars) {
     }
     EXPECT_GT(outside, 0);
     EXPECT_GT(inside, 0);
+    EXPECT_GT(outward, 4 * inward) << "a 10 cm³ graft should move the skin outward";
     EXPECT_NEAR(maxMm, done["report"]["max_displacement_mm"].get<double>(), 1e-9);
     EXPECT_GT(maxMm, 0.5);
+}
+
+// A saved session with a result: a new module builds the region again and restores the result
+// on it (issue 14, defect 3): steps 3 and 4, the same report, the before/after view, an export.
+TEST_F(Fixture, SessionWithAResultRestoresTheResult) {
+    prepareRegion();
+    const Json done = simulate(10.0);
+    ASSERT_EQ(done.value("type", ""), "completed") << done.dump();
+    const Json saved = call("session.save");
+    ASSERT_EQ(saved["result_model_id"], done["result_model_id"]);
+
+    std::size_t from = host.events.size();
+    FatGraftingLogic restored(host);
+    const Json loaded = restored.call("session.load", saved);
+    EXPECT_EQ(loaded["restoring_result"], true);
+    const Json event = host.waitFor("session.restored", 120.0, &from);
+    ASSERT_TRUE(event.is_object()) << "no session.restored";
+    EXPECT_EQ(event["restored"], true) << event.dump();
+    const Json state = restored.call("state", Json::object());
+    EXPECT_EQ(state["step"], 4);
+    EXPECT_EQ(state["steps_enabled"], Json::array({true, true, true, true})) << state.dump();
+    EXPECT_EQ(state["result_model_id"], done["result_model_id"]);
+    Json expected = done["report"];
+    EXPECT_EQ(state["result"]["injected_cm3"], expected["injected_cm3"]);
+    EXPECT_EQ(state["result"]["max_displacement_mm"], expected["max_displacement_mm"]);
+    const auto out = std::filesystem::temp_directory_path() / ("fg-restored-export-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(out);
+    EXPECT_NO_THROW(restored.call("export", {{"out", out.string()}}));
+    EXPECT_TRUE(std::filesystem::exists(out / "region-after.ply"));
+    std::filesystem::remove_all(out);
 }
 
 // Clicks place markers on step 2 only: on step 3 and 4 a drag on the model must rotate the view.
