@@ -4,6 +4,8 @@
   'use strict';
 
   var current = null;  // last state from the module
+  var dismissedError = null;  // the module's error the surgeon has moved on from (a step change)
+  var shownResultId = null;   // the result the export status line is about
 
   function $(id) { return document.getElementById(id); }
 
@@ -26,6 +28,7 @@
 
   function showError(message) {
     var box = $('error');
+    if (!message && current && current.error) dismissedError = current.error;
     box.textContent = message ? humanise(message) : '';
     box.hidden = !message;
   }
@@ -180,7 +183,15 @@
     renderParameters(s);
     renderReport(s);
     renderBusy(s);
-    if (s.error) showError(s.error);
+    // The module keeps its last error until the next job: shown once, not again on every redraw
+    // after the surgeon moved to another step.
+    if (!s.error) dismissedError = null;
+    else if (s.error !== dismissedError) showError(s.error);
+    // "Written to ..." belongs to the result it exported.
+    if (s.result_model_id !== shownResultId) {
+      shownResultId = s.result_model_id;
+      $('export-status').textContent = '';
+    }
     if (s.step === 1) refreshModels();
   }
 
@@ -210,6 +221,7 @@
   function wire() {
     for (var k = 1; k <= 4; k++) {
       $('step-' + k).addEventListener('click', function (e) {
+        $('markers-status').textContent = '';
         call('step.go', { step: parseInt(e.target.getAttribute('data-step'), 10) }).then(refresh, shown);
       });
     }
@@ -217,11 +229,23 @@
     $('markers-redo').addEventListener('click', function () { call('markers.redo').then(refresh, shown); });
     $('markers-clear').addEventListener('click', function () { call('markers.clear').then(refresh, shown); });
     $('markers-load').addEventListener('click', function () {
-      call('markers.load', { path: $('markers-path').value }).then(refresh, shown);
+      var file = $('markers-path').value;
+      $('markers-status').textContent = '';
+      call('markers.load', { path: file }).then(function (r) {
+        $('markers-status').textContent = 'Loaded ' + r.markers.length + ' markers from ' + file;
+        return refresh();
+      }, shown);
     });
     $('markers-save').addEventListener('click', function () {
-      call('markers.save', { path: $('markers-path').value }).then(refresh, shown);
+      var file = $('markers-path').value;
+      $('markers-status').textContent = '';
+      call('markers.save', { path: file }).then(function (r) {
+        $('markers-status').textContent = 'Saved ' + r.markers.length + ' markers to ' + file + ' (mm)';
+        return refresh();
+      }, shown);
     });
+    // A click on the banner dismisses it.
+    $('error').addEventListener('click', function () { showError(''); });
     $('confirm-region').addEventListener('click', function () {
       var edge = number('target-edge-mm');
       call('region.confirm', isFinite(edge) ? { target_edge_mm: edge } : {}).then(refresh, shown);

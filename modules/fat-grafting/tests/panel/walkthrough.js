@@ -4,6 +4,8 @@
 // with their units. Loaded by tests/host/panel/run-panel-tests.js:
 //   module.exports = async ({ panel, server, check, headScan }) => { ... }
 'use strict';
+const fs = require('fs');
+const os = require('os');
 const path = require('path');
 
 const sourceDir = path.resolve(__dirname, '../../../..');
@@ -57,6 +59,14 @@ module.exports = async ({ panel, server, check, headScan }) => {
   await page.click('#markers-redo');
   await waitFor((n) => document.querySelectorAll('#markers li').length === n, markerCount);
   check(await errorText() === '', 'no error after loading markers: ' + await errorText());
+  // Saving markers says so (issue 14, defect 6).
+  const scratch = fs.mkdtempSync(path.join(os.tmpdir(), 'fg-panel-'));
+  const savedMarkers = path.join(scratch, 'saved.mrk.json');
+  await page.fill('#markers-path', savedMarkers);
+  await page.click('#markers-save');
+  await waitFor((n) => new RegExp('^Saved ' + n + ' markers to ').test(document.getElementById('markers-status').textContent),
+    markerCount, 10000);
+  check(fs.existsSync(savedMarkers), 'the saved marker file exists');
   check((await text('label:has(#target-edge-mm)')).indexOf('mm') >= 0, 'the refinement edge is labelled in mm');
   await page.click('#confirm-region');
 
@@ -93,6 +103,15 @@ module.exports = async ({ panel, server, check, headScan }) => {
   check(!/NaN/.test(await page.textContent('body')), 'no NaN anywhere in the panel');
   check(await modelCount() === modelsBefore, 'no result model for an infeasible volume');
   await pageShown(3);
+  // The message belongs to its run: moving to another step and back does not bring it back, and
+  // it lies over the page instead of pushing the form down (issue 14, defect 6).
+  check(await page.$eval('#error', (e) => getComputedStyle(e).position) === 'fixed', 'the error banner is an overlay');
+  await page.click('#step-2');
+  await pageShown(2);
+  check(await errorText() === '', 'the run\'s error stays behind on step 2: ' + await errorText());
+  await page.click('#step-3');
+  await pageShown(3);
+  check(await errorText() === '', 'the run\'s error does not come back on step 3: ' + await errorText());
 
   // Cancel: a slow setting (XPBD to a tolerance it never reaches), the progress bar moves, Cancel
   // stops it at once, back to step 3 with nothing saved.
@@ -153,6 +172,12 @@ module.exports = async ({ panel, server, check, headScan }) => {
   await page.click('#step-4');
   await pageShown(4);
 
+  // An export's "Written to" line belongs to that result only (issue 14, defect 6).
+  const exportDir = path.join(scratch, 'export');
+  await page.fill('#export-dir', exportDir);
+  await page.click('#export');
+  await waitFor(() => /^Written to /.test(document.getElementById('export-status').textContent), null, 30000);
+
   // ---- liposuction (issue 14, defect 2): a negative volume is allowed by the module (within
   // the tissue under the outline) and reported as what was removed: never a negative "Injected"
   // or a negative closed volume.
@@ -173,4 +198,7 @@ module.exports = async ({ panel, server, check, headScan }) => {
   const lipo = models[models.length - 1].name;
   check(/ − 2 cm³$/.test(lipo) && !/\+ -/.test(lipo), 'the result model is named as a removal: ' + lipo);
   check(await errorText() === '', 'no error after the removal: ' + await errorText());
+  check((await text('#export-status')).trim() === '', 'no "Written to" under a result never exported: ' +
+    await text('#export-status'));
+  fs.rmSync(scratch, { recursive: true, force: true });
 };
