@@ -60,7 +60,8 @@ int runBatch(const AppOptions& o, MainWindow& window, ActiveModule& module, host
             if (moduleId.empty()) moduleId = script.value("module", "");
         }
         if (!moduleId.empty() && moduleId != module.id()) window.activateModule(moduleId);
-        if (!module.panelDir().empty() && !o.screenshot.empty()) window.waitForPanel(20000);
+        // The script first: its runner must listen before any event is pumped (a reopened
+        // session's module is already at work, and waiting for the panel pumps events).
         if (!o.script.empty()) {
             if (!module.instance()) throw std::runtime_error("the script needs a module (\"module\" or --module)");
             host::ScriptRunner runner(*module.instance(), store, pumpFor);
@@ -68,6 +69,7 @@ int runBatch(const AppOptions& o, MainWindow& window, ActiveModule& module, host
                 runner.run(script.value("steps", Json::array()), [](const Json& r) { std::cout << r.dump() << std::endl; });
             if (!outcome.ok) throw std::runtime_error("script: " + outcome.message);
         }
+        if (!module.panelDir().empty() && !o.screenshot.empty()) window.waitForPanel(20000);
         if (!o.saveSession.empty()) {
             pumpFor(0.2);  // the script's last events reach the module's listeners first
             window.saveSessionTo(o.saveSession);
