@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <string>
 #include <thread>
 
@@ -117,13 +118,23 @@ size_t markersIn(const std::string& sessionPath) {
 TEST_F(Window, DragRotatesClickPlacesAndSingleViewKeepsPicking) {
     if (!std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so")) GTEST_SKIP() << "no fat-grafting module";
     const auto script = (outDir() / "select.json").string();
-    std::ofstream(script) << R"({"module": "fat-grafting", "steps": [{"call": "select_model", "args": {"model_id": "m1"}}]})";
+    std::ofstream(script) << R"({"module": "fat-grafting", "steps": [{"call": "select_model", "args": {"model_id": "m1"}, "print": true}]})";
     test::PlannerProcess p(planner, {"--model", test::phantomHead(), "--units", "mm", "--script", script}, outDir() / "config2",
                            (outDir() / "picking.log").string());
     ASSERT_TRUE(p.started());
     const std::string window = test::waitForWindow("^Surgery Planner$");
     ASSERT_FALSE(window.empty());
-    std::this_thread::sleep_for(std::chrono::seconds(3));  // the panel loads, the script selects the model
+    // The script's reply to select_model is printed when it ran; then the event loop delivers
+    // the module's view.pick (pick mode on).
+    const auto log = (outDir() / "picking.log").string();
+    bool selected = false;
+    for (int i = 0; i < 300 && !selected; ++i) {
+        std::ifstream in(log);
+        selected = std::string(std::istreambuf_iterator<char>(in), {}).find("\"vertex_count\"") != std::string::npos;
+        if (!selected) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    ASSERT_TRUE(selected) << "the script did not select the model; see " << log;
+    std::this_thread::sleep_for(std::chrono::seconds(1));
     // The window is 1280 x 800 at the origin (no window manager): the view spans x 262..893
     // (model list left, panel right), the phantom's face at its centre.
     const std::string face = "577 420";
