@@ -433,7 +433,14 @@ void FatGraftingLogic::restoreResult(const std::string& resultModelId) {
     const Json report = stored->metadata["fat_grafting"];
     const std::vector<Marker> markers = markers_.markers();
     const std::string id = modelId_;
-    const Parameters params = params_;
+    // The parameters the result was computed with (the surgeon may have changed the volume or
+    // the closing after the run, before saving); the region's own ones are the same.
+    Parameters params = params_;
+    try {
+        if (report.contains("parameters")) params = applyParameters(params_, report["parameters"]);
+    } catch (const std::exception&) {
+        params = params_;
+    }
     restoringResultId_ = resultModelId;
     startJob(Job::Region, [this, mesh, resultMesh, report, markers, id, params](const std::atomic<bool>& cancelFlag) {
         Outcome o;

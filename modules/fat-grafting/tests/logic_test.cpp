@@ -314,6 +314,7 @@ TEST_F(Fixture, SessionWithAResultRestoresTheResult) {
     prepareRegion();
     const Json done = simulate(10.0);
     ASSERT_EQ(done.value("type", ""), "completed") << done.dump();
+    call("params.set", {{"volume_cm3", 12.0}});  // changed after the run, before saving
     const Json saved = call("session.save");
     ASSERT_EQ(saved["result_model_id"], done["result_model_id"]);
 
