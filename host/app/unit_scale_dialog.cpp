@@ -64,7 +64,8 @@ std::optional<UnitAndScale> askUnitAndScale(QWidget* parent, const std::string& 
         if (!extentUnits) return;
         const auto u = parseLengthUnit(unit->currentText().toStdString());
         const double mm = *extentUnits * scale->value() * lengthFactor(u.value_or(LengthUnit::Millimetre), LengthUnit::Millimetre);
-        size->setText(QObject::tr("The model's largest side will be %1 mm (a head is about 200–250 mm).")
+        size->setText(QObject::tr("The model's largest side will be %1 mm "
+                                  "(an adult head is about 230 mm tall, a bust about 450 mm wide).")
                           .arg(QString::number(mm, 'f', 0)));
     };
     QObject::connect(unit, &QComboBox::currentTextChanged, &dialog, preview);
