@@ -32,6 +32,7 @@ std::optional<UnitAndScale> askUnitAndScale(QWidget* parent, const std::string& 
     QDialog dialog(parent);
     dialog.setObjectName("unit-and-scale");
     dialog.setWindowTitle(QObject::tr("Unit and scale"));
+    dialog.setMinimumWidth(460);
     auto* layout = new QVBoxLayout(&dialog);
     auto* intro = new QLabel(QObject::tr("%1 does not say its unit. One unit in the file is <i>scale × unit</i>.")
                                  .arg(QString::fromStdString(fileName).toHtmlEscaped()));
@@ -50,6 +51,7 @@ std::optional<UnitAndScale> askUnitAndScale(QWidget* parent, const std::string& 
     layout->addLayout(form);
     auto* size = new QLabel;
     size->setObjectName("size");
+    size->setWordWrap(true);
     layout->addWidget(size);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     layout->addWidget(buttons);
