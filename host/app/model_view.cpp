@@ -2,10 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
 #include <vtkCamera.h>
 #include <vtkCoordinate.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -70,7 +78,10 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
       widget_(new QVTKOpenGLNativeWidget(this)),
       window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()),
       camera_(vtkSmartPointer<vtkCamera>::New()),
-      scalarBar_(vtkSmartPointer<vtkScalarBarActor>::New()) {
+      scalarBar_(vtkSmartPointer<vtkScalarBarActor>::New()),
+      scaleBarLine_(vtkSmartPointer<vtkPolyData>::New()),
+      scaleBar_(vtkSmartPointer<vtkActor2D>::New()),
+      scaleBarText_(vtkSmartPointer<vtkTextActor>::New()) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(widget_);
@@ -81,6 +92,7 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
     style->onPress = [this](int x, int y) { return onPress(x, y); };
     style->onDrag = [this](int x, int y) { onDrag(x, y); };
     style->onRelease = [this](int x, int y) { onRelease(x, y); };
+    style->onClick = [this](int x, int y) { onClick(x, y); };
     window_->GetInteractor()->SetInteractorStyle(style);
 
     // Horizontal along the bottom: a narrow side-by-side viewport has room across, not beside.
@@ -94,6 +106,19 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
     scalarBar_->UnconstrainedFontSizeOn();  // readable in a narrow side-by-side viewport
     scalarBar_->GetTitleTextProperty()->SetFontSize(14);
     scalarBar_->GetLabelTextProperty()->SetFontSize(13);
+
+    // A scale bar, top left of the (first) viewport: models are in dm, the surgeon reads mm.
+    auto mapper2d = vtkSmartPointer<vtkPolyDataMapper2D>::New();
+    mapper2d->SetInputData(scaleBarLine_);
+    scaleBar_->SetMapper(mapper2d);
+    scaleBar_->GetProperty()->SetColor(1.0, 1.0, 1.0);
+    scaleBar_->GetProperty()->SetLineWidth(3);
+    scaleBarText_->GetTextProperty()->SetFontSize(15);
+    scaleBarText_->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
+    auto beforeRender = vtkSmartPointer<vtkCallbackCommand>::New();
+    beforeRender->SetClientData(this);
+    beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ModelView*>(self)->updateScaleBar(); });
+    window_->AddObserver(vtkCommand::StartEvent, beforeRender);
     rebuildScene();
 }
 
@@ -144,25 +169,37 @@ void ModelView::rebuildModel(const std::string& id) {
             const auto [lo, hi] = std::minmax_element(sc->second.values.begin(), sc->second.values.end());
             auto lut = vtkSmartPointer<vtkLookupTable>::New();
             const Scalars& s = sc->second;
-            const double low = s.hasRange ? s.low : s.values.empty() ? 0.0 : *lo;
-            const double high = s.hasRange ? std::max(s.high, low + 1e-12)
-                                           : s.values.empty() ? 1.0 : std::max(*hi, low + 1e-12);
-            lut->SetTableRange(low, high);
-            if (s.diverging) {
-                // Moreland's cool-warm ends through a neutral grey: signed distances read at a glance.
-                const int n = 255;
-                lut->SetNumberOfTableValues(n);
-                for (int i = 0; i < n; ++i) {
-                    const double t = static_cast<double>(i) / (n - 1), u = std::abs(2.0 * t - 1.0);
-                    const double end[3] = {t < 0.5 ? 0.23 : 0.71, t < 0.5 ? 0.30 : 0.02, t < 0.5 ? 0.75 : 0.15};
-                    lut->SetTableValue(i, 0.87 + u * (end[0] - 0.87), 0.87 + u * (end[1] - 0.87), 0.87 + u * (end[2] - 0.87), 1.0);
+            double low = s.values.empty() ? 0.0 : *lo;
+            double high = s.values.empty() ? 1.0 : std::max(*hi, low + 1e-12);
+            std::string title = scalarTitle(s.name);
+            if (s.diverging || low < 0.0) {
+                // Signed: blue (negative) - white (0) - red (positive), symmetric by default, so a
+                // dent and a bump of the same size get the same strength of opposite colours.
+                const double m = std::max({std::abs(low), std::abs(high), 1e-12});
+                low = s.hasRange ? s.low : -m;
+                high = s.hasRange ? std::max(s.high, low + 1e-12) : m;
+                lut->SetNumberOfTableValues(256);
+                for (int i = 0; i < 256; ++i) {
+                    const double t = i / 255.0 * 2.0 - 1.0;  // -1 .. 1
+                    const double w = 1.0 - std::abs(t);
+                    if (t < 0) lut->SetTableValue(i, 0.13 + 0.87 * w, 0.35 + 0.65 * w, 0.85 + 0.15 * w, 1.0);
+                    else lut->SetTableValue(i, 0.85 + 0.15 * w, 0.16 + 0.84 * w, 0.12 + 0.88 * w, 1.0);
                 }
-                lut->SetBelowRangeColor(0.23, 0.30, 0.75, 1.0);
-                lut->SetAboveRangeColor(0.71, 0.02, 0.15, 1.0);
+                lut->SetBelowRangeColor(0.13, 0.35, 0.85, 1.0);
+                lut->SetAboveRangeColor(0.85, 0.16, 0.12, 1.0);
                 lut->UseBelowRangeColorOn();
                 lut->UseAboveRangeColorOn();
+                lut->SetTableRange(low, high);
+                if (!s.negative.empty() || !s.positive.empty())
+                    title = "- " + (s.negative.empty() ? std::string("negative") : s.negative) + "   " + title + "   + " +
+                            (s.positive.empty() ? std::string("positive") : s.positive);
             } else {
                 lut->SetHueRange(0.667, 0.0);  // blue (none) to red (most)
+                if (s.hasRange) {
+                    low = s.low;
+                    high = std::max(s.high, low + 1e-12);
+                }
+                lut->SetTableRange(low, high);
                 lut->Build();
             }
             mapper->SetLookupTable(lut);
@@ -170,7 +207,7 @@ void ModelView::rebuildModel(const std::string& id) {
             mapper->SetScalarModeToUsePointData();
             mapper->ScalarVisibilityOn();
             scalarBar_->SetLookupTable(lut);
-            scalarBar_->SetTitle(scalarTitle(sc->second.name).c_str());
+            scalarBar_->SetTitle(title.c_str());
         } catch (const std::exception& e) {
             emit statusMessage(QString::fromStdString(e.what()));
             scalars_.erase(id);
@@ -258,6 +295,8 @@ void ModelView::rebuildScene() {
         window_->AddRenderer(r);
         renderers_.push_back(r);
     }
+    renderers_.front()->AddActor2D(scaleBar_);
+    renderers_.front()->AddActor2D(scaleBarText_);
     std::string scalarModel;
     for (const std::string& id : store_.ids()) {
         const auto a = actors_.find(id);
@@ -313,18 +352,54 @@ void ModelView::resetCamera() {
     for (auto& r : renderers_) r->ResetCameraClippingRange();
 }
 
+void ModelView::updateScaleBar() {
+    if (renderers_.empty()) return;
+    vtkRenderer* r = renderers_.front();
+    const int* size = r->GetSize();
+    const bool any = !actors_.empty();
+    scaleBar_->SetVisibility(any);
+    scaleBarText_->SetVisibility(any);
+    if (!any || size[1] <= 0) return;
+    // Visible height at the focal point, in dm (the store's unit).
+    const double heightDm = camera_->GetParallelProjection()
+                                ? 2.0 * camera_->GetParallelScale()
+                                : 2.0 * camera_->GetDistance() * std::tan(camera_->GetViewAngle() * M_PI / 360.0);
+    const double mmPerPixel = heightDm * 100.0 / size[1];
+    if (!(mmPerPixel > 0) || !std::isfinite(mmPerPixel)) return;
+    // The longest 1, 2 or 5 x 10^k mm that fits in ~120 pixels.
+    const double raw = 120.0 * mmPerPixel;
+    const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+    const double mm = raw >= 5 * decade ? 5 * decade : raw >= 2 * decade ? 2 * decade : decade;
+    const double px = mm / mmPerPixel;
+    const double x0 = 16, y0 = size[1] - 24.0;
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    const double ends[6][2] = {{x0, y0 - 6}, {x0, y0}, {x0 + px, y0}, {x0 + px, y0 - 6}, {x0 + px / 2, y0}, {x0 + px / 2, y0 - 4}};
+    for (const auto& e : ends) points->InsertNextPoint(e[0], e[1], 0.0);
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    const vtkIdType bar[4] = {0, 1, 2, 3}, tick[2] = {4, 5};
+    lines->InsertNextCell(4, bar);
+    lines->InsertNextCell(2, tick);
+    scaleBarLine_->SetPoints(points);
+    scaleBarLine_->SetLines(lines);
+    scaleBarLine_->Modified();
+    char text[32];
+    std::snprintf(text, sizeof text, mm >= 1 ? "%.0f mm" : "%.1f mm", mm);
+    scaleBarText_->SetInput(text);
+    scaleBarText_->SetDisplayPosition(static_cast<int>(x0 + px + 8), static_cast<int>(y0 - 12));
+}
+
 void ModelView::render() {
     for (auto& r : renderers_) r->ResetCameraClippingRange();
     window_->Render();
     widget_->update();
 }
 
-void ModelView::resetViewState() {
+void ModelView::resetViewState(bool keepPickMode) {
     overlays_.clear();
     scalars_.clear();
     shownIds_.clear();
     compare_ = false;
-    pickCommand_.clear();
+    if (!keepPickMode) pickCommand_.clear();
     for (const std::string& id : store_.ids()) rebuildModel(id);
     rebuildScene();
     render();
@@ -381,8 +456,11 @@ void ModelView::handleViewEvent(const Json& event) {
         if (sc.is_object() && sc.value("model_id", Json()).is_string() && sc.value("values", Json()).is_array()) {
             Scalars s;
             s.name = sc.value("name", std::string("value"));
+            // "diverging": true (fat grafting) or "colormap": "diverging" (compare) ask for the signed map.
+            s.diverging = sc.value("diverging", false) || sc.value("colormap", std::string()) == "diverging";
+            s.negative = sc.value("negative", std::string());
+            s.positive = sc.value("positive", std::string());
             for (const Json& v : sc["values"]) s.values.push_back(v.is_number() ? v.get<double>() : 0.0);
-            s.diverging = sc.value("colormap", std::string()) == "diverging";
             const Json range = sc.value("range", Json());
             if (range.is_array() && range.size() == 2 && range[0].is_number() && range[1].is_number() &&
                 range[0].get<double>() < range[1].get<double>()) {
@@ -421,26 +499,35 @@ int ModelView::markerNear(const std::string& id, int x, int y) const {
     return best;
 }
 
-bool ModelView::onPress(int x, int y) {
-    if (pickCommand_.empty()) return false;
+PickingTrackballStyle::Press ModelView::onPress(int x, int y) {
+    using Press = PickingTrackballStyle::Press;
+    if (pickCommand_.empty()) return Press::Ignore;
     const auto a = actors_.find(pickModel_);
     vtkRenderer* r = rendererOf(pickModel_);
-    if (a == actors_.end() || !r) return false;
+    if (a == actors_.end() || !r) return Press::Ignore;
     if (!dragCommand_.empty()) {
         const int index = markerNear(pickModel_, x, y);
         if (index >= 0) {
             dragIndex_ = index;
             dragPosition_ = overlays_[pickModel_].points[static_cast<size_t>(index)];
             dragTriangle_ = -1;
-            return true;
+            return Press::Take;
         }
     }
+    // On the surface: a marker if released here (onClick), a rotation if dragged. A miss rotates.
+    dragIndex_ = -1;
+    return picker_.pick(r, x, y, {a->second.surface.GetPointer()}) ? Press::Click : Press::Ignore;
+}
+
+void ModelView::onClick(int x, int y) {
+    if (pickCommand_.empty()) return;
+    const auto a = actors_.find(pickModel_);
+    vtkRenderer* r = rendererOf(pickModel_);
+    if (a == actors_.end() || !r) return;
     const auto hit = picker_.pick(r, x, y, {a->second.surface.GetPointer()});
-    if (!hit) return false;  // a miss rotates as usual
+    if (!hit) return;
     const Json args{{"model_id", pickModel_}, {"position", positionJson(hit->position)}, {"triangle", hit->triangle}};
     emit commandRequested(QString::fromStdString(pickCommand_), toQString(args));
-    dragIndex_ = -1;
-    return true;
 }
 
 void ModelView::onDrag(int x, int y) {

@@ -11,9 +11,11 @@
 #include "planner/host/model_store.h"
 #include "planner/json.h"
 #include "planner/vtk/surface_picker.h"
+#include "view_interaction.h"
 
 class QVTKOpenGLNativeWidget;
 class vtkActor;
+class vtkActor2D;
 class vtkCamera;
 class vtkGenericOpenGLRenderWindow;
 class vtkPolyData;
@@ -35,8 +37,9 @@ public:
     void render();
     // A view.pick / view.overlay / view.show event; other events are ignored.
     void handleViewEvent(const Json& event);
-    // Back to one viewport with every visible model, no overlays, no pick mode.
-    void resetViewState();
+    // Back to one viewport with every visible model, no overlays; no pick mode unless
+    // `keepPickMode` (the menu's "Single view": the module still waits for markers).
+    void resetViewState(bool keepPickMode = false);
     bool pickModeActive() const { return !pickCommand_.empty(); }
 
 signals:
@@ -53,8 +56,11 @@ private:
     struct Scalars {
         std::string name;
         std::vector<double> values;
-        bool diverging = false;         // "colormap": "diverging": blue (below 0), grey, red (above)
-        bool hasRange = false;          // "range": [low, high]; else the values' min and max
+        // Signed values: a diverging map (blue below 0, white at 0, red above), symmetric about 0
+        // unless a range is given, with what each side means in the legend.
+        bool diverging = false;
+        std::string negative, positive;
+        bool hasRange = false;  // "range": [low, high]; else the values' span (symmetric when diverging)
         double low = 0.0, high = 1.0;
     };
     struct ModelActors {
@@ -64,13 +70,15 @@ private:
     };
 
     void rebuildModel(const std::string& id);
+    void updateScaleBar();  // before every render: its length in mm at the camera's focal point
     void rebuildOverlay(const std::string& id);
     void rebuildScene();
     double modelSize(const std::string& id) const;
     vtkRenderer* rendererOf(const std::string& id) const;
     int markerNear(const std::string& id, int x, int y) const;
 
-    bool onPress(int x, int y);
+    PickingTrackballStyle::Press onPress(int x, int y);
+    void onClick(int x, int y);
     void onDrag(int x, int y);
     void onRelease(int x, int y);
 
@@ -81,6 +89,9 @@ private:
     std::vector<vtkSmartPointer<vtkRenderer>> renderers_;
     vtkSmartPointer<vtkScalarBarActor> scalarBar_;
     std::vector<vtkSmartPointer<vtkTextActor>> labels_;
+    vtkSmartPointer<vtkPolyData> scaleBarLine_;
+    vtkSmartPointer<vtkActor2D> scaleBar_;
+    vtkSmartPointer<vtkTextActor> scaleBarText_;
     std::map<std::string, ModelActors> actors_;
     std::map<std::string, Overlay> overlays_;
     std::map<std::string, Scalars> scalars_;

@@ -20,6 +20,9 @@ struct SimulationResult {
     TriMesh meshDm;              // the new model (empty unless ok)
     // Per vertex of meshDm: how far it moved (mm), 0 outside the region; what the view colours.
     std::vector<double> displacementMm;
+    // The same with a sign: + outward (along the surface normal before the run), - inward. What
+    // the view colours with a diverging map, so a dent is not told as a bump.
+    std::vector<double> signedDisplacementMm;
     TriMesh closedBeforeM;       // the closed region as simulated, before and after (metres)
     TriMesh closedAfterM;
     Json report;                 // every number of step 4 (see buildResult)
@@ -31,6 +34,12 @@ bool acceptable(const InjectionSetup& setup, const physics::SolveResult& solve);
 
 SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetup& setup,
                              const physics::SolveResult& solve, const Parameters& params);
+
+// A saved session's result again, from its stored model (`resultDm`, the new model as
+// buildResult made it) and report, on the region prepared again from the same markers and
+// parameters. Throws std::runtime_error when the mesh is not that region's.
+SimulationResult restoredResult(const PreparedRegion& prepared, const InjectionSetup& setup, const TriMesh& resultDm,
+                                const Json& report, const Parameters& params);
 
 // ΔV = 0: the result is the input itself, without solving.
 SimulationResult identityResult(const PreparedRegion& prepared, const InjectionSetup& setup, const Parameters& params);

@@ -4,6 +4,8 @@
   'use strict';
 
   var current = null;  // last state from the module
+  var dismissedError = null;  // the module's error the surgeon has moved on from (a step change)
+  var shownResultId = null;   // the result the export status line is about
 
   function $(id) { return document.getElementById(id); }
 
@@ -26,6 +28,7 @@
 
   function showError(message) {
     var box = $('error');
+    if (!message && current && current.error) dismissedError = current.error;
     box.textContent = message ? humanise(message) : '';
     box.hidden = !message;
   }
@@ -122,18 +125,28 @@
     var table = $('report');
     table.textContent = '';
     if (!r) return;
-    var rows = [
-      ['Status', r.status],
-      ['Region area', fmt(r.area_cm2) + ' cm²'],
-      ['Requested', fmt(r.requested_cm3) + ' cm³'],
-      ['Injected', fmt(r.injected_cm3, 3) + ' cm³'],
-      ['Closed volume before', fmt(r.volume_before_cm3, 3) + ' cm³'],
-      ['Closed volume after', fmt(r.volume_after_cm3, 3) + ' cm³'],
+    // Liposuction (a negative volume) in its own words: what was removed, a positive number.
+    // The closed patch's volume can go below zero when the skin sinks under its rim plane; it
+    // is a solver's quantity, not the patient's, so a negative one is never shown.
+    var removal = r.procedure === 'liposuction' || (typeof r.requested_cm3 === 'number' && r.requested_cm3 < 0);
+    var closedRow = function (label, v) { return typeof v === 'number' && v >= 0 ? [[label, fmt(v, 3) + ' cm³']] : []; };
+    var rows = [['Status', r.status], ['Region area', fmt(r.area_cm2) + ' cm²']];
+    if (removal) {
+      rows.push(['Procedure', 'liposuction']);
+      rows.push(['Requested removal', fmt(-r.requested_cm3) + ' cm³']);
+      rows.push(['Removed', fmt(typeof r.removed_cm3 === 'number' ? r.removed_cm3 : -r.injected_cm3, 3) + ' cm³']);
+    } else {
+      rows.push(['Requested', fmt(r.requested_cm3) + ' cm³']);
+      rows.push(['Injected', fmt(r.injected_cm3, 3) + ' cm³']);
+    }
+    rows = rows.concat(closedRow('Closed volume before', r.volume_before_cm3),
+                       closedRow('Closed volume after', r.volume_after_cm3));
+    rows = rows.concat([
       ['Largest displacement', fmt(r.max_displacement_mm, 1) + ' mm'],
       ['Internal pressure', fmt(r.pressure_pa, 0) + ' Pa'],
       ['Solver', r.solver + ', ' + r.iterations + ' iterations, ' + fmt(r.seconds, 3) + ' s'],
       ['Residual', typeof r.residual === 'number' ? r.residual.toExponential(2) : '–']
-    ];
+    ]);
     if (r.message) rows.push(['Note', r.message]);
     rows.forEach(function (row) {
       var tr = document.createElement('tr');
@@ -170,7 +183,15 @@
     renderParameters(s);
     renderReport(s);
     renderBusy(s);
-    if (s.error) showError(s.error);
+    // The module keeps its last error until the next job: shown once, not again on every redraw
+    // after the surgeon moved to another step.
+    if (!s.error) dismissedError = null;
+    else if (s.error !== dismissedError) showError(s.error);
+    // "Written to ..." belongs to the result it exported.
+    if (s.result_model_id !== shownResultId) {
+      shownResultId = s.result_model_id;
+      $('export-status').textContent = '';
+    }
     if (s.step === 1) refreshModels();
   }
 
@@ -200,6 +221,7 @@
   function wire() {
     for (var k = 1; k <= 4; k++) {
       $('step-' + k).addEventListener('click', function (e) {
+        $('markers-status').textContent = '';
         call('step.go', { step: parseInt(e.target.getAttribute('data-step'), 10) }).then(refresh, shown);
       });
     }
@@ -207,11 +229,23 @@
     $('markers-redo').addEventListener('click', function () { call('markers.redo').then(refresh, shown); });
     $('markers-clear').addEventListener('click', function () { call('markers.clear').then(refresh, shown); });
     $('markers-load').addEventListener('click', function () {
-      call('markers.load', { path: $('markers-path').value }).then(refresh, shown);
+      var file = $('markers-path').value;
+      $('markers-status').textContent = '';
+      call('markers.load', { path: file }).then(function (r) {
+        $('markers-status').textContent = 'Loaded ' + r.markers.length + ' markers from ' + file;
+        return refresh();
+      }, shown);
     });
     $('markers-save').addEventListener('click', function () {
-      call('markers.save', { path: $('markers-path').value }).then(refresh, shown);
+      var file = $('markers-path').value;
+      $('markers-status').textContent = '';
+      call('markers.save', { path: file }).then(function (r) {
+        $('markers-status').textContent = 'Saved ' + r.markers.length + ' markers to ' + file + ' (mm)';
+        return refresh();
+      }, shown);
     });
+    // A click on the banner dismisses it.
+    $('error').addEventListener('click', function () { showError(''); });
     $('confirm-region').addEventListener('click', function () {
       var edge = number('target-edge-mm');
       call('region.confirm', isFinite(edge) ? { target_edge_mm: edge } : {}).then(refresh, shown);
@@ -236,6 +270,8 @@
     else if (e.type === 'progress') renderProgress(e);
     else if (e.type === 'error') showError(e.message);
     else if (e.type === 'completed' || e.type === 'region.ready' || e.type === 'cancelled') refresh();
+    // A model opened (or removed, renamed) in the host after the panel drew its list.
+    else if (e.type === 'host.models_changed' && current && current.step === 1) refreshModels();
   }
 
   document.addEventListener('DOMContentLoaded', function () {

@@ -71,3 +71,13 @@ if(PLANNER_REQUIRE_ALL_TESTS)
     endif()
   endforeach()
 endif()
+
+# The real window driven by xdotool (dialogs, clicks, drags); skips without a DISPLAY or xdotool.
+add_executable(host_window_tests window_test.cpp)
+target_link_libraries(host_window_tests PRIVATE planner_session planner_test_support GTest::gtest GTest::gtest_main)
+target_compile_options(host_window_tests PRIVATE ${PLANNER_WARNINGS})
+target_compile_definitions(host_window_tests PRIVATE
+  PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+  PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(host_window_tests planner planner-module-probe)
+gtest_discover_tests(host_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -4,6 +4,8 @@
 // with their units. Loaded by tests/host/panel/run-panel-tests.js:
 //   module.exports = async ({ panel, server, check, headScan }) => { ... }
 'use strict';
+const fs = require('fs');
+const os = require('os');
 const path = require('path');
 
 const sourceDir = path.resolve(__dirname, '../../../..');
@@ -35,6 +37,12 @@ module.exports = async ({ panel, server, check, headScan }) => {
   const modelButton = '#model-' + server.modelId;
   await page.waitForSelector(modelButton, { timeout: 20000 });
   check(/\(\d+ vertices\)/.test(await text(modelButton)), 'the model button names its size: ' + await text(modelButton));
+  // A model opened in the host after the panel drew step 1 joins the list (issue 14, defect 4).
+  const listed = await page.$$eval('#models li', (items) => items.length);
+  const opened = await panel.call('host.load_model', { path: path.join(sourceDir, 'resources/models/phantom-head.ply'), units: 'mm' });
+  check(opened.ok, 'host.load_model: ' + JSON.stringify(opened));
+  await waitFor((n) => document.querySelectorAll('#models li').length === n, listed + 1, 10000);
+  check(await page.isVisible('#model-' + opened.result.id), 'the newly opened model has its button');
   await page.click(modelButton);
 
   // ---- step 2: markers from the marker file through the panel's own path field and Load.
@@ -51,6 +59,14 @@ module.exports = async ({ panel, server, check, headScan }) => {
   await page.click('#markers-redo');
   await waitFor((n) => document.querySelectorAll('#markers li').length === n, markerCount);
   check(await errorText() === '', 'no error after loading markers: ' + await errorText());
+  // Saving markers says so (issue 14, defect 6).
+  const scratch = fs.mkdtempSync(path.join(os.tmpdir(), 'fg-panel-'));
+  const savedMarkers = path.join(scratch, 'saved.mrk.json');
+  await page.fill('#markers-path', savedMarkers);
+  await page.click('#markers-save');
+  await waitFor((n) => new RegExp('^Saved ' + n + ' markers to ').test(document.getElementById('markers-status').textContent),
+    markerCount, 10000);
+  check(fs.existsSync(savedMarkers), 'the saved marker file exists');
   check((await text('label:has(#target-edge-mm)')).indexOf('mm') >= 0, 'the refinement edge is labelled in mm');
   await page.click('#confirm-region');
 
@@ -87,6 +103,15 @@ module.exports = async ({ panel, server, check, headScan }) => {
   check(!/NaN/.test(await page.textContent('body')), 'no NaN anywhere in the panel');
   check(await modelCount() === modelsBefore, 'no result model for an infeasible volume');
   await pageShown(3);
+  // The message belongs to its run: moving to another step and back does not bring it back, and
+  // it lies over the page instead of pushing the form down (issue 14, defect 6).
+  check(await page.$eval('#error', (e) => getComputedStyle(e).position) === 'fixed', 'the error banner is an overlay');
+  await page.click('#step-2');
+  await pageShown(2);
+  check(await errorText() === '', 'the run\'s error stays behind on step 2: ' + await errorText());
+  await page.click('#step-3');
+  await pageShown(3);
+  check(await errorText() === '', 'the run\'s error does not come back on step 3: ' + await errorText());
 
   // Cancel: a slow setting (XPBD to a tolerance it never reaches), the progress bar moves, Cancel
   // stops it at once, back to step 3 with nothing saved.
@@ -146,4 +171,34 @@ module.exports = async ({ panel, server, check, headScan }) => {
   await pageShown(3);
   await page.click('#step-4');
   await pageShown(4);
+
+  // An export's "Written to" line belongs to that result only (issue 14, defect 6).
+  const exportDir = path.join(scratch, 'export');
+  await page.fill('#export-dir', exportDir);
+  await page.click('#export');
+  await waitFor(() => /^Written to /.test(document.getElementById('export-status').textContent), null, 30000);
+
+  // ---- liposuction (issue 14, defect 2): a negative volume is allowed by the module (within
+  // the tissue under the outline) and reported as what was removed: never a negative "Injected"
+  // or a negative closed volume.
+  await page.click('#step-3');
+  await pageShown(3);
+  await page.fill('#volume-cm3', '-2');
+  await page.click('#run');
+  await waitFor(() => /Removed/.test(document.getElementById('report').textContent) &&
+    document.getElementById('busy').hidden, null, 120000);
+  await pageShown(4);
+  const removal = (await text('#report')).replace(/\s+/g, ' ');
+  check(/Procedure ?liposuction/.test(removal), 'the report names the procedure: ' + removal);
+  check(/Requested removal ?2\.00 cm³/.test(removal), 'the requested removal, positive: ' + removal);
+  check(/Removed ?(1\.99\d|2\.00\d) cm³/.test(removal), 'what was removed, positive: ' + removal);
+  check(!/Injected/.test(removal), 'no "Injected" for a removal: ' + removal);
+  check(!/(Removed|removal|Closed volume (before|after)) ?-/.test(removal), 'no negative volume in the report: ' + removal);
+  const models = (await panel.call('models.list', {})).result;
+  const lipo = models[models.length - 1].name;
+  check(/ − 2 cm³$/.test(lipo) && !/\+ -/.test(lipo), 'the result model is named as a removal: ' + lipo);
+  check(await errorText() === '', 'no error after the removal: ' + await errorText());
+  check((await text('#export-status')).trim() === '', 'no "Written to" under a result never exported: ' +
+    await text('#export-status'));
+  fs.rmSync(scratch, { recursive: true, force: true });
 };

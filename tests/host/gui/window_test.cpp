@@ -1,0 +1,165 @@
+// The real `planner` window driven by xdotool under xvfb-run, as a person would: dialogs
+// answered by keys, the result checked in what the window saved (a session file) and in
+// screenshots kept in the temp folder. Each test costs a few seconds.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "session_file.h"
+#include "test_paths.h"
+#include "xdo_window.h"
+
+using namespace planner;
+
+namespace {
+
+std::filesystem::path outDir() {
+    auto dir = std::filesystem::temp_directory_path() / ("planner-window-test-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+// A cube `side` units across, in a PLY that names no unit (as the shared head scan).
+std::string cubeWithoutUnit(double side) {
+    const auto path = (outDir() / "cube.ply").string();
+    std::ofstream f(path);
+    f << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 12\nproperty list uchar int vertex_indices\nend_header\n";
+    for (int i = 0; i < 8; ++i) f << side * (i & 1) << " " << side * ((i >> 1) & 1) << " " << side * ((i >> 2) & 1) << "\n";
+    const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                              {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    for (const auto& t : faces) f << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+    return path;
+}
+
+double largestSideDm(const session::Session& s) {
+    const auto& V = s.models.at(0).mesh.V;
+    return (V.colwise().maxCoeff() - V.colwise().minCoeff()).maxCoeff();
+}
+
+class Window : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
+        if (!test::haveXdotool()) GTEST_SKIP() << "xdotool is not installed (scripts/install-deps.sh)";
+    }
+    // PLANNER_TEST_PLANNER: another build's planner (to see a test fail on an older main).
+    const std::string planner = std::getenv("PLANNER_TEST_PLANNER") ? std::getenv("PLANNER_TEST_PLANNER")
+                                                                   : PLANNER_BIN_DIR "/planner";
+};
+
+}  // namespace
+
+// Issue 14, defect 1: the unit dialog asks a scale too, so a scan whose unit is 0.5 dm (the
+// shared head) loads at true size; the answer is remembered for the next file.
+TEST_F(Window, UnitDialogAsksTheScaleAndRemembersIt) {
+    const std::string cube = cubeWithoutUnit(2.0);
+    const auto home = outDir() / "config";
+    {
+        const auto saved = (outDir() / "first.planner").string();
+        test::PlannerProcess p(planner, {"--model", cube, "--save-session", saved}, home, (outDir() / "first.log").string());
+        ASSERT_TRUE(p.started());
+        const std::string dialog = test::waitForWindow("^Unit and scale$");
+        ASSERT_FALSE(dialog.empty()) << "no \"Unit and scale\" dialog for a file without a unit";
+        test::focus(dialog);
+        test::xdo("type --delay 50 d");  // the unit box has the focus: "d" chooses dm
+        test::xdo("key --delay 50 Tab ctrl+a");
+        test::xdo("type --delay 50 0.5");
+        test::screenshot((outDir() / "unit-dialog.png").string());
+        test::xdo("key Return");
+        ASSERT_EQ(0, p.waitExit(60)) << "see " << (outDir() / "first.log").string();
+        // 2 units of 0.5 dm: 1 dm (100 mm), not the 2 dm the unit alone gives.
+        EXPECT_NEAR(1.0, largestSideDm(session::loadSession(saved)), 1e-9);
+    }
+    {
+        const auto saved = (outDir() / "second.planner").string();
+        test::PlannerProcess p(planner, {"--model", cube, "--save-session", saved}, home, (outDir() / "second.log").string());
+        const std::string dialog = test::waitForWindow("^Unit and scale$");
+        ASSERT_FALSE(dialog.empty());
+        test::focus(dialog);
+        test::screenshot((outDir() / "unit-dialog-remembered.png").string());
+        test::xdo("key Return");  // the last answer, unchanged
+        ASSERT_EQ(0, p.waitExit(60)) << "see " << (outDir() / "second.log").string();
+        EXPECT_NEAR(1.0, largestSideDm(session::loadSession(saved)), 1e-9) << "the last unit and scale were not remembered";
+    }
+    std::cout << "screenshots in " << outDir() << std::endl;
+}
+
+namespace {
+
+// File > Save session (Ctrl+S) in the window, the path typed into Qt's file dialog.
+bool saveSessionByKeys(const std::string& mainWindow, const std::string& path) {
+    test::focus(mainWindow);
+    test::xdo("key --delay 50 ctrl+s");
+    const std::string dialog = test::waitForWindow("^Save session$", 20);
+    if (dialog.empty()) return false;
+    test::focus(dialog);
+    test::xdo("type --delay 20 '" + path + "'");
+    test::xdo("key Return");
+    for (int i = 0; i < 100 && !std::filesystem::exists(path); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    return std::filesystem::exists(path);
+}
+
+size_t markersIn(const std::string& sessionPath) {
+    return session::loadSession(sessionPath).moduleState.value("markers", Json::array()).size();
+}
+
+}  // namespace
+
+// Issue 14, defect 4, in the real window with the real fat-grafting module (step 2, pick mode
+// on): a left drag that starts on the face rotates and places no marker; a click places one;
+// View > "Single view, no overlays" keeps marker placement working (and says so).
+TEST_F(Window, DragRotatesClickPlacesAndSingleViewKeepsPicking) {
+    if (!std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so")) GTEST_SKIP() << "no fat-grafting module";
+    const auto script = (outDir() / "select.json").string();
+    std::ofstream(script) << R"({"module": "fat-grafting", "steps": [{"call": "select_model", "args": {"model_id": "m1"}, "print": true}]})";
+    test::PlannerProcess p(planner, {"--model", test::phantomHead(), "--units", "mm", "--script", script}, outDir() / "config2",
+                           (outDir() / "picking.log").string());
+    ASSERT_TRUE(p.started());
+    const std::string window = test::waitForWindow("^Surgery Planner$");
+    ASSERT_FALSE(window.empty());
+    // The script's reply to select_model is printed when it ran; then the event loop delivers
+    // the module's view.pick (pick mode on).
+    const auto log = (outDir() / "picking.log").string();
+    bool selected = false;
+    for (int i = 0; i < 300 && !selected; ++i) {
+        std::ifstream in(log);
+        selected = std::string(std::istreambuf_iterator<char>(in), {}).find("\"vertex_count\"") != std::string::npos;
+        if (!selected) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    ASSERT_TRUE(selected) << "the script did not select the model; see " << log;
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+    // The window is 1280 x 800 at the origin (no window manager): the view spans x 262..893
+    // (model list left, panel right), the phantom's face at its centre.
+    const std::string face = "577 420";
+    test::focus(window);
+    test::xdo("mousemove " + face + " mousedown 1");
+    for (int dx = 10; dx <= 80; dx += 10) test::xdo("mousemove " + std::to_string(577 + dx) + " 420");
+    test::xdo("mouseup 1");
+    test::screenshot((outDir() / "after-drag.png").string());
+    const auto afterDrag = (outDir() / "after-drag.planner").string();
+    ASSERT_TRUE(saveSessionByKeys(window, afterDrag)) << "see " << (outDir() / "picking.log").string();
+    EXPECT_EQ(0u, markersIn(afterDrag)) << "a drag that starts on the face placed a marker";
+
+    test::xdo("mousemove " + face + " click 1");
+    const auto afterClick = (outDir() / "after-click.planner").string();
+    ASSERT_TRUE(saveSessionByKeys(window, afterClick));
+    EXPECT_EQ(1u, markersIn(afterClick)) << "a click on the face placed no marker";
+
+    // View > Single view, no overlays (by its mnemonics), then a click: still a marker.
+    test::focus(window);
+    test::xdo("key --delay 100 alt+v s");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    test::screenshot((outDir() / "single-view.png").string());
+    test::xdo("mousemove 600 380 click 1");
+    const auto afterSingle = (outDir() / "after-single-view.planner").string();
+    ASSERT_TRUE(saveSessionByKeys(window, afterSingle));
+    EXPECT_EQ(2u, markersIn(afterSingle)) << "after \"Single view, no overlays\" a click placed no marker";
+    test::screenshot((outDir() / "after-single-view.png").string());
+}
