@@ -18,6 +18,7 @@ add_library(planner_fuzz_inputs STATIC ${_core} ${_io}
   ${PROJECT_SOURCE_DIR}/common/src/geometry/triangle_defects.cpp
   ${PROJECT_SOURCE_DIR}/common/src/geometry/is_closed_manifold.cpp
   ${PROJECT_SOURCE_DIR}/common/src/geometry/adjacency.cpp
+  ${PROJECT_SOURCE_DIR}/common/src/geometry/area.cpp
   ${PROJECT_SOURCE_DIR}/host/app/session/session_file.cpp
   ${PROJECT_SOURCE_DIR}/host/core/src/script_file.cpp)
 target_include_directories(planner_fuzz_inputs PUBLIC

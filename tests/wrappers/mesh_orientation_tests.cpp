@@ -2,6 +2,9 @@
 // whose triangles face both ways is refused, naming an edge where they flip.
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <vector>
+
 #include "io_test_helpers.h"
 #include "planner/geometry/orientation.h"
 #include "planner/geometry/volume.h"
@@ -80,4 +83,49 @@ TEST(MeshOrientation, TheInsideOutPhantomIsReadOutward) {
     EXPECT_EQ(read.warnings.size(), 1u);
     EXPECT_EQ(read.mesh.F, phantom.mesh.F);
     EXPECT_GT(geometry::signedVolume(read.mesh), 0.0);
+}
+
+// An open scan facing inward (issue 12): the phantom's face, its back and neck cut away, as a
+// photo system might export it with its normals turned in. Its shape says so (size-free flux
+// -0.26, against +0.26 facing outward; outward crops at concave sites reach -0.05), so it is turned
+// outward with a warning; the outward face and a concave outward crop (the tear trough, 15 mm)
+// are read as they are.
+TEST(MeshOrientation, AnOpenFaceFacingInwardIsTurnedOutwardAndACropIsLeftAlone) {
+    const test::TempFolder dir;
+    const io::ImportedMesh phantom = io::readMesh(test::phantomHead());
+    const TriMesh& head = phantom.mesh;
+    auto keep = [&head](const std::function<bool(const Vec3&)>& inside) {
+        TriMesh out;
+        out.V = head.V;
+        std::vector<Eigen::Index> rows;
+        for (Eigen::Index t = 0; t < head.F.rows(); ++t) {
+            const Vec3 c = (head.V.row(head.F(t, 0)) + head.V.row(head.F(t, 1)) + head.V.row(head.F(t, 2))) / 3.0;
+            if (inside(c)) rows.push_back(t);
+        }
+        out.F.resize(static_cast<Eigen::Index>(rows.size()), 3);
+        for (size_t r = 0; r < rows.size(); ++r) out.F.row(static_cast<Eigen::Index>(r)) = head.F.row(rows[r]);
+        return out;
+    };
+    const Vec3 lo = head.V.colwise().minCoeff(), hi = head.V.colwise().maxCoeff();
+    const double zMid = 0.5 * (lo.z() + hi.z()), yNeck = lo.y() + 0.25 * (hi.y() - lo.y());
+    const TriMesh face = keep([&](const Vec3& c) { return c.z() > zMid && c.y() > yNeck; });
+    ASSERT_GT(face.F.rows(), head.F.rows() / 5);
+
+    const io::ImportedMesh outward = io::readMesh(dir.write("face.ply", asciiPly(face)), io::ImportOptions{});
+    EXPECT_TRUE(outward.warnings.empty()) << outward.warnings.front();
+    EXPECT_EQ(outward.mesh.F, face.F);
+
+    const io::ImportedMesh inward = io::readMesh(dir.write("face-inward.ply", asciiPly(insideOut(face))), io::ImportOptions{});
+    ASSERT_EQ(inward.warnings.size(), 1u);
+    EXPECT_NE(inward.warnings[0].find("open scan faces inward"), std::string::npos) << inward.warnings[0];
+    EXPECT_EQ(inward.mesh.F, face.F);
+
+    // The most concave outward crop of that study (tests/broad/open_scan_facing.py): the left tear
+    // trough, 15 mm around it (the file's numbers are mm): untouched.
+    const Vec3 tearTrough(21.37, -4.16, 80.32);
+    const TriMesh crop = keep([&](const Vec3& c) { return (c - tearTrough).norm() < 15.0; });
+    ASSERT_GT(crop.F.rows(), 20);
+    const io::ImportedMesh concave = io::readMesh(dir.write("tear-trough.ply", asciiPly(crop)), io::ImportOptions{});
+    EXPECT_TRUE(concave.warnings.empty()) << concave.warnings.front();
+    EXPECT_EQ(concave.mesh.F, crop.F);
 }

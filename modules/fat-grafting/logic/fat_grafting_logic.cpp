@@ -481,7 +481,7 @@ void FatGraftingLogic::restoreResult(const std::string& resultModelId) {
         } catch (const JobCancelled&) {
             o.cancelled = true;
         } catch (const std::exception& e) {
-            o.error = userMessageFor(e, "the region", [this](const std::string& d) { host_.logError(d); });
+            o.error = sdk::userMessageFor(e, "the region", [this](const std::string& d) { host_.logError(d); });
         }
         finishJob(std::move(o));
     });

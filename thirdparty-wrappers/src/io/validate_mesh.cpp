@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "mesh_io_detail.h"
+#include "planner/geometry/area.h"
 #include "planner/geometry/is_closed_manifold.h"
 #include "planner/geometry/orientation.h"
 #include "planner/geometry/triangle_defects.h"
@@ -63,13 +64,29 @@ void orientOutward(const std::string& name, TriMesh& mesh, std::vector<std::stri
                             ") join triangles facing opposite ways, so the surface has no inside and "
                             "outside; re-orient the scan's faces coherently (e.g. MeshLab: Re-Orient "
                             "all faces coherently) and load it again");
-    // Only a closed surface says for certain where its inside is (an open scan's overall facing
-    // is a guess: a patch with a flap can look inward); its signed volume is then negative.
+    // Only a closed surface says for certain where its inside is: its signed volume is then
+    // negative.
     const double size = (mesh.V.colwise().maxCoeff() - mesh.V.colwise().minCoeff()).norm();
-    if (geometry::isClosedManifold(mesh) && geometry::outwardFlux(mesh.V, mesh.F) < -1e-9 * size * size * size) {
+    if (geometry::isClosedManifold(mesh)) {
+        if (geometry::outwardFlux(mesh.V, mesh.F) < -1e-9 * size * size * size) {
+            mesh.F.col(1).swap(mesh.F.col(2));
+            warnings.push_back(name + ": its triangles faced inward (the scan was inside out); they were turned "
+                                      "to face outward");
+        }
+        return;
+    }
+    // An open scan (a face from a 3D photo system) tells its outside only by its shape. Its
+    // size-free flux (outwardFlux / area^1.5, + for a surface that bulges the way it faces) was
+    // measured (tests/broad/open_scan_facing.py) at +0.12 to +0.27 for whole open faces and down
+    // to -0.051 for outward crops 15-50 mm around the clinical sites (the tear trough, the
+    // nasolabial fold): below kInwardOpenFlux, well clear of both, the scan faces inward. A
+    // small crop turned inward may stay above it, undetected.
+    constexpr double kInwardOpenFlux = -0.085;
+    const double area = geometry::surfaceArea(mesh);
+    if (area > 0 && geometry::outwardFlux(mesh.V, mesh.F) / std::pow(area, 1.5) < kInwardOpenFlux) {
         mesh.F.col(1).swap(mesh.F.col(2));
-        warnings.push_back(name + ": its triangles faced inward (the scan was inside out); they were turned "
-                                  "to face outward");
+        warnings.push_back(name + ": this open scan faces inward (its shape bulges against its triangles' normals); "
+                                  "its triangles were turned to face outward");
     }
 }
 
