@@ -121,7 +121,9 @@ TEST(MeshOrientation, AnOpenFaceFacingInwardIsTurnedOutwardAndACropIsLeftAlone) 
     EXPECT_EQ(inward.mesh.F, face.F);
 
     // The most concave outward crop of that study (tests/broad/open_scan_facing.py): the left tear
-    // trough, 15 mm around it (the file's numbers are mm): untouched.
+    // trough, 15 mm around it (the file's numbers are mm; flux -0.047, and fewer triangles than a
+    // scan whose facing is judged): untouched. So is the flat square with a flap of
+    // MeshIoRead.ObjWithQuadsNegativeIndicesAndTextureIndices, which reads as inward by its flux.
     const Vec3 tearTrough(21.37, -4.16, 80.32);
     const TriMesh crop = keep([&](const Vec3& c) { return (c - tearTrough).norm() < 15.0; });
     ASSERT_GT(crop.F.rows(), 20);

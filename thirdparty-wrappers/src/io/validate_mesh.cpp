@@ -79,11 +79,15 @@ void orientOutward(const std::string& name, TriMesh& mesh, std::vector<std::stri
     // size-free flux (outwardFlux / area^1.5, + for a surface that bulges the way it faces) was
     // measured (tests/broad/open_scan_facing.py) at +0.12 to +0.27 for whole open faces and down
     // to -0.051 for outward crops 15-50 mm around the clinical sites (the tear trough, the
-    // nasolabial fold): below kInwardOpenFlux, well clear of both, the scan faces inward. A
-    // small crop turned inward may stay above it, undetected.
+    // nasolabial fold): below kInwardOpenFlux, well clear of both, the scan faces inward. That
+    // holds for scans (thousands of triangles); a small surface with a flap (a square and one
+    // raised triangle) reads as inward too, so below kScanTriangles nothing is judged. A small
+    // crop turned inward may stay above the threshold, undetected.
     constexpr double kInwardOpenFlux = -0.085;
+    constexpr Eigen::Index kScanTriangles = 1000;
     const double area = geometry::surfaceArea(mesh);
-    if (area > 0 && geometry::outwardFlux(mesh.V, mesh.F) / std::pow(area, 1.5) < kInwardOpenFlux) {
+    if (mesh.F.rows() >= kScanTriangles && area > 0 &&
+        geometry::outwardFlux(mesh.V, mesh.F) / std::pow(area, 1.5) < kInwardOpenFlux) {
         mesh.F.col(1).swap(mesh.F.col(2));
         warnings.push_back(name + ": this open scan faces inward (its shape bulges against its triangles' normals); "
                                   "its triangles were turned to face outward");
