@@ -180,9 +180,11 @@ void ModelView::rebuildModel(const std::string& id) {
                 high = s.hasRange ? std::max(s.high, low + 1e-12) : m;
                 lut->SetNumberOfTableValues(256);
                 for (int i = 0; i < 256; ++i) {
-                    const double t = i / 255.0 * 2.0 - 1.0;  // -1 .. 1
-                    const double w = 1.0 - std::abs(t);
-                    if (t < 0) lut->SetTableValue(i, 0.13 + 0.87 * w, 0.35 + 0.65 * w, 0.85 + 0.15 * w, 1.0);
+                    // White at 0 whatever the range: each side scaled to its own end.
+                    const double v = low + (high - low) * i / 255.0;
+                    const double t = v < 0 ? (low < 0 ? -v / low : 0.0) : (high > 0 ? v / high : 0.0);
+                    const double w = 1.0 - std::clamp(std::abs(t), 0.0, 1.0);
+                    if (v < 0) lut->SetTableValue(i, 0.13 + 0.87 * w, 0.35 + 0.65 * w, 0.85 + 0.15 * w, 1.0);
                     else lut->SetTableValue(i, 0.85 + 0.15 * w, 0.16 + 0.84 * w, 0.12 + 0.88 * w, 1.0);
                 }
                 lut->SetBelowRangeColor(0.13, 0.35, 0.85, 1.0);

@@ -1,5 +1,6 @@
 #include "planner/geometry/markups.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -49,6 +50,9 @@ std::string describeMarkups(const Json& list) {
 
 // The markup `choice` names, or the only one, or the only closed curve.
 const Json& chooseMarkup(const std::string& name, const Json& list, const MarkupsChoice& choice) {
+    if (choice.number != 0 && !choice.name.empty())
+        for (const Json& m : list)
+            if (textOr(m, "name", "") == choice.name) return chooseMarkup(name, list, {choice.name, 0});
     if (choice.number != 0) {
         if (choice.number < 1 || static_cast<size_t>(choice.number) > list.size())
             fail(name, "there is no markup number " + std::to_string(choice.number) + " (the file holds " +
@@ -104,6 +108,15 @@ std::string overflowMessage(const std::string& jsonText) {
 }
 
 }  // namespace
+
+MarkupsChoice markupsChoiceFrom(const std::string& text) {
+    MarkupsChoice choice;
+    choice.name = text;
+    const bool digits = !text.empty() && text.size() <= 6 &&
+                        std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (digits && std::stoi(text) >= 1) choice.number = std::stoi(text);
+    return choice;
+}
 
 Markups parseMarkups(const std::string& jsonText, const std::string& nameForErrors, const MarkupsChoice& choice) {
     const std::string& name = nameForErrors;

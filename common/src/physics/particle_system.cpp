@@ -59,8 +59,8 @@ int ParticleSystem::addMesh(ParticleMesh m) {
         throw std::invalid_argument("ParticleMesh: bendingRest must have one row per particle");
     for (const auto& t : m.tethers)
         if (t.vertex < 0 || t.vertex >= n || t.anchor < 0 || t.anchor >= n || m.invMass(t.anchor) != 0.0 ||
-            !(t.maxLength >= 0.0))
-            throw std::invalid_argument("ParticleMesh: a tether needs a particle, a fixed anchor and a length >= 0");
+            !(m.invMass(t.vertex) > 0.0) || !(t.maxLength >= 0.0))
+            throw std::invalid_argument("ParticleMesh: a tether needs a free particle, a fixed anchor and a length >= 0");
     if (!m.x.allFinite() || !m.invMass.allFinite() || (m.invMass.array() < 0).any())
         throw std::invalid_argument("ParticleMesh: positions and inverse masses must be finite, masses >= 0");
     meshes_.push_back(std::move(m));

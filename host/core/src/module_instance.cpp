@@ -156,10 +156,15 @@ namespace {
 struct Reply {
     bool ok = false;
     std::string json;
-    static void capture(void* ctx, int ok, const char* json) {
+    static void capture(void* ctx, int ok, const char* json) noexcept {  // called from module code
         auto* r = static_cast<Reply*>(ctx);
-        r->ok = ok != 0;
-        r->json = json ? json : "";
+        try {
+            r->ok = ok != 0;
+            r->json = json ? json : "";
+        } catch (...) {  // no memory for the reply: a failed call, nothing unwinds into the module
+            r->ok = false;
+            r->json.clear();
+        }
     }
 };
 

@@ -13,7 +13,7 @@ namespace planner::compare {
 namespace {
 
 const char* kFlagList =
-    "compare takes --a --b --mirror --units --scale --markers --align --landmarks-a --landmarks-b --injected-cm3 "
+    "compare takes --a --b --mirror --units --scale --markers --markup --align --landmarks-a --landmarks-b --injected-cm3 "
     "--keep-fraction --exclude-margin-mm --range-mm --max-iterations --out --force";
 
 bool switchValue(const std::string& name, const std::string& v) {
@@ -26,7 +26,7 @@ bool switchValue(const std::string& name, const std::string& v) {
 
 Json cliPlan(const Json& flags) {
     if (!flags.is_object()) throw std::invalid_argument("cli.plan needs {\"flags\": {...}}");
-    static const std::set<std::string> known = {"a", "b", "mirror", "units", "scale", "markers", "align", "landmarks-a",
+    static const std::set<std::string> known = {"a", "b", "mirror", "units", "scale", "markers", "markup", "align", "landmarks-a",
                                                 "landmarks-b", "injected-cm3", "keep-fraction", "exclude-margin-mm",
                                                 "range-mm", "max-iterations", "out", "force"};
     for (auto it = flags.begin(); it != flags.end(); ++it)
@@ -90,7 +90,11 @@ Json cliPlan(const Json& flags) {
         select["b"] = "${b}";
     }
     steps.push_back({{"call", "select"}, {"args", select}});
-    if (has("markers")) steps.push_back({{"call", "markers.load"}, {"args", {{"path", required("markers")}}}});
+    if (has("markers")) {
+        Json markersArgs{{"path", required("markers")}};
+        if (has("markup")) markersArgs["markup"] = required("markup");  // which markup of a scene's file
+        steps.push_back({{"call", "markers.load"}, {"args", markersArgs}});
+    }
     if (landmarks && !mirror) {
         steps.push_back({{"call", "landmarks.load"}, {"args", {{"model", "a"}, {"path", required("landmarks-a")}}}});
         steps.push_back({{"call", "landmarks.load"}, {"args", {{"model", "b"}, {"path", required("landmarks-b")}}}});

@@ -1,11 +1,12 @@
 #include "logic/compare_logic.h"
 
 #include <cstdio>
+#include <functional>
 
 #include "logic/cli_plan.h"
-#include "planner/sdk/error_boundary.h"
 #include "logic/export_files.h"
 #include "planner/geometry/markups.h"
+#include "planner/sdk/error_boundary.h"
 
 namespace planner::compare {
 namespace {
@@ -47,9 +48,14 @@ Json pointsJson(const std::vector<Vec3>& points) {
     return out;
 }
 
-std::vector<Vec3> readPointsMm(const std::string& path) {
+// The points of a markups file (the markup `choice` names, see markups.h), in dm; what reading
+// left out (undefined points) goes to `log`.
+std::vector<Vec3> readPointsMm(const std::string& path, const std::string& choice,
+                               const std::function<void(const std::string&)>& log) {
+    const geometry::Markups markups = geometry::readMarkups(path, geometry::markupsChoiceFrom(choice));
+    for (const auto& note : markups.notes) log(path + ": " + note);
     std::vector<Vec3> out;
-    for (const auto& p : geometry::readMarkups(path).points) out.push_back(p.positionMm * kDmPerMm);
+    for (const auto& p : markups.points) out.push_back(p.positionMm * kDmPerMm);
     return out;
 }
 
@@ -242,12 +248,13 @@ Json CompareLogic::pointsCommand(const std::string& method, const Json& args) {
         for (const Json& p : args["positions"]) out.push_back(positionOf(p));
         return out;
     };
+    const auto warn = [this](const std::string& note) { host_.logWarning(note); };
     if (method == "markers.add") outline_.push_back(positionOf(args.value("position", Json())));
     else if (method == "markers.set") outline_ = positions();
-    else if (method == "markers.load") outline_ = readPointsMm(stringArg(args, "path"));
+    else if (method == "markers.load") outline_ = readPointsMm(stringArg(args, "path"), args.value("markup", std::string()), warn);
     else if (method == "markers.clear") outline_.clear();
     else if (method == "landmarks.set") listOf() = positions();
-    else if (method == "landmarks.load") listOf() = readPointsMm(stringArg(args, "path"));
+    else if (method == "landmarks.load") listOf() = readPointsMm(stringArg(args, "path"), args.value("markup", std::string()), warn);
     else throw UserError("unknown command \"" + method + "\"");
     dropResult();
     postOverlay();

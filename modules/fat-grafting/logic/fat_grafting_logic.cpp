@@ -6,13 +6,13 @@
 #include <cstdio>
 
 #include "logic/cli_plan.h"
-#include "planner/sdk/error_boundary.h"
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
 #include "logic/unit_conversion.h"
 #include "logic/volume_limits.h"
 #include "planner/geometry/markups.h"
 #include "planner/physics/injection.h"
+#include "planner/sdk/error_boundary.h"
 
 namespace planner::fat_grafting {
 namespace {
@@ -45,20 +45,12 @@ std::string stringArg(const Json& args, const char* key) {
 
 // "markup": which markup of a file holding several, by name or by number (1 = the first).
 geometry::MarkupsChoice markupsChoice(const Json& args) {
-    geometry::MarkupsChoice choice;
-    if (!args.contains("markup")) return choice;
+    if (!args.contains("markup")) return {};
     const Json& m = args["markup"];
-    if (m.is_number_integer() && m.get<long long>() >= 1 && m.get<long long>() <= 1000000) {
-        choice.number = static_cast<int>(m.get<long long>());
-    } else if (m.is_string() && !m.get<std::string>().empty()) {
-        const std::string text = m.get<std::string>();
-        const bool digits = text.size() <= 6 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-        if (digits && std::stoi(text) >= 1) choice.number = std::stoi(text);
-        else choice.name = text;
-    } else {
-        throw UserError("\"markup\" must be a markup's name or number (1 = the first)");
-    }
-    return choice;
+    if (m.is_number_integer() && m.get<long long>() >= 1 && m.get<long long>() <= 1000000)
+        return geometry::MarkupsChoice{"", static_cast<int>(m.get<long long>())};
+    if (m.is_string() && !m.get<std::string>().empty()) return geometry::markupsChoiceFrom(m.get<std::string>());
+    throw UserError("\"markup\" must be a markup's name or number (1 = the first)");
 }
 
 bool forceArg(const Json& args) {

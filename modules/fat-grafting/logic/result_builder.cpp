@@ -181,7 +181,8 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
 SimulationResult restoredResult(const PreparedRegion& prepared, const InjectionSetup& setup, const TriMesh& resultDm,
                                 const Json& report, const Parameters& params) {
     const TriMesh& surface = prepared.region.surface;
-    if (resultDm.vertexCount() != surface.vertexCount() || resultDm.F != surface.F)
+    // Eigen compares matrices of one shape only (a smaller one is read past its end otherwise).
+    if (resultDm.vertexCount() != surface.vertexCount() || resultDm.F.rows() != surface.F.rows() || resultDm.F != surface.F)
         throw std::runtime_error("the saved result does not belong to this region (" +
                                  std::to_string(resultDm.vertexCount()) + " vertices, the region's model has " +
                                  std::to_string(surface.vertexCount()) + "): run the simulation again");

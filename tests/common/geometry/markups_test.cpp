@@ -101,6 +101,13 @@ TEST(Markups, EveryMarkupOfAFileByNameOrNumberAndAmbiguityIsAnError) {
     const std::string one = R"({"markups": [{"type": "Fiducial", "controlPoints": [{"position": [0, 0, 0]}]},
         {"type": "ClosedCurve", "name": "c", "controlPoints": [{"position": [1, 2, 3]}]}]})";
     EXPECT_EQ(parseMarkups(one, "x").name, "c");
+    // What a user types: a number, unless a markup has that very name.
+    const std::string named2 = R"({"markups": [{"type": "ClosedCurve", "name": "a", "controlPoints": [{"position": [1, 2, 3]}]},
+        {"type": "ClosedCurve", "name": "b", "controlPoints": [{"position": [1, 2, 3]}]},
+        {"type": "Fiducial", "name": "2", "controlPoints": [{"position": [1, 2, 3]}]}]})";
+    EXPECT_EQ(parseMarkups(named2, "x", markupsChoiceFrom("2")).name, "2");
+    EXPECT_EQ(parseMarkups(named2, "x", markupsChoiceFrom("1")).name, "a");
+    EXPECT_EQ(parseMarkups(named2, "x", markupsChoiceFrom("b")).name, "b");
     // Two markups of one name: by number only.
     const std::string twins = R"({"markups": [{"type": "ClosedCurve", "name": "c", "controlPoints": [{"position": [1, 2, 3]}]},
         {"type": "ClosedCurve", "name": "c", "controlPoints": [{"position": [1, 2, 3]}]}]})";

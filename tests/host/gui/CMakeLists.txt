@@ -32,7 +32,9 @@ target_compile_definitions(host_screenshot_tests PRIVATE
   PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(host_screenshot_tests fixture_view_demo planner planner-module-probe)
-gtest_discover_tests(host_screenshot_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Every test that puts a window on the one X screen holds the screen: the window tests click and
+# type at screen coordinates with xdotool, and a second window there takes their clicks.
+gtest_discover_tests(host_screenshot_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 RESOURCE_LOCK x_screen)
 
 # Module panels in headless Chromium over the WebSocket bridge (needs node + Debian's chromium;
 # installs playwright-core into tests/host/panel on first run).
@@ -60,7 +62,7 @@ if(TARGET Qt5::Test AND TARGET module_fat_grafting AND TARGET VTK::GUISupportQt)
   target_compile_definitions(host_pick_tests PRIVATE PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   vtk_module_autoinit(TARGETS host_pick_tests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
   add_dependencies(host_pick_tests module_fat_grafting planner-module-probe)
-  gtest_discover_tests(host_pick_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(host_pick_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_screen)
 elseif(PLANNER_REQUIRE_ALL_TESTS)
   message(FATAL_ERROR "the picking tests need Qt5Test and VTK's GUISupportQt")
 endif()
@@ -80,4 +82,4 @@ target_compile_definitions(host_window_tests PRIVATE
   PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
   PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(host_window_tests planner planner-module-probe)
-gtest_discover_tests(host_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(host_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_screen)

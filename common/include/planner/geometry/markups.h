@@ -39,11 +39,15 @@ struct Markups {
 
 // Which markup of a file to read: by name, or by number (1 = the first). Neither given: the
 // only markup, or the only closed curve among several; anything else is ambiguous (an error
-// that lists the markups).
+// that lists the markups). Both given: the markup of that name if there is one, else that number.
 struct MarkupsChoice {
     std::string name;
     int number = 0;
 };
+
+// What a user typed (--markup "left cheek", --markup 2): a name, and also a number when it is
+// one (a markup named "2" still wins). Empty text: no choice.
+PLANNER_API MarkupsChoice markupsChoiceFrom(const std::string& text);
 
 // Throws MarkupsError naming the file and the problem (not JSON, no markup, an ambiguous or
 // unknown choice, no defined points, a non-numeric or non-finite position, an unknown unit).
