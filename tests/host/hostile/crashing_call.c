@@ -7,8 +7,10 @@
 
 #define HOSTILE_ID "crashing-call"
 static void hostile_create(void) {}
+/* The pointer itself is volatile: a compiler that sees a store through a known null pointer may
+ * drop it as undefined (gcc -O1 did, with crash() inlined), and then nothing crashes. */
+static volatile int* volatile nowhere = 0;
 static void* crash(void* unused) {
-    volatile int* nowhere = (volatile int*)0;
     (void)unused;
     *nowhere = 1;
     return 0;
