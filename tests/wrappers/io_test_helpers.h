@@ -37,6 +37,18 @@ private:
     std::filesystem::path path_;
 };
 
+// `m` as an ASCII PLY (six decimals: exact for the float-exact fixtures below).
+inline std::string asciiPly(const TriMesh& m) {
+    std::string s = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(m.V.rows()) +
+                    "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
+                    std::to_string(m.F.rows()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+    for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+        s += std::to_string(m.V(v, 0)) + " " + std::to_string(m.V(v, 1)) + " " + std::to_string(m.V(v, 2)) + "\n";
+    for (Eigen::Index t = 0; t < m.F.rows(); ++t)
+        s += "3 " + std::to_string(m.F(t, 0)) + " " + std::to_string(m.F(t, 1)) + " " + std::to_string(m.F(t, 2)) + "\n";
+    return s;
+}
+
 inline std::string readBytes(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());

@@ -15,17 +15,6 @@ using namespace planner;
 
 namespace {
 
-std::string asciiPly(const TriMesh& m) {
-    std::string s = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(m.V.rows()) +
-                    "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
-                    std::to_string(m.F.rows()) + "\nproperty list uchar int vertex_indices\nend_header\n";
-    for (Eigen::Index v = 0; v < m.V.rows(); ++v)
-        s += std::to_string(m.V(v, 0)) + " " + std::to_string(m.V(v, 1)) + " " + std::to_string(m.V(v, 2)) + "\n";
-    for (Eigen::Index t = 0; t < m.F.rows(); ++t)
-        s += "3 " + std::to_string(m.F(t, 0)) + " " + std::to_string(m.F(t, 1)) + " " + std::to_string(m.F(t, 2)) + "\n";
-    return s;
-}
-
 TriMesh insideOut(TriMesh m) {
     m.F.col(1).swap(m.F.col(2));
     return m;
@@ -43,7 +32,7 @@ TEST(MeshOrientation, OutwardFluxIsThreeTimesTheVolumeOfAClosedSurface) {
 TEST(MeshOrientation, AnInsideOutScanIsTurnedOutwardWithAWarning) {
     const test::TempFolder dir;
     const TriMesh outward = test::floatExactTetrahedron();
-    const std::string path = dir.write("inside-out.ply", asciiPly(insideOut(outward)));
+    const std::string path = dir.write("inside-out.ply", test::asciiPly(insideOut(outward)));
     io::ImportOptions options;
     options.unit = LengthUnit::Decimetre;
     const io::ImportedMesh read = io::readMesh(path, options);
@@ -52,7 +41,7 @@ TEST(MeshOrientation, AnInsideOutScanIsTurnedOutwardWithAWarning) {
     EXPECT_GT(geometry::signedVolume(read.mesh), 0.0);
     EXPECT_EQ(read.mesh.F, outward.F);
     // an outward one is read as it is, without a word
-    const io::ImportedMesh plain = io::readMesh(dir.write("outward.ply", asciiPly(outward)), options);
+    const io::ImportedMesh plain = io::readMesh(dir.write("outward.ply", test::asciiPly(outward)), options);
     EXPECT_TRUE(plain.warnings.empty());
     EXPECT_EQ(plain.mesh.F, outward.F);
 }
@@ -62,7 +51,7 @@ TEST(MeshOrientation, TrianglesFacingBothWaysAreRefusedNamingAnEdge) {
     TriMesh mixed = test::floatExactTetrahedron();
     std::swap(mixed.F(3, 1), mixed.F(3, 2));  // one face turned over
     EXPECT_EQ(geometry::inconsistentEdges(mixed.F), 3);
-    const std::string path = dir.write("mixed.ply", asciiPly(mixed));
+    const std::string path = dir.write("mixed.ply", test::asciiPly(mixed));
     try {
         io::readMesh(path, io::ImportOptions{});
         FAIL() << "a mesh facing both ways was read";
@@ -111,11 +100,11 @@ TEST(MeshOrientation, AnOpenFaceFacingInwardIsTurnedOutwardAndACropIsLeftAlone) 
     const TriMesh face = keep([&](const Vec3& c) { return c.z() > zMid && c.y() > yNeck; });
     ASSERT_GT(face.F.rows(), head.F.rows() / 5);
 
-    const io::ImportedMesh outward = io::readMesh(dir.write("face.ply", asciiPly(face)), io::ImportOptions{});
+    const io::ImportedMesh outward = io::readMesh(dir.write("face.ply", test::asciiPly(face)), io::ImportOptions{});
     EXPECT_TRUE(outward.warnings.empty()) << outward.warnings.front();
     EXPECT_EQ(outward.mesh.F, face.F);
 
-    const io::ImportedMesh inward = io::readMesh(dir.write("face-inward.ply", asciiPly(insideOut(face))), io::ImportOptions{});
+    const io::ImportedMesh inward = io::readMesh(dir.write("face-inward.ply", test::asciiPly(insideOut(face))), io::ImportOptions{});
     ASSERT_EQ(inward.warnings.size(), 1u);
     EXPECT_NE(inward.warnings[0].find("open scan faces inward"), std::string::npos) << inward.warnings[0];
     EXPECT_EQ(inward.mesh.F, face.F);
@@ -127,7 +116,7 @@ TEST(MeshOrientation, AnOpenFaceFacingInwardIsTurnedOutwardAndACropIsLeftAlone) 
     const Vec3 tearTrough(21.37, -4.16, 80.32);
     const TriMesh crop = keep([&](const Vec3& c) { return (c - tearTrough).norm() < 15.0; });
     ASSERT_GT(crop.F.rows(), 20);
-    const io::ImportedMesh concave = io::readMesh(dir.write("tear-trough.ply", asciiPly(crop)), io::ImportOptions{});
+    const io::ImportedMesh concave = io::readMesh(dir.write("tear-trough.ply", test::asciiPly(crop)), io::ImportOptions{});
     EXPECT_TRUE(concave.warnings.empty()) << concave.warnings.front();
     EXPECT_EQ(concave.mesh.F, crop.F);
 }

@@ -11,17 +11,6 @@ using namespace planner;
 
 namespace {
 
-std::string asciiPly(const TriMesh& m) {
-    std::string s = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(m.V.rows()) +
-                    "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
-                    std::to_string(m.F.rows()) + "\nproperty list uchar int vertex_indices\nend_header\n";
-    for (Eigen::Index v = 0; v < m.V.rows(); ++v)
-        s += std::to_string(m.V(v, 0)) + " " + std::to_string(m.V(v, 1)) + " " + std::to_string(m.V(v, 2)) + "\n";
-    for (Eigen::Index t = 0; t < m.F.rows(); ++t)
-        s += "3 " + std::to_string(m.F(t, 0)) + " " + std::to_string(m.F(t, 1)) + " " + std::to_string(m.F(t, 2)) + "\n";
-    return s;
-}
-
 // The tetrahedron with triangle 4 = a repeated corner, 5 = no area (its middle corner halfway
 // along the edge 0-1; exact in the file's six decimals), 6 = triangle 2 again, facing the other way.
 TriMesh tetrahedronWithDefects() {
@@ -62,12 +51,12 @@ TEST(TriangleDefects, ReadingAMeshWarnsOfEachKindNamingATriangle) {
     const test::TempFolder dir;
     io::ImportOptions options;
     options.unit = LengthUnit::Decimetre;
-    const io::ImportedMesh read = io::readMesh(dir.write("defects.ply", asciiPly(tetrahedronWithDefects())), options);
+    const io::ImportedMesh read = io::readMesh(dir.write("defects.ply", test::asciiPly(tetrahedronWithDefects())), options);
     EXPECT_EQ(read.mesh.F.rows(), 7);  // read as it is
     EXPECT_TRUE(anyHas(read.warnings, "1 degenerate triangle with a corner repeated", "triangle 4")) << read.warnings.size();
     EXPECT_TRUE(anyHas(read.warnings, "1 degenerate triangle of no area", "triangle 5"));
     EXPECT_TRUE(anyHas(read.warnings, "1 duplicate triangle", "triangle 6 repeats triangle 2"));
     for (const auto& w : read.warnings) EXPECT_NE(w.find("defects.ply: "), std::string::npos) << w;
-    const io::ImportedMesh clean = io::readMesh(dir.write("clean.ply", asciiPly(test::floatExactTetrahedron())), options);
+    const io::ImportedMesh clean = io::readMesh(dir.write("clean.ply", test::asciiPly(test::floatExactTetrahedron())), options);
     EXPECT_TRUE(clean.warnings.empty());
 }
