@@ -32,6 +32,7 @@ public:
 
 class CompareLogic {
 public:
+    static constexpr const char* kModuleId = "compare";  // the module this logic is
     explicit CompareLogic(LogicHost& host);
     ~CompareLogic();  // cancels a running job and joins the worker
     CompareLogic(const CompareLogic&) = delete;

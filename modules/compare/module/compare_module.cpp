@@ -7,11 +7,7 @@ namespace {
 
 // The logic's commands over the SDK's host (planner/sdk/logic_host.h); a UserError is a
 // std::runtime_error, which the SDK replies as the command's error message.
-class CompareModule final : public planner::sdk::LogicModule<planner::compare::CompareLogic> {
-public:
-    static constexpr const char* kId = "compare";
-    using LogicModule::LogicModule;
-};
+using CompareModule = planner::sdk::LogicModule<planner::compare::CompareLogic>;
 
 }  // namespace
 

@@ -31,6 +31,7 @@ public:
 
 class FatGraftingLogic {
 public:
+    static constexpr const char* kModuleId = "fat-grafting";  // the module this logic is
     explicit FatGraftingLogic(LogicHost& host);
     ~FatGraftingLogic();  // cancels a running job and joins the worker
     FatGraftingLogic(const FatGraftingLogic&) = delete;

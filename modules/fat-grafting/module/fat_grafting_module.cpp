@@ -7,11 +7,7 @@ namespace {
 
 // The logic's commands over the SDK's host (planner/sdk/logic_host.h); a UserError is a
 // std::runtime_error, which the SDK replies as the command's error message.
-class FatGraftingModule final : public planner::sdk::LogicModule<planner::fat_grafting::FatGraftingLogic> {
-public:
-    static constexpr const char* kId = "fat-grafting";
-    using LogicModule::LogicModule;
-};
+using FatGraftingModule = planner::sdk::LogicModule<planner::fat_grafting::FatGraftingLogic>;
 
 }  // namespace
 

@@ -37,12 +37,18 @@ inline void LogicHost::logWarning(const std::string& message) { std::cerr << "[w
 inline void LogicHost::logError(const std::string& message) { std::cerr << "[error] " << message << "\n"; }
 
 // A module whose commands are a Logic's (constructed with the LogicHost it runs on): the
-// LogicHost over the SDK's host, so a module's library file is its id and descriptor only.
-// Logic: commands() const -> Json, call(method, args) -> Json (throws std::runtime_error with a
-// readable message, which the SDK's glue replies as the command's error).
+// LogicHost over the SDK's host, so a module's library file is its descriptor only
+// (`PLANNER_MODULE(LogicModule<MyLogic>, ...)` through an alias).
+// Logic: `static constexpr const char* kModuleId`, commands() const -> Json, call(method, args)
+// -> Json (throws std::runtime_error with a readable message, which the SDK's glue replies as
+// the command's error).
+// final, and not to be derived from: the logic's worker calls the LogicHost's virtual functions
+// until logic_ is destroyed (it joins), and a derived class's destructor would rewrite the
+// object's vtable pointer before that (a data race ThreadSanitizer reports).
 template <class Logic>
-class LogicModule : public Module, private LogicHost {
+class LogicModule final : public Module, private LogicHost {
 public:
+    static constexpr const char* kId = Logic::kModuleId;
     explicit LogicModule(Host host) : Module(std::move(host)), logic_(*this) {}
     Json commands() const override { return logic_.commands(); }
     Json call(const std::string& method, const Json& args) override { return logic_.call(method, args); }
