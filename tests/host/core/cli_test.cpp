@@ -211,13 +211,15 @@ TEST(PlannerCli, AModuleCrashingInItsCallIsContainedAndNamed) {
 }
 
 // A module call that never returns is stopped at --timeout-s (its whole process group), named.
+// The limit leaves room for a sanitizer build on a busy machine to load the module and reach the
+// loop (at 1 s the CI's AddressSanitizer run was stopped before the script's first command ended).
 TEST(PlannerCli, AModuleThatNeverReturnsIsStoppedAtTheTimeout) {
     const fs::path dir = freshDir("loop");
     int code = -1;
     std::string errors;
-    const std::string out = runSplit(crashingScript(dir, "loop") + " --timeout-s 1", dir, code, errors);
+    const std::string out = runSplit(crashingScript(dir, "loop") + " --timeout-s 6", dir, code, errors);
     EXPECT_EQ(code, 4) << errors;
-    EXPECT_NE(errors.find("planner-cli: module 'crashing-call' did not finish within 1 s (it was in its command 'loop')"),
+    EXPECT_NE(errors.find("planner-cli: module 'crashing-call' did not finish within 6 s (it was in its command 'loop')"),
               std::string::npos)
         << errors;
     EXPECT_EQ(planner::Json::parse(out, nullptr, false), planner::Json({{"hello", "world"}})) << out;
