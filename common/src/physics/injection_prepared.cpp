@@ -28,6 +28,10 @@ std::string validate(const InjectionProblem& pb) {
     if (pb.restLengths.size() && (!pb.restLengths.allFinite() || (pb.restLengths.array() < 0).any()))
         return "rest lengths must be finite and not negative";
     if (!(pb.stiffness > 0.0) || !std::isfinite(pb.stiffness)) return "the stiffness must be a positive number (N/m)";
+    if (pb.springWeights.size() && pb.springWeights.size() != Eigen::Index(pb.edges.empty() ? uniqueEdges(pb.closed.F).size() : pb.edges.size()))
+        return "there must be one spring weight per edge";
+    if (pb.springWeights.size() && !(pb.springWeights.array() > 0.0 && pb.springWeights.array() < 1e12).all())
+        return "every spring weight must be a positive finite number";
     if (!pb.gravity.allFinite()) return "gravity must be finite";
     if (!std::isfinite(pb.density) || pb.density < 0.0) return "the fluid density must be finite and not negative";
     if (!std::isfinite(pb.targetVolume)) return "the target volume must be finite";
@@ -65,6 +69,8 @@ PreparedProblem prepare(const InjectionProblem& pb) {
     for (size_t e = 0; e < P.edges.size(); ++e)
         P.rest(Eigen::Index(e)) = pb.restLengths.size() ? pb.restLengths(Eigen::Index(e))
                                                         : (X.row(P.edges[e][0]) - X.row(P.edges[e][1])).norm();
+    P.k = pb.springWeights.size() ? Eigen::VectorXd(pb.stiffness * pb.springWeights)
+                                  : Eigen::VectorXd::Constant(P.rest.size(), pb.stiffness);
     P.meanRest = P.rest.size() ? P.rest.mean() : 0.0;
     if (!(P.meanRest > 0.0)) {  // all springs of zero length: fall back to the model's size
         const Vec3 ext = X.colwise().maxCoeff() - X.colwise().minCoeff();
@@ -150,13 +156,12 @@ void externalLoad(const PreparedProblem& P, const Vertices& x, Vertices& fext) {
 }
 
 double energyAndGradient(const PreparedProblem& P, const Vertices& x, const Vertices& fext, Vertices& grad) {
-    const double k = P.problem->stiffness;
     grad = -fext;
     double e = -(fext.cwiseProduct(x - P.problem->closed.V)).sum();
     for (size_t s = 0; s < P.edges.size(); ++s) {
         const int i = P.edges[s][0], j = P.edges[s][1];
         const Vec3 d = x.row(i) - x.row(j);
-        const double l = d.norm(), L = P.rest(Eigen::Index(s));
+        const double l = d.norm(), L = P.rest(Eigen::Index(s)), k = P.k(Eigen::Index(s));
         e += 0.5 * k * (l - L) * (l - L);
         if (l > 1e-14) {  // zero-length edge: no direction, no force (the degenerate guard)
             const Vec3 f = (k * (l - L) / l) * d;
@@ -168,11 +173,10 @@ double energyAndGradient(const PreparedProblem& P, const Vertices& x, const Vert
 }
 
 double energy(const PreparedProblem& P, const Vertices& x, const Vertices& fext) {
-    const double k = P.problem->stiffness;
     double e = -(fext.cwiseProduct(x - P.problem->closed.V)).sum();
     for (size_t s = 0; s < P.edges.size(); ++s) {
         const double l = (x.row(P.edges[s][0]) - x.row(P.edges[s][1])).norm() - P.rest(Eigen::Index(s));
-        e += 0.5 * k * l * l;
+        e += 0.5 * P.k(Eigen::Index(s)) * l * l;
     }
     return e + smoothTerms(P, x, nullptr);
 }

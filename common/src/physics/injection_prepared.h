@@ -15,6 +15,7 @@ struct PreparedProblem {
     const InjectionProblem* problem = nullptr;
     std::vector<std::array<int, 2>> edges;
     Eigen::VectorXd rest;           // per edge
+    Eigen::VectorXd k;              // per edge, N/m: stiffness x the spring's weight
     std::vector<int> freeIndex;     // vertex -> free number, -1 = fixed
     std::vector<int> freeVertices;  // free number -> vertex
     Vertices gravityLoad;           // #V x 3, m_i g (zero rows for fixed vertices)
@@ -42,7 +43,7 @@ PreparedProblem prepare(const InjectionProblem& problem);  // throws std::invali
 
 // gravity + hydrostatic load at x (#V x 3), zero rows for fixed vertices.
 void externalLoad(const PreparedProblem& P, const Vertices& x, Vertices& fext);
-// E(x) = sum k/2 (l - L)^2 - fext.(x - X0); grad (out) #V x 3 (rows of fixed vertices included).
+// E(x) = sum k_e/2 (l - L)^2 - fext.(x - X0); grad (out) #V x 3 (rows of fixed vertices included).
 double energyAndGradient(const PreparedProblem& P, const Vertices& x, const Vertices& fext, Vertices& grad);
 double energy(const PreparedProblem& P, const Vertices& x, const Vertices& fext);
 // The terms beyond springs and the lagged load: E_h (potential), bending, deep layer. grad

@@ -136,8 +136,8 @@ void ParticleSystem::projectMeshConstraints(size_t mi, bool xpbd, double dt) {
             bool ok;
             if (xpbd) {
                 double dl;
-                ok = projectDistanceXpbd(pi, pj, wi, wj, m.restLength(Eigen::Index(e)), alphaTilde, lam(Eigen::Index(e)),
-                                         d1, d2, dl);
+                const double a = m.edgeComplianceScale.size() ? alphaTilde * m.edgeComplianceScale(Eigen::Index(e)) : alphaTilde;
+                ok = projectDistanceXpbd(pi, pj, wi, wj, m.restLength(Eigen::Index(e)), a, lam(Eigen::Index(e)), d1, d2, dl);
                 if (ok) lam(Eigen::Index(e)) += dl;
             } else {
                 ok = projectDistancePbd(pi, pj, wi, wj, m.restLength(Eigen::Index(e)), m.edgeStiffness, d1, d2);

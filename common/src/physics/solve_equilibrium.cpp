@@ -1,5 +1,5 @@
 // The direct quasi-static equilibrium solver:
-//   min E(x) = sum_e k/2 (|x_i - x_j| - L_e)^2 - f_ext . x   s.t.  V(x) = Vt,  x_fixed = X_fixed
+//   min E(x) = sum_e k_e/2 (|x_i - x_j| - L_e)^2 - f_ext . x   s.t.  V(x) = Vt,  x_fixed = X_fixed
 // by Newton on the KKT system [H  -g; -g^T  0] (H = Hessian of the Lagrangian E - p (V - Vt) over
 // the free coordinates, g = grad V). The single volume row is eliminated by a Schur complement: two
 // solves with one sparse LDL^T factorisation. Every iterate is pulled back onto V = Vt along grad V
@@ -167,9 +167,9 @@ struct Newton {
     // dropped (PSD), for compressed springs.
     void assemble(const Vertices& x, double p, bool projected, double mu) {
         H.zero();
-        const double k = pb.stiffness;
         for (size_t e = 0; e < P.edges.size(); ++e) {
             const int i = P.edges[e][0], j = P.edges[e][1];
+            const double k = P.k(Eigen::Index(e));
             const int I = P.freeIndex[size_t(i)], J = P.freeIndex[size_t(j)];
             if (I < 0 && J < 0) continue;
             const Vec3 d = x.row(i) - x.row(j);
@@ -278,9 +278,10 @@ struct Newton {
         const double k = pb.stiffness;
         for (size_t e = 0; e < P.edges.size(); ++e) {
             const int I = P.freeIndex[size_t(P.edges[e][0])], J = P.freeIndex[size_t(P.edges[e][1])];
-            if (I >= 0) t.emplace_back(I, I, k);
-            if (J >= 0) t.emplace_back(J, J, k);
-            if (I >= 0 && J >= 0 && I != J) t.emplace_back(I, J, -k), t.emplace_back(J, I, -k);
+            const double ke = P.k(Eigen::Index(e));
+            if (I >= 0) t.emplace_back(I, I, ke);
+            if (J >= 0) t.emplace_back(J, J, ke);
+            if (I >= 0 && J >= 0 && I != J) t.emplace_back(I, J, -ke), t.emplace_back(J, I, -ke);
         }
         // With bending: its (constant, scalar-per-pair) Hessian too, so that the predicted shape is
         // a plate's, not a membrane's (which would start Newton with a steep rim far from a clamped one).

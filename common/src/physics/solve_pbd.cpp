@@ -9,13 +9,14 @@
 namespace planner::physics::detail {
 
 SolveResult solvePbd(const InjectionProblem& full, bool xpbd, const SolveOptions& o) {
-    // The source system's model (PbdThesis): no bending, no deep layer, the column load (see
-    // injection.h). XPBD keeps the skin's bending (a constraint per hinge, compliance 1/D), so its
-    // equilibrium is the equilibrium solver's for the same energy with the column load and
-    // without the deep layer.
+    // The source system's model (PbdThesis): uniform springs, no bending, no deep layer, the column
+    // load (see injection.h). XPBD keeps the skin's bending (a constraint per hinge, compliance 1/D)
+    // and the springs' weights, so its equilibrium is the equilibrium solver's for the same energy
+    // with the column load and without the deep layer.
     InjectionProblem pb = full;
     pb.hydrostaticModel = HydrostaticModel::Column;
     if (!xpbd) pb.bendingTriangles.resize(0, 3);
+    if (!xpbd) pb.springWeights.resize(0);
     pb.deepLayerNormals.resize(0, 3);
     const PreparedProblem P = prepare(pb);
     Watch watch(o);
@@ -31,6 +32,7 @@ SolveResult solvePbd(const InjectionProblem& full, bool xpbd, const SolveOptions
     for (int i : P.freeVertices) m.invMass(i) = 1.0 / pb.masses(i);
     m.edgeStiffness = std::clamp(o.pbdStiffness, 0.0, 1.0);
     m.edgeCompliance = 1.0 / pb.stiffness;
+    if (pb.springWeights.size()) m.edgeComplianceScale = pb.springWeights.cwiseInverse();
     m.closed = true;
     m.targetVolume = pb.targetVolume;
     m.volumeCompliance = 0.0;  // hard: the injected volume is what the surgeon asked for

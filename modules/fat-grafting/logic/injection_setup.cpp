@@ -11,6 +11,7 @@
 #include "planner/geometry/area.h"
 #include "planner/geometry/edges.h"
 #include "planner/geometry/volume.h"
+#include "planner/physics/membrane_spring_weights.h"
 
 namespace planner::fat_grafting {
 
@@ -127,6 +128,9 @@ InjectionSetup makeInjection(const PreparedRegion& prepared, const Parameters& p
         p.restLengths[static_cast<Eigen::Index>(e)] =
             (p.closed.V.row(p.edges[e][0]) - p.closed.V.row(p.edges[e][1])).norm();
     p.stiffness = params.stiffnessNPerM;
+    // The same skin on any triangulation: without the weights a remeshed patch of the same cheek
+    // (another scan's holes nearby, another triangle order) came out up to 0.6 mm apart.
+    p.springWeights = physics::membraneSpringWeights(p.closed.V, p.closed.F, p.edges);
     p.gravity = params.gravity ? Vec3(9.81 * params.gravityDirection.normalized()) : Vec3::Zero();
     p.density = params.gravity ? params.densityKgM3 : 0.0;  // no weight, no hydrostatic load
     s.v0M3 = geometry::signedVolume(p.closed);
@@ -147,13 +151,16 @@ Json energyJson(const InjectionSetup& setup, const Parameters& params) {
     for (Eigen::Index i = 0; i < p.restLengths.size(); ++i) rest.push_back(p.restLengths[i]);
     Json masses = Json::array();
     for (Eigen::Index i = 0; i < p.masses.size(); ++i) masses.push_back(p.masses[i]);
+    Json weights = Json::array();
+    for (Eigen::Index i = 0; i < p.springWeights.size(); ++i) weights.push_back(p.springWeights[i]);
     Json bendingTris = Json::array();
     for (Eigen::Index t = 0; t < p.bendingTriangles.rows(); ++t)
         bendingTris.push_back({p.bendingTriangles(t, 0), p.bendingTriangles(t, 1), p.bendingTriangles(t, 2)});
     int deepCount = 0;
     for (Eigen::Index i = 0; i < p.deepLayerNormals.rows(); ++i) deepCount += p.deepLayerNormals.row(i).squaredNorm() > 0;
     return Json{{"description",
-                 "E(x) = sum_edges k/2 (|x_i - x_j| - L_ij)^2 - sum_i m_i g.x_i + hydrostatic load (potential: rho |g| "
+                 "E(x) = sum_edges k w_ij/2 (|x_i - x_j| - L_ij)^2 (w: spring_weights, Van Gelder 1998: "
+                 "(2/sqrt 3) sum of the edge's triangles' rest areas / L_ij^2) - sum_i m_i g.x_i + hydrostatic load (potential: rho |g| "
                  "int_V height dV; column: -rho g h A per vertex along g, lagged) + D/2 sum_hinges w_e |sum_j K_ej "
                  "(x_j - X_j)|^2 over bending_triangles (Bergou 2006 quadratic bending, w_e = 1/(A0+A1)) + deep "
                  "layer sum_i kappa A_i phi(-n_i.(x_i - X_i) - allowance), subject to V(x) = target_volume_m3 and "
@@ -167,6 +174,7 @@ Json energyJson(const InjectionSetup& setup, const Parameters& params) {
                 {"edges", edges},
                 {"rest_lengths_m", rest},
                 {"stiffness_n_per_m", p.stiffness},
+                {"spring_weights", weights},
                 {"gravity_m_s2", {p.gravity.x(), p.gravity.y(), p.gravity.z()}},
                 {"density_kg_m3", p.density},
                 {"initial_volume_m3", setup.v0M3},

@@ -537,10 +537,11 @@ TEST_F(Fixture, ExportWritesEveryFileAtomically) {
                             "iterations", "state", "residual", "pressure_pa", "solver", "status", "parameters"})
         EXPECT_TRUE(report.contains(key)) << key;
     Json energy = Json::parse(std::ifstream(out / "region.json"));
-    for (const char* key : {"fixed", "masses_kg", "edges", "rest_lengths_m", "stiffness_n_per_m", "gravity_m_s2",
+    for (const char* key : {"fixed", "masses_kg", "edges", "rest_lengths_m", "stiffness_n_per_m", "spring_weights", "gravity_m_s2",
                             "density_kg_m3", "target_volume_m3", "solver", "tolerance"})
         EXPECT_TRUE(energy.contains(key)) << key;
     EXPECT_EQ(energy["edges"].size(), energy["rest_lengths_m"].size());
+    EXPECT_EQ(energy["edges"].size(), energy["spring_weights"].size());
     // A previous export may be replaced; a foreign folder may not.
     EXPECT_NO_THROW(call("export", {{"out", out.string()}}));
     const fs::path foreign = tempPath("foreign");

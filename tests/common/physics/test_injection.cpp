@@ -6,6 +6,8 @@
 #include <thread>
 
 #include "planner/physics/injection.h"
+#include "planner/physics/membrane_spring_weights.h"
+#include "planner/physics/mesh_edges.h"
 #include "planner/physics/test_shapes.h"
 #include "planner/physics/volume.h"
 
@@ -238,4 +240,41 @@ TEST(Solvers, NamesRoundTrip) {
     SolverKind out;
     EXPECT_FALSE(parseSolverKind("nope", out));
     EXPECT_STREQ(statusName(SolveStatus::Infeasible), "infeasible");
+}
+
+// Spring weights scale each spring's stiffness: weights of 2 everywhere are the stiffness doubled
+// (the same equilibrium, in both solvers that honour them); the weights of Van Gelder's membrane
+// move the disc's answer, and XPBD still agrees with the equilibrium on it; a malformed weight
+// vector is a status, not a crash.
+TEST(Solvers, SpringWeightsScaleEachSpring) {
+    DiscProblemOptions d;
+    d.rings = 5;
+    InjectionProblem weighted = makeDiscProblem(d), doubled = weighted;
+    const auto edges = weighted.edges.empty() ? uniqueEdges(weighted.closed.F) : weighted.edges;
+    weighted.springWeights = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(edges.size()), 2.0);
+    doubled.stiffness *= 2.0;
+    const SolveResult a = solveInjection(weighted, SolverKind::Equilibrium, {}), b = solveInjection(doubled, SolverKind::Equilibrium, {});
+    ASSERT_EQ(a.status, SolveStatus::Converged) << a.message;
+    ASSERT_EQ(b.status, SolveStatus::Converged) << b.message;
+    EXPECT_LT((a.x - b.x).cwiseAbs().maxCoeff(), 1e-9 * maxDisplacement(doubled, b.x));
+
+    InjectionProblem membrane = makeDiscProblem(d);
+    membrane.springWeights = membraneSpringWeights(membrane.closed.V, membrane.closed.F, edges);
+    const SolveResult eq = solveInjection(membrane, SolverKind::Equilibrium, {});
+    ASSERT_EQ(eq.status, SolveStatus::Converged) << eq.message;
+    EXPECT_GT((eq.x - solveInjection(makeDiscProblem(d), SolverKind::Equilibrium, {}).x).cwiseAbs().maxCoeff(),
+              1e-3 * maxDisplacement(membrane, eq.x));
+    SolveOptions o;
+    o.timeStep = 2e-4;
+    o.tolerance = 1e-5;
+    o.maxIterations = 200000;
+    const SolveResult xp = solveInjection(membrane, SolverKind::Xpbd, o);
+    EXPECT_EQ(xp.status, SolveStatus::Converged) << xp.message;
+    EXPECT_LT(std::sqrt((xp.x - eq.x).rowwise().squaredNorm().mean()), 5e-3 * maxDisplacement(membrane, eq.x));
+
+    for (const Eigen::VectorXd& bad : {Eigen::VectorXd::Ones(3), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(edges.size()))}) {
+        InjectionProblem p = makeDiscProblem(d);
+        p.springWeights = bad;
+        EXPECT_EQ(solveInjection(p, SolverKind::Equilibrium, {}).status, SolveStatus::InvalidInput);
+    }
 }

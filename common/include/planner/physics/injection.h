@@ -20,7 +20,7 @@ enum class HydrostaticModel {
 };
 
 // The energy that is minimised (and that region.json states explicitly):
-//   E(x) = sum_edges k/2 (|x_i - x_j| - L_ij)^2  - sum_i m_i g.x_i  - (hydrostatic work | + E_h(x))
+//   E(x) = sum_edges k w_ij/2 (|x_i - x_j| - L_ij)^2  - sum_i m_i g.x_i  - (hydrostatic work | + E_h(x))
 //          + D/2 sum_hinges w_e |sum_j K_ej (x_j - X_j)|^2             (bending, bending.h)
 //          + sum_i kappa A_i phi(-n_i.(x_i - X_i) - d)                 (deep layer, one-sided)
 //   subject to  V(x) = targetVolume,  x_i = X_i for fixed i.
@@ -36,7 +36,10 @@ struct InjectionProblem {
     Eigen::VectorXd masses;           // #V, kg, summing to the tissue mass
     std::vector<std::array<int, 2>> edges;  // springs; empty = every edge of `closed`
     Eigen::VectorXd restLengths;      // per edge, m; empty = lengths in `closed`
-    double stiffness = 50.0;          // N/m for every spring (XPBD compliance = 1/stiffness)
+    double stiffness = 50.0;          // k, N/m (XPBD compliance = 1/(k w))
+    // w per edge, dimensionless, > 0 (e.g. membraneSpringWeights: the same membrane on any
+    // triangulation); empty = 1 for every spring. PbdThesis ignores it (the source system's springs).
+    Eigen::VectorXd springWeights;
     Vec3 gravity = Vec3(0, -9.81, 0); // m/s^2; zero vector = no gravity
     double density = 0.0;             // kg/m^3 of the injected fluid; 0 = no hydrostatic pressure
     double targetVolume = 0.0;        // m^3 = V0 + dV

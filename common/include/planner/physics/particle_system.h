@@ -24,6 +24,7 @@ struct ParticleMesh {
     Eigen::VectorXd restLength;             // per edge, m
     double edgeStiffness = 1.0;             // PBD: factor in [0,1] per solver iteration
     double edgeCompliance = 0.0;            // XPBD: alpha, m/N (1/k); 0 = hard
+    Eigen::VectorXd edgeComplianceScale;    // XPBD: per edge, alpha_e = alpha x this; empty = 1
     bool edgesResistCompression = true;     // false: edges only resist stretch (cloth, which buckles)
     bool closed = false;                    // has a volume constraint
     double targetVolume = 0.0;              // m^3
