@@ -8,6 +8,7 @@
 #include <queue>
 #include <utility>
 
+#include "outline_polyline.h"
 #include "planner/geometry/boundary_loops.h"
 
 namespace planner::geometry {
@@ -131,7 +132,22 @@ GrownRegion growRegion(const Region& region, double width) {
     std::vector<char> inRegion(nf, 0);
     for (int t : region.triangles) inRegion[static_cast<size_t>(t)] = 1;
     const auto adjacency = triangleNeighbours(m);
-    const std::vector<double> dist = width > 0 ? distanceOutside(m, inRegion, region.boundaryLoop) : std::vector<double>{};
+    // How far a vertex is from the outline: the straight distance to the outline's polyline, so
+    // that the band ends on the same curve whatever the triangulation (a path along edges is up to
+    // ~15 % longer than the surface's distance, by an amount that depends on how the triangles
+    // lie: two triangulations of one cheek clamped their skin up to a millimetre apart). Only
+    // vertices reachable outside the region within 1.5 x the width along edges count, so the band
+    // does not jump across a fold to skin that is near in space only.
+    std::vector<double> dist;
+    if (width > 0) {
+        const std::vector<double> path = distanceOutside(m, inRegion, region.boundaryLoop);
+        std::vector<Vec3> loop;
+        for (int v : region.boundaryLoop) loop.push_back(m.V.row(v).transpose());
+        const detail::OutlinePolyline outline(std::move(loop));
+        dist.assign(path.size(), std::numeric_limits<double>::infinity());
+        for (size_t v = 0; v < path.size(); ++v)
+            if (path[v] <= 1.5 * width) dist[v] = std::min(path[v], outline.distance(m.V.row(static_cast<Eigen::Index>(v)).transpose(), path[v]));
+    }
 
     for (double w = width; w > 0; w *= 0.5) {
         std::vector<char> inPatch = inRegion;

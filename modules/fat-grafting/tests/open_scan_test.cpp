@@ -3,12 +3,14 @@
 // requested volume exactly (measured here independently, as the change of the whole mesh's
 // signed volume about one fixed point: exact for a patch that moves with a fixed rim, on an
 // open mesh too), and the result equals the closed head's (to rounding on the face-only copy,
-// within a few tenths of a mm with eye holes near the rim). Skipped where ../shared is absent.
+// its graft within 0.1 mm with eye holes in the remeshed zone). Skipped where ../shared is absent.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+
+#include <unistd.h>
 
 #include "fake_host.h"
 #include "logic/fat_grafting_logic.h"
@@ -72,6 +74,7 @@ struct Outcome {
     TriMesh result;
     double injectedCm3 = 0;  // measured here
     Json report;
+    TriMesh regionBefore, regionAfter;  // the closed region at rest and solved (metres, same numbering)
 };
 
 Outcome graft(const TriMesh& input, const std::string& markers, double volumeCm3) {
@@ -99,20 +102,26 @@ Outcome graft(const TriMesh& input, const std::string& markers, double volumeCm3
     out.report = done["report"];
     out.result = host.model(done["result_model_id"]).mesh;
     const Vec3 o = input.V.colwise().mean().transpose();
+    const auto folder = std::filesystem::temp_directory_path() / ("open-scan-export-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(folder);
+    logic.call("export", {{"out", folder.string()}});
+    out.regionBefore = io::readMesh((folder / "region-before.ply").string()).mesh;
+    out.regionAfter = io::readMesh((folder / "region-after.ply").string()).mesh;
+    std::filesystem::remove_all(folder);
     out.injectedCm3 = units::dm3ToCm3((geometry::sixTimesVolumeAbout(out.result.V, out.result.F, o) -
                                        geometry::sixTimesVolumeAbout(input.V, input.F, o)) /
                                       6.0);
     return out;
 }
 
-// The triangles of `m` within `radius` of `centre`, as a mesh of their own (only their vertices).
-TriMesh crop(const TriMesh& m, const Vec3& centre, double radius) {
+// The triangles of `m` for which keep(t) holds, as a mesh of their own (only their vertices).
+template <typename Keep>
+TriMesh keepTriangles(const TriMesh& m, Keep&& keep) {
     std::vector<int> local(static_cast<size_t>(m.V.rows()), -1);
     std::vector<Eigen::Index> keptTriangles;
     int count = 0;
     for (Eigen::Index t = 0; t < m.F.rows(); ++t) {
-        const Vec3 c = (m.V.row(m.F(t, 0)) + m.V.row(m.F(t, 1)) + m.V.row(m.F(t, 2))) / 3.0;
-        if ((c - centre).norm() >= radius) continue;
+        if (!keep(t)) continue;
         keptTriangles.push_back(t);
         for (int k = 0; k < 3; ++k)
             if (local[static_cast<size_t>(m.F(t, k))] < 0) local[static_cast<size_t>(m.F(t, k))] = count++;
@@ -128,17 +137,69 @@ TriMesh crop(const TriMesh& m, const Vec3& centre, double radius) {
     return out;
 }
 
+// The triangles of `m` within `radius` of `centre`.
+TriMesh crop(const TriMesh& m, const Vec3& centre, double radius) {
+    return keepTriangles(m, [&](Eigen::Index t) {
+        const Vec3 c = (m.V.row(m.F(t, 0)) + m.V.row(m.F(t, 1)) + m.V.row(m.F(t, 2))) / 3.0;
+        return (c - centre).norm() < radius;
+    });
+}
+
+// The graft of a result: its triangles whose three vertices lie off the input surface (moved by
+// the simulation by more than `minMove`).
+TriMesh movedPart(const TriMesh& result, const TriMesh& input, double minMove) {
+    const geometry::TriangleBvh bvh(input);
+    std::vector<char> moved(static_cast<size_t>(result.V.rows()), 0);
+    for (Eigen::Index v = 0; v < result.V.rows(); ++v)
+        moved[static_cast<size_t>(v)] = bvh.closestPoint(result.V.row(v).transpose()).distance > minMove;
+    return keepTriangles(result, [&](Eigen::Index t) {
+        return moved[static_cast<size_t>(result.F(t, 0))] && moved[static_cast<size_t>(result.F(t, 1))] &&
+               moved[static_cast<size_t>(result.F(t, 2))];
+    });
+}
+
+// How far apart two solutions of one graft are as motions of the skin (mm): for every vertex of
+// a's region that moved, its displacement against b's interpolated at the same place of b's rest
+// surface (its closest point there). Unlike the distance between the two results, this does not
+// count how differently the two rest surfaces were triangulated.
+double displacementGapMm(const Outcome& a, const Outcome& b) {
+    const Vertices ua = a.regionAfter.V - a.regionBefore.V, ub = b.regionAfter.V - b.regionBefore.V;
+    // b's skin: its triangles with a moving vertex (not the closing, not the unmoved ring).
+    TriMesh skin = b.regionBefore;
+    Eigen::Index kept = 0;
+    for (Eigen::Index t = 0; t < skin.F.rows(); ++t) {
+        bool moves = false;
+        for (int k = 0; k < 3; ++k) moves = moves || ub.row(skin.F(t, k)).norm() > 0;
+        if (moves) skin.F.row(kept++) = skin.F.row(t);
+    }
+    skin.F.conservativeResize(kept, 3);
+    const geometry::TriangleBvh bvh(skin);
+    double gap = 0;
+    for (Eigen::Index v = 0; v < ua.rows(); ++v) {
+        if (!(ua.row(v).norm() > 1e-8)) continue;  // fixed, or moved by less than 0.01 um
+        const geometry::ClosestPoint c = bvh.closestPoint(a.regionBefore.V.row(v).transpose());
+        Vec3 u = Vec3::Zero();
+        for (int k = 0; k < 3; ++k) u += c.point.barycentric[k] * ub.row(skin.F(c.point.triangle, k)).transpose();
+        gap = std::max(gap, (ua.row(v).transpose() - u).norm());
+    }
+    return gap * 1000.0;
+}
+
 }  // namespace
 
 // Where the scan's holes are beyond the remeshed zone (face only), the open head's result is the
 // closed head's (the cut, the remeshing and the solve see the same surface, visited in the order
 // of its positions, not its numbers): measured 0 mm. Eye holes inside the remeshed zone (about
-// 25 mm around the outline) pin their border there, the greedy remeshing then takes other steps
-// and the rim's vertices differ, the shapes by a few tenths of a mm (measured 0.12 and 0.21 mm
-// before this ordering change, 0.31 mm after): a bound that still catches a real difference (a
-// wrong volume or a wrong region moves the graft by millimetres).
+// 25 mm around the outline) pin their border there, so the greedy remeshing takes other steps and
+// the two heads' cheeks are triangulated differently. The skin's motion still matches within
+// 0.1 mm: measured 0.091 mm (left) and 0.029 mm (right), after the spring weights (the same
+// membrane on any triangulation) and the band's edge as a straight distance to the outline (a path
+// along edges depends on the triangulation); 0.13 and 0.13 mm before. The surfaces themselves
+// differ by up to 0.27 mm where the two triangulations of one curved, crumpled scan differ at
+// rest (in the graft 0.23 mm at a patch where the scan's normals spread by 30-46 degrees).
 constexpr double kSameSurfaceToleranceMm = 1e-6;
-constexpr double kHolesNearToleranceMm = 0.5;
+constexpr double kGraftToleranceMm = 0.1;
+constexpr double kRetriangulatedToleranceMm = 0.5;
 
 TEST(OpenScan, BothCheeksTakeTheRequestAndMatchTheClosedHead) {
     const auto scan = planner::test::sharedHeadScan();
@@ -164,13 +225,20 @@ TEST(OpenScan, BothCheeksTakeTheRequestAndMatchTheClosedHead) {
         centre /= static_cast<double>(onOpen.report["markers"].size());
         // Each result's cheek (3 cm around the outline's centre) against the other's larger
         // crop, so that the crops' own ragged edges do not count.
-        const double openToClosed =
-            geometry::hausdorffDistance(crop(onOpen.result, centre, 0.3), crop(onClosed.result, centre, 0.4)).maxAToB;
-        const double closedToOpen =
-            geometry::hausdorffDistance(crop(onClosed.result, centre, 0.3), crop(onOpen.result, centre, 0.4)).maxAToB;
-        const double apartMm = units::dmToMm(std::max(openToClosed, closedToOpen));
+        auto apart = [&](const TriMesh& a, const TriMesh& b) {
+            return units::dmToMm(std::max(geometry::hausdorffDistance(a, crop(onClosed.result, centre, 0.4)).maxAToB,
+                                          geometry::hausdorffDistance(b, crop(onOpen.result, centre, 0.4)).maxAToB));
+        };
+        const double cheekMm = apart(crop(onOpen.result, centre, 0.3), crop(onClosed.result, centre, 0.3));
+        const double minMove = units::mmToDm(0.01);
+        const double graftMm =
+            apart(movedPart(onOpen.result, open, minMove), movedPart(onClosed.result, closed, minMove));
+        const double motionMm = std::max(displacementGapMm(onOpen, onClosed), displacementGapMm(onClosed, onOpen));
         std::cout << (right ? "right" : "left") << " cheek, " << (eyes ? "eye holes" : "face only")
-                  << ": open vs closed " << apartMm << " mm\n";
-        EXPECT_LT(apartMm, eyes ? kHolesNearToleranceMm : kSameSurfaceToleranceMm);
+                  << ": open vs closed: displacement " << motionMm << " mm, graft surface " << graftMm
+                  << " mm, cheek surface " << cheekMm << " mm\n";
+        EXPECT_LT(motionMm, eyes ? kGraftToleranceMm : kSameSurfaceToleranceMm);
+        EXPECT_LT(graftMm, eyes ? kRetriangulatedToleranceMm : kSameSurfaceToleranceMm);
+        EXPECT_LT(cheekMm, eyes ? kRetriangulatedToleranceMm : kSameSurfaceToleranceMm);
     }
 }

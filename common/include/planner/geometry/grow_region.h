@@ -11,7 +11,8 @@ struct GrownRegion {
 };
 
 // Adds to `region` the triangles outside its outline whose vertices all lie within `width`
-// of the outline (distance along mesh edges, outside the region), and any small pocket of the
+// of the outline (straight distance to its polyline, for vertices reachable from it outside the
+// region within 1.5 x `width` along edges), and any small pocket of the
 // surface the band encloses, so that the patch stays a disc: one boundary loop, which becomes
 // the fixed rim (`patch.fixed`), oriented with the patch's triangles as region.h says.
 // Where the band would not be a disc (it reaches a hole or the scan's open border, or closes
