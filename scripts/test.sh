@@ -22,10 +22,14 @@ if [ "${PLANNER_SKIP_SANITIZERS:-0}" != 1 ]; then
     PLANNER_BUILD_DIR="$here/build-${s//,/-}" PLANNER_BUILD_TYPE=RelWithDebInfo \
       PLANNER_TARGETS="fat_grafting_tests host_core_tests" \
       "$here/scripts/build.sh" -DPLANNER_SANITIZE=$s -DPLANNER_BUILD_GUI=OFF -DPLANNER_BUILD_BENCHMARKS=OFF
+    # ThreadSanitizer leaves out the shared head's long single-job solves (OpenScan, HeadScan:
+    # ~2 of its ~3.5 min, no thread there that the other tests do not run); AddressSanitizer runs all.
+    filter="*"
+    [ "$s" = thread ] && filter="-OpenScan.*:HeadScan.*"
     for t in fat_grafting_tests host_core_tests; do
       TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ASAN_OPTIONS="detect_leaks=1" \
         UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1" \
-        "$here/build-${s//,/-}/bin/$t" --gtest_brief=1
+        "$here/build-${s//,/-}/bin/$t" --gtest_brief=1 --gtest_filter="$filter"
     done
   done
 fi
