@@ -13,6 +13,7 @@ set(PLANNER_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize
 file(GLOB _core CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/common/src/core/*.cpp ${PROJECT_SOURCE_DIR}/common/src/text/*.cpp)
 file(GLOB _io CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/thirdparty-wrappers/src/io/*.cpp)
 add_library(planner_fuzz_inputs STATIC ${_core} ${_io}
+  ${PROJECT_SOURCE_DIR}/common/src/files/write_file_atomically.cpp
   ${PROJECT_SOURCE_DIR}/common/src/geometry/markups.cpp
   ${PROJECT_SOURCE_DIR}/common/src/geometry/orientation.cpp
   ${PROJECT_SOURCE_DIR}/common/src/geometry/triangle_defects.cpp

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "planner/files/write_file_atomically.h"
 #include "planner/json.h"
 #include "planner/json_overflow.h"
 #include "planner/read_file.h"
@@ -220,20 +221,10 @@ std::string markupsToJson(const Markups& markups) {
 }
 
 void writeMarkups(const std::string& path, const Markups& markups) {
-    const std::string temporary = path + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) throw MarkupsError(path + ": cannot write the file");
-        out << markupsToJson(markups);
-        out.flush();
-        if (!out) {
-            std::remove(temporary.c_str());
-            throw MarkupsError(path + ": writing failed");
-        }
-    }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-        std::remove(temporary.c_str());
-        throw MarkupsError(path + ": cannot replace the file");
+    try {
+        files::writeFileAtomically(path, markupsToJson(markups));
+    } catch (const files::FileWriteError& e) {
+        throw MarkupsError(e.what());
     }
 }
 

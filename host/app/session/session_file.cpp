@@ -8,11 +8,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include "planner/checksum.h"
+#include "planner/files/write_file_atomically.h"
 #include "planner/read_file.h"
 
 namespace planner::session {
@@ -45,32 +46,23 @@ void appendBytes(std::string& out, const void* data, size_t n) { out.append(stat
 void appendU32(std::string& out, uint32_t v) { appendBytes(out, &v, 4); }
 void appendU64(std::string& out, uint64_t v) { appendBytes(out, &v, 8); }
 
-std::string systemError(const std::string& what, const std::string& path) {
-    return what + " " + path + ": " + std::strerror(errno);
-}
-
-void writeRange(int fd, const char* data, size_t size, const std::string& path) {
-    size_t done = 0;
-    while (done < size) {
-        const ssize_t n = ::write(fd, data + done, std::min<size_t>(size - done, 1 << 20));
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            throw SessionError(systemError("cannot write", path));
-        }
-        done += static_cast<size_t>(n);
-    }
-}
-
-// Writes all of `bytes` to `fd`; the test hook dies half-way, as a crash would.
-void writeAll(int fd, const std::string& bytes, const std::string& path) {
+// The test hook (PLANNER_TEST_KILL_DURING_SAVE=1): write(2) that dies half-way through the
+// temporary file, as a crash would.
+files::AtomicWriteOptions saveOptions(std::size_t total) {
+    files::AtomicWriteOptions options;
     const char* hook = std::getenv("PLANNER_TEST_KILL_DURING_SAVE");
-    const size_t half = bytes.size() / 2;
-    writeRange(fd, bytes.data(), half, path);
-    if (hook && std::string(hook) == "1") {
-        ::fsync(fd);
-        ::raise(SIGKILL);
-    }
-    writeRange(fd, bytes.data() + half, bytes.size() - half, path);
+    if (!hook || std::string(hook) != "1") return options;
+    auto done = std::make_shared<std::size_t>(0);
+    options.write = [done, half = total / 2](int fd, const char* data, std::size_t size) -> long {
+        if (*done >= half) {
+            ::fsync(fd);
+            ::raise(SIGKILL);
+        }
+        const ssize_t n = ::write(fd, data, std::min(size, half - *done));
+        if (n > 0) *done += static_cast<std::size_t>(n);
+        return static_cast<long>(n);
+    };
+    return options;
 }
 
 Json modelManifest(const SessionModel& m, uint64_t vOffset, uint64_t fOffset) {
@@ -145,34 +137,10 @@ void saveSession(const std::string& path, const Session& session) {
     appendBytes(bytes, kTrailer, sizeof kTrailer);
     appendU64(bytes, bodyLength);
 
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    const std::string tmp = (dir / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()))).string();
-
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw SessionError(systemError("cannot create", tmp));
     try {
-        writeAll(fd, bytes, tmp);
-        if (::fsync(fd) != 0) throw SessionError(systemError("cannot flush", tmp));
-    } catch (...) {
-        ::close(fd);
-        ::unlink(tmp.c_str());
-        throw;
-    }
-    if (::close(fd) != 0) {
-        ::unlink(tmp.c_str());
-        throw SessionError(systemError("cannot close", tmp));
-    }
-    if (::rename(tmp.c_str(), path.c_str()) != 0) {
-        ::unlink(tmp.c_str());
-        throw SessionError(systemError("cannot replace", path));
-    }
-    // The rename itself must reach the disk too.
-    const int dirFd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dirFd >= 0) {
-        ::fsync(dirFd);
-        ::close(dirFd);
+        files::writeFileAtomically(path, bytes, saveOptions(bytes.size()));
+    } catch (const files::FileWriteError& e) {
+        throw SessionError(std::string("cannot save the session: ") + e.what());
     }
 }
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "planner/checksum.h"
+#include "planner/files/write_file_atomically.h"
 #include "planner/read_file.h"
 
 namespace planner::host {
@@ -118,17 +119,11 @@ void ProbeCache::save() {
     fs::create_directories(target.parent_path(), ec);
     const std::string text =
         Json{{"format", kCacheFormat}, {"host", host_}, {"entries", entries_}}.dump(1, ' ', false, Json::error_handler_t::replace) + "\n";
-    std::string temporary = file_ + ".tmp-XXXXXX";
-    const int fd = ::mkstemp(temporary.data());
-    if (fd < 0) return;
-    std::size_t done = 0;
-    while (done < text.size()) {
-        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-        if (n <= 0) break;
-        done += static_cast<std::size_t>(n);
+    try {
+        files::writeFileAtomically(file_, text);
+    } catch (const files::FileWriteError&) {
+        // A cache: the next run probes again.
     }
-    const bool complete = done == text.size() && ::close(fd) == 0;
-    if (!complete || ::rename(temporary.c_str(), file_.c_str()) != 0) ::unlink(temporary.c_str());
     changed_ = false;
 }
 

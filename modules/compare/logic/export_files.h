@@ -3,23 +3,24 @@
 // unit, the signed distance in mm as the per-vertex scalar "quality": MeshLab and CloudCompare
 // read it as such), DIR/distances.csv (vertex, x, y, z in that unit, distance_mm, covered,
 // inside_outline), DIR/report.json (units in the keys) and DIR/export-manifest.json (the files
-// written). The files are written into DIR.tmp-XXXXXX beside DIR and then renamed into DIR. An
-// export never deletes or replaces a file it did not write: DIR must be absent, empty or an
-// earlier export of this module (its manifest lists what it owns); `force` writes into a folder
-// holding other files too, still replacing only this export's own names.
-#include <stdexcept>
+// written). The folder is replaced as planner/files/export_folder.h says: written beside DIR,
+// then renamed or exchanged into place, stale temporaries of a killed run swept. An export never
+// deletes or replaces a file it did not write: DIR must be absent, empty or an earlier export of
+// this module (its manifest lists what it owns); `force` writes into a folder holding other
+// files too, still replacing only this export's own names.
 #include <string>
 #include <vector>
 
+#include "planner/files/export_folder.h"
 #include "planner/json.h"
 #include "planner/mesh.h"
 
 namespace planner::compare {
 
-class ExportError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+using ExportError = files::ExportFolderError;
+
+// The module and the names its export writes (the manifest aside).
+const files::ExportKind& exportKind();
 
 struct ExportData {
     TriMesh meshDm;                   // the compared surface, decimetres
@@ -34,7 +35,7 @@ Json checkExportTarget(const std::string& dir, bool force);
 // Writes the export; returns {out, files[]}. Throws ExportError.
 Json writeExport(const std::string& dir, const ExportData& data, bool force);
 
-// A binary little-endian PLY: double x y z, float quality per vertex; int triangles.
+// A binary little-endian PLY: double x y z, float quality per vertex; int triangles. Atomic.
 void writePlyWithQuality(const std::string& path, const Vertices& V, const Triangles& F, const std::vector<double>& quality,
                          const std::string& unitComment);
 

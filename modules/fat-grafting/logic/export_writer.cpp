@@ -2,10 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
-#include "logic/export_folder.h"
 #include "logic/unit_conversion.h"
+#include "planner/files/write_file_atomically.h"
 #include "planner/geometry/markups.h"
 #include "planner/io/mesh_io.h"
 #include "planner/units.h"
@@ -14,12 +13,7 @@ namespace planner::fat_grafting {
 namespace fs = std::filesystem;
 namespace {
 
-void writeText(const fs::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw ExportError("cannot write " + path.string());
-}
+void writeText(const fs::path& path, const std::string& text) { files::writeFileAtomically(path.string(), text); }
 
 void sourceUnit(const Json& source, LengthUnit& unit, double& scale) {
     unit = LengthUnit::Decimetre;
@@ -39,13 +33,6 @@ void sourceUnit(const Json& source, LengthUnit& unit, double& scale) {
     }
 }
 
-// Absolute and normal, without a trailing '/' ("out/" is the folder "out").
-fs::path outputFolder(const std::string& text) {
-    fs::path dir = fs::absolute(fs::path(text)).lexically_normal();
-    if (dir.filename().empty() && dir.has_parent_path() && dir != dir.root_path()) dir = dir.parent_path();
-    return dir;
-}
-
 TriMesh metresToDm(const TriMesh& m) {
     TriMesh dm = m;
     dm.V /= units::kMetresPerDm;
@@ -54,21 +41,17 @@ TriMesh metresToDm(const TriMesh& m) {
 
 }  // namespace
 
+const files::ExportKind& exportKind() {
+    static const files::ExportKind kind{
+        "fat-grafting", {"result.ply", "region-before.ply", "region-after.ply", "region.json", "markers.mrk.json", "report.json"}};
+    return kind;
+}
+
 Json writeExport(const std::string& dirText, const SimulationResult& result, const std::vector<Marker>& markers,
                  const Json& inputSource, bool force) {
-    if (dirText.empty()) throw ExportError("export needs an output folder (\"out\")");
+    const fs::path dir = files::exportFolderPath(dirText);
     if (!result.ok || result.meshDm.empty()) throw ExportError("there is no result to export");
-    const fs::path dir = outputFolder(dirText);
-    export_folder::checkTarget(dir, force);
-    std::error_code ec;
-    if (dir.has_parent_path()) {
-        fs::create_directories(dir.parent_path(), ec);  // the temporary goes beside DIR
-        if (ec) throw ExportError("cannot create " + dir.parent_path().string() + ": " + ec.message());
-    }
-
-    const fs::path tmp = export_folder::makeTemporary(dir);
-    std::vector<std::string> files;
-    try {
+    const auto written = files::writeExportFolder(dir, exportKind(), force, [&](const fs::path& tmp) {
         LengthUnit unit;
         double scale;
         sourceUnit(inputSource, unit, scale);
@@ -95,26 +78,17 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
         report["result_scale"] = scale;
         writeText(tmp / "report.json", report.dump(2) + "\n");
         // In the order they reach DIR: the report and then the manifest last.
-        files = {"result.ply", "region-before.ply", "region-after.ply", "region.json", "markers.mrk.json", "report.json"};
-
-        export_folder::commit(tmp, dir, files, force);
-    } catch (const std::exception& e) {
-        // Only what this export put there: the temporary holds nothing else.
-        for (const auto& name : export_folder::knownFiles()) fs::remove(tmp / name, ec);
-        fs::remove(tmp / export_folder::kTempMarkerName, ec);
-        fs::remove(tmp, ec);
-        throw ExportError(std::string("export to ") + dir.string() + " failed: " + e.what());
-    }
+        return std::vector<std::string>{"result.ply",       "region-before.ply", "region-after.ply",
+                                        "region.json",      "markers.mrk.json",  "report.json"};
+    });
     Json filesJson = Json::array();
-    for (const auto& f : files) filesJson.push_back((dir / f).string());
-    filesJson.push_back((dir / export_folder::kManifestName).string());
+    for (const auto& f : written) filesJson.push_back(f.string());
     return Json{{"out", dir.string()}, {"files", filesJson}, {"report", result.report}};
 }
 
 Json checkExportTarget(const std::string& dirText, bool force) {
-    if (dirText.empty()) throw ExportError("export needs an output folder (\"out\")");
-    const fs::path dir = outputFolder(dirText);
-    const export_folder::Inspection found = export_folder::checkTarget(dir, force);
+    const fs::path dir = files::exportFolderPath(dirText);
+    const files::ExportInspection found = files::checkExportTarget(dir, exportKind(), force);
     return Json{{"out", dir.string()}, {"exists", found.exists}, {"own", found.own}, {"foreign", found.foreign}};
 }
 

@@ -4,21 +4,21 @@
 // DIR/region.json (the energy solved), DIR/markers.mrk.json and DIR/export-manifest.json (the
 // list of files written). Nothing half-written: the files go into a fresh DIR.tmp-XXXXXX that
 // becomes DIR, or whose files are renamed into an existing DIR one by one. An export never
-// deletes a file it did not write: see export_folder.h for who owns what.
-#include <stdexcept>
+// deletes a file it did not write: see planner/files/export_folder.h for who owns what.
 #include <string>
 #include <vector>
 
 #include "logic/marker_editor.h"
 #include "logic/result_builder.h"
+#include "planner/files/export_folder.h"
 #include "planner/json.h"
 
 namespace planner::fat_grafting {
 
-class ExportError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+using ExportError = files::ExportFolderError;
+
+// The module and the names its export writes (the manifest aside).
+const files::ExportKind& exportKind();
 
 // `inputSource` is the input model's metadata "source" ({path, unit, scale, to_dm}); without
 // it result.ply is written in decimetres. `force`: write into a folder that holds other files

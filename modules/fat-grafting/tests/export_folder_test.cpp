@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "logic/export_folder.h"
+#include "planner/files/export_folder.h"
 #include "logic/export_writer.h"
 #include "test_scenes.h"
 
@@ -183,23 +183,23 @@ TEST_F(ExportFolder, ATemporaryOfAKilledExportIsSweptAndALiveOneIsNot) {
     if (child == 0) ::_exit(0);
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);
-    const fs::path dead = export_folder::makeTemporary(out);
-    Json marker = Json::parse(slurp(dead / export_folder::kTempMarkerName));
+    const fs::path dead = files::makeExportTemporary(out, exportKind());
+    Json marker = Json::parse(slurp(dead / files::temporaryMarkerName(exportKind())));
     ASSERT_EQ(marker["pid"], static_cast<long long>(::getpid()));
     const Json ours = marker;
     marker["pid"] = static_cast<long long>(child);
-    put(dead / export_folder::kTempMarkerName, marker.dump());
+    put(dead / files::temporaryMarkerName(exportKind()), marker.dump());
     put(dead / "result.ply", "ply half");
     // Our pid, but another start time: a process of the past whose pid was given to us.
-    const fs::path reused = export_folder::makeTemporary(out);
+    const fs::path reused = files::makeExportTemporary(out, exportKind());
     Json past = ours;
     past["start"] = ours["start"].get<long long>() - 1;
-    put(reused / export_folder::kTempMarkerName, past.dump());
+    put(reused / files::temporaryMarkerName(exportKind()), past.dump());
     ASSERT_EQ(temporaries().size(), 2u);
-    const fs::path live = export_folder::makeTemporary(out);  // this process: still running
+    const fs::path live = files::makeExportTemporary(out, exportKind());  // this process: still running
     std::ofstream(live / "result.ply") << "ply being written";
 
-    const auto swept = export_folder::sweepStaleTemporaries(out);
+    const auto swept = files::sweepStaleTemporaries(out, exportKind());
     EXPECT_EQ(swept.size(), 2u);
     EXPECT_TRUE(fs::exists(live / "result.ply"));
     EXPECT_EQ(temporaries().size(), 1u);

@@ -51,9 +51,6 @@ std::string encodeStl(const std::string& name, const TriMesh& fileCoordinates, L
                       double scale);
 std::string encodeObj(const TriMesh& fileCoordinates, LengthUnit unit, double scale);
 
-// Writes PATH.tmp-XXXXXX beside `path`, fsyncs it, renames it over `path`, fsyncs the folder.
-void writeFileAtomically(const std::string& path, const std::string& bytes);
-
 // "comment unit mm" style lines carry a unit name; nullopt where the text is no unit we know.
 std::optional<LengthUnit> unitFromStatement(const std::string& text);
 

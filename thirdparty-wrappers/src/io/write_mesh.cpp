@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "mesh_io_detail.h"
+#include "planner/files/write_file_atomically.h"
 
 namespace planner::io {
 
@@ -31,7 +32,11 @@ void writeMesh(const std::string& path, const TriMesh& mesh, MeshFormat format, 
         case MeshFormat::Stl: bytes = detail::encodeStl(path, inFileUnits, unit, scale); break;
         case MeshFormat::Obj: bytes = detail::encodeObj(inFileUnits, unit, scale); break;
     }
-    detail::writeFileAtomically(path, bytes);
+    try {
+        files::writeFileAtomically(path, bytes);  // never half a mesh over the old one
+    } catch (const files::FileWriteError& e) {
+        throw MeshFileError(e.what());
+    }
 }
 
 }  // namespace planner::io

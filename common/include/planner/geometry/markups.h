@@ -57,7 +57,7 @@ PLANNER_API Markups readMarkups(const std::string& path, const MarkupsChoice& ch
 PLANNER_API Markups parseMarkups(const std::string& jsonText, const std::string& nameForErrors,
                                  const MarkupsChoice& choice = {});
 // Writes positions in mm in the frame they were read in (see above), with the name, type and
-// measurements, atomically (temporary file, then rename).
+// measurements, atomically (planner/files/write_file_atomically.h).
 PLANNER_API void writeMarkups(const std::string& path, const Markups& markups);
 PLANNER_API std::string markupsToJson(const Markups& markups);
 
