@@ -24,6 +24,7 @@ namespace planner::test {
 class FakeLogicHost : public sdk::LogicHost {
 public:
     void postEvent(const Json& event) override {
+        if (beforePost) beforePost(event);  // a test's seam: may throw, as a job's own code could
         std::lock_guard<std::mutex> lock(mutex_);
         if (!event.is_object() || !event.contains("type")) badEvents_++;
         incoming_.push_back(event);
@@ -113,6 +114,9 @@ public:
 
     std::vector<Json> events;
     int badEvents_ = 0;
+    // Called first in every postEvent, on the poster's thread; set before a job starts.
+    std::function<void(const Json& event)> beforePost;
+    bool onMainThread() const { return std::this_thread::get_id() == mainThread_; }
 
 private:
     void checkMainThread() const { EXPECT_EQ(std::this_thread::get_id(), mainThread_) << "store used off the main thread"; }

@@ -18,4 +18,16 @@ std::string userMessageFor(const std::exception& e, const std::string& where,
     return "internal error in " + where + (memory ? ": out of memory" : "") + " (the details are in the log)";
 }
 
+std::string userMessageFor(std::exception_ptr caught, const std::string& where,
+                           const std::function<void(const std::string&)>& logDetail) {
+    try {
+        if (caught) std::rethrow_exception(caught);
+    } catch (const std::exception& e) {
+        return userMessageFor(e, where, logDetail);
+    } catch (...) {
+    }
+    if (logDetail) logDetail("internal error in " + where + ": an exception that is not a std::exception");
+    return "internal error in " + where + " (the details are in the log)";
+}
+
 }  // namespace planner::sdk

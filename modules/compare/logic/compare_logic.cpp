@@ -318,6 +318,10 @@ Json CompareLogic::start() {
                 o.error = sdk::userMessageFor(e, "the comparison", [this](const std::string& d) { host_.logError(d); });
             }
             finishJob(std::move(o));
+        }, [this](std::exception_ptr caught) {  // a throw the job's catch let through still ends it
+            Outcome o;
+            o.error = sdk::userMessageFor(caught, "the comparison", [this](const std::string& d) { host_.logError(d); });
+            finishJob(std::move(o));
         });
     } catch (...) {
         busy_ = false;

@@ -98,6 +98,24 @@ TEST_F(CompareModuleLogic, CancelReturnsAtOnceAndKeepsNothing) {
     EXPECT_THROW(logic.call("compare.cancel", {}), UserError);  // nothing runs
 }
 
+// A job whose code throws something that is not a std::exception (the host's postEvent, on the
+// worker, throws an int) ends with an error, and the module takes the next command (issue 16).
+TEST_F(CompareModuleLogic, ANonStdThrowInTheJobEndsItWithAnErrorAndTheNextJobRuns) {
+    logic.call("select", {{"a", a}, {"b", b}});
+    host.beforePost = [this](const Json& e) {
+        if (!host.onMainThread() && e.value("type", "") == "progress") throw 42;
+    };
+    logic.call("compare.start", {});
+    ASSERT_TRUE(host.waitIdle(logic, 60)) << "still busy after a non-std throw";
+    const Json err = host.waitFor("error", 5);
+    ASSERT_TRUE(err.is_object());
+    EXPECT_NE(err.dump().find("internal error in the comparison"), std::string::npos) << err.dump();
+    host.beforePost = nullptr;
+    logic.call("compare.start", {});
+    ASSERT_FALSE(host.waitFor("completed", 60).is_null());
+    ASSERT_TRUE(host.waitIdle(logic));
+}
+
 TEST_F(CompareModuleLogic, ReadableRefusals) {
     EXPECT_THROW(logic.call("select", {{"a", "nope"}}), UserError);
     EXPECT_THROW(logic.call("select", {{"a", a}, {"b", a}}), UserError);

@@ -565,7 +565,13 @@ void FatGraftingLogic::startJob(Job job, Worker::Job work) {
     machine_.transition(State::Process);
     job_ = job;
     try {
-        worker_.start(std::move(work));
+        // A throw the job's own catch let through (not a std::exception) still ends the job.
+        worker_.start(std::move(work), [this, job](std::exception_ptr caught) {
+            Outcome o;
+            o.error = sdk::userMessageFor(caught, job == Job::Region ? "the region" : "the simulation",
+                                          [this](const std::string& d) { host_.logError(d); });
+            finishJob(std::move(o));
+        });
     } catch (...) {
         // Could not hand over: PROCESS ends at once, as an interruption.
         machine_.transition(State::Reset);

@@ -577,3 +577,24 @@ TEST_F(Fixture, SessionStateRestoresModelMarkersAndParameters) {
     EXPECT_THROW(untouched.call("session.load", broken), std::exception);
     EXPECT_TRUE(untouched.call("session.save", Json::object())["model_id"].is_null());
 }
+
+// A job whose code throws something that is not a std::exception (here the host's postEvent, on
+// the worker, throws an int) must end with an error, not leave the module in PROCESS for ever;
+// and the module takes the next command (issue 16).
+TEST_F(Fixture, ANonStdThrowInAJobEndsItWithAnErrorAndTheNextJobRuns) {
+    selectAndMark();
+    fastParams();
+    host.beforePost = [this](const Json& e) {
+        if (!host.onMainThread() && e.value("type", "") == "progress") throw 42;
+    };
+    call("region.confirm");
+    const Json err = host.waitFor("error", 60);
+    ASSERT_TRUE(err.is_object());
+    EXPECT_NE(err["message"].get<std::string>().find("internal error in the region"), std::string::npos) << err.dump();
+    ASSERT_TRUE(host.waitIdle(*logic, 60));
+    EXPECT_EQ(logic->state(), State::Null);
+    host.beforePost = nullptr;
+    call("region.confirm");
+    ASSERT_TRUE(host.waitFor("region.ready", 60).is_object()) << lastError();
+    EXPECT_EQ(logic->state(), State::Ready);
+}

@@ -15,5 +15,9 @@ namespace planner::sdk {
 // The message for the user; calls `logDetail` (may be empty) with the detail of an internal error.
 PLANNER_API std::string userMessageFor(const std::exception& e, const std::string& where,
                            const std::function<void(const std::string&)>& logDetail);
+// The same for anything caught (std::current_exception()): a std::exception as above, anything
+// else (`throw 42`, a foreign library's own type) is an internal error whose detail says so.
+PLANNER_API std::string userMessageFor(std::exception_ptr caught, const std::string& where,
+                                       const std::function<void(const std::string&)>& logDetail);
 
 }  // namespace planner::sdk
