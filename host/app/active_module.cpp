@@ -40,10 +40,12 @@ void ActiveModule::activate(const std::string& libraryPath) {
         const auto copy = listeners_;  // a listener may unsubscribe while we iterate
         for (const auto& [token, listener] : copy) listener(event);
     });
+    mailbox_.attach(*instance_);
 }
 
 void ActiveModule::deactivate() {
     if (!instance_) return;
+    mailbox_.detach(*instance_);
     instance_->unsubscribe(instanceToken_);
     instance_.reset();
 }

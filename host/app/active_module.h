@@ -7,6 +7,7 @@
 
 #include "planner/host/event_loop.h"
 #include "planner/host/model_store.h"
+#include "planner/host/module_mailbox.h"
 #include "planner/host/module_instance.h"
 #include "planner/host/module_library.h"
 
@@ -53,6 +54,9 @@ public:
 private:
     host::ModelStore& store_;
     host::MainThreadQueue& mainThread_;
+    // What one module addresses to another (compare's suggested volume for fat grafting): kept
+    // across activations, handed to the addressee when it is active.
+    host::ModuleMailbox mailbox_;
     std::unique_ptr<host::ModuleInstance> instance_;
     int instanceToken_ = 0;
     std::map<int, EventListener> listeners_;

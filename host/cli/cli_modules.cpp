@@ -23,7 +23,7 @@ int listModules(const Args& args) {
     if (results.empty()) std::cout << "no modules found\n";
     for (const auto& r : results) {
         if (r.ok)
-            std::cout << r.descriptor.id << "\t" << r.descriptor.version << "\tABI " << r.descriptor.abiVersion << "\t"
+            std::cout << r.descriptor.id << "\t" << r.descriptor.version << "\tABI " << host::abiVersionText(r.descriptor.abiVersion) << "\t"
                       << r.descriptor.name << "\t" << r.descriptor.path << "\n";
         else
             std::cout << "REFUSED\t" << r.message << "\n";
@@ -41,7 +41,7 @@ int probeLibrary(const Args& args) {
         std::cout << r.message << "\n";
         return 1;
     }
-    std::cout << r.descriptor.id << "\t" << r.descriptor.version << "\tABI " << r.descriptor.abiVersion << "\tok\n";
+    std::cout << r.descriptor.id << "\t" << r.descriptor.version << "\tABI " << host::abiVersionText(r.descriptor.abiVersion) << "\tok\n";
     return 0;
 }
 

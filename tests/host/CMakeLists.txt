@@ -15,6 +15,26 @@ foreach(item ${_fixtures})
   list(APPEND _fixture_targets fixture_${name})
 endforeach()
 
+# One module built for other ABI versions: 1.0 (the plain 1u of the header before minors, and a
+# create that wants exactly 1u back, as that SDK's did), a newer minor (1.7) and the next major.
+# A folder of their own, so that the counts of the discovery tests above stay as they are.
+set(PLANNER_ABI_FIXTURE_DIR ${CMAKE_BINARY_DIR}/test-fixtures/abi-modules)
+foreach(item "abi_1_0:1u:EXACT" "abi_1_7:0x00070001u:ANY" "abi_2_0:2u:ANY")
+  string(REPLACE ":" ";" parts ${item})
+  list(GET parts 0 name)
+  list(GET parts 1 version)
+  list(GET parts 2 check)
+  add_library(fixture_${name} MODULE fixtures/abi_version.c)
+  target_include_directories(fixture_${name} PRIVATE ${PROJECT_SOURCE_DIR}/common/include)
+  target_compile_definitions(fixture_${name} PRIVATE FIXTURE_ABI_VERSION=${version} FIXTURE_ID="${name}")
+  if(check STREQUAL "EXACT")
+    target_compile_definitions(fixture_${name} PRIVATE FIXTURE_EXACT_HOST)
+  endif()
+  set_target_properties(fixture_${name} PROPERTIES OUTPUT_NAME fixture-${name} PREFIX "lib"
+    LIBRARY_OUTPUT_DIRECTORY ${PLANNER_ABI_FIXTURE_DIR})
+  list(APPEND _fixture_targets fixture_${name})
+endforeach()
+
 # Hostile modules (a forged verdict, a process left holding the pipes, a crashing command), in a
 # folder of their own so that discovering the fixtures above stays quick.
 set(PLANNER_HOSTILE_MODULE_DIR ${CMAKE_BINARY_DIR}/test-fixtures/hostile-modules)
@@ -34,10 +54,12 @@ list(APPEND _fixture_targets fixture_echo)
 
 planner_add_test_dir(host_core_tests ${CMAKE_CURRENT_SOURCE_DIR}/core planner_host_core planner_cli_args planner_test_support)
 get_property(_all_modules GLOBAL PROPERTY PLANNER_MODULE_TARGETS)
+target_include_directories(host_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common/geometry)
 add_dependencies(host_core_tests ${_fixture_targets} ${_all_modules} planner-cli planner-module-probe)
 target_compile_definitions(host_core_tests PRIVATE
   PLANNER_FIXTURE_MODULE_DIR="${PLANNER_FIXTURE_MODULE_DIR}"
   PLANNER_HOSTILE_MODULE_DIR="${PLANNER_HOSTILE_MODULE_DIR}"
+  PLANNER_ABI_FIXTURE_DIR="${PLANNER_ABI_FIXTURE_DIR}"
   PLANNER_MODULE_DIR="${CMAKE_BINARY_DIR}/bin/modules"
   PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 

@@ -174,7 +174,7 @@ ModuleInstance::ModuleInstance(std::shared_ptr<ModuleLibrary> library, ModelStor
                                LogListener log)
     : bridge_(std::make_shared<Bridge>(store, mainThread, std::move(log))), library_(std::move(library)) {
     if (!library_) throw std::invalid_argument("no module library");
-    bridge_->host = PlannerHostV1{PLANNER_MODULE_ABI_VERSION, bridge_.get(), &Bridge::log, &Bridge::postEvent,
+    bridge_->host = PlannerHostV1{negotiatedAbiVersion(library_->entry().abi_version), bridge_.get(), &Bridge::log, &Bridge::postEvent,
                                   &Bridge::requestMainThread, &Bridge::getInterface};
     const auto& entry = library_->entry();
     const std::string who = library_->descriptor().id;

@@ -47,12 +47,24 @@ std::vector<std::string> findModuleLibraries(const std::vector<std::string>& fol
     return found;
 }
 
+std::string abiVersionText(unsigned version) {
+    return std::to_string(PLANNER_MODULE_ABI_MAJOR_OF(version)) + "." + std::to_string(PLANNER_MODULE_ABI_MINOR_OF(version));
+}
+
+uint32_t negotiatedAbiVersion(uint32_t moduleVersion) {
+    const uint32_t minor = std::min(PLANNER_MODULE_ABI_MINOR_OF(moduleVersion), PLANNER_MODULE_ABI_MINOR);
+    return PLANNER_MODULE_ABI_MAKE_VERSION(PLANNER_MODULE_ABI_MAJOR, minor);
+}
+
 std::string checkEntry(const PlannerModuleEntry* entry, ModuleDescriptor& out) {
     if (entry == nullptr) return "its entry function returned no entry";
     out.abiVersion = entry->abi_version;
-    if (entry->abi_version != PLANNER_MODULE_ABI_VERSION) {
-        return "it was built for module ABI version " + std::to_string(entry->abi_version) + ", this host speaks version " +
-               std::to_string(PLANNER_MODULE_ABI_VERSION);
+    // Any minor of our major loads (a minor only adds, and what it adds is asked for by id).
+    if (PLANNER_MODULE_ABI_MAJOR_OF(entry->abi_version) != PLANNER_MODULE_ABI_MAJOR) {
+        return "it was built for module ABI " + abiVersionText(entry->abi_version) + ", and this host (ABI " +
+               abiVersionText(PLANNER_MODULE_ABI_VERSION) + ") loads modules of ABI " +
+               std::to_string(PLANNER_MODULE_ABI_MAJOR) + ".x only: rebuild the module against a " +
+               std::to_string(PLANNER_MODULE_ABI_MAJOR) + ".x SDK";
     }
     if (entry->id == nullptr || *entry->id == '\0') return "its entry has no module id";
     if (entry->create == nullptr || entry->destroy == nullptr || entry->get_interface == nullptr)

@@ -70,7 +70,7 @@ int probeInThisProcess(const std::string& libraryPath, const std::function<void(
     result["descriptor"] = {{"id", d.id}, {"name", d.name}, {"version", d.version}, {"abi_version", d.abiVersion},
                             {"description", d.description}, {"panel_dir", d.panelDir}};
     const std::string who = fs::path(libraryPath).filename().string() + " (" + d.id + ")";
-    const PlannerHostV1 host{PLANNER_MODULE_ABI_VERSION, nullptr, &ProbeHost::log, &ProbeHost::postEvent,
+    const PlannerHostV1 host{negotiatedAbiVersion(library->entry().abi_version), nullptr, &ProbeHost::log, &ProbeHost::postEvent,
                              &ProbeHost::requestMainThread, &ProbeHost::getInterface};
     for (int round = 1; round <= 2; ++round) {
         line("stage create");

@@ -143,6 +143,10 @@ Json FatGraftingLogic::commands() const {
                       "(m), region.json (the energy), markers.mrk.json and export-manifest.json (the files written)",
             {{"out", "folder (absent, empty, or a previous export; never a file it did not write is deleted)"},
              {"force", "optional boolean: write into a folder holding other files too, replacing only the export's own"}}),
+        cmd("host.event", "the host hands over an event another module addressed to this one: "
+                          "volume.suggested (compare's mirror deficit) becomes the state's suggested_volume",
+            {{"event", "object: {type, for_module, from_module, ...}"}}),
+        cmd("volume.use_suggested", "step 3: set the volume to the suggested one (state's suggested_volume)"),
         cmd("export.check", "what export would refuse, checked before any work: the folder is not a file, can be "
                             "written, and holds no files but an earlier export's (unless force)",
             {{"out", "folder"}, {"force", "optional boolean"}}),
@@ -179,6 +183,8 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
         if (method == "export.check") return checkExportTarget(stringArg(args, "out"), forceArg(args));
         if (method == "session.save") return saveSession();
         if (method == "session.load") return loadSession(args);
+        if (method == "host.event") return hostEvent(args);
+        if (method == "volume.use_suggested") return useSuggestedVolume();
     } catch (const UserError&) {
         throw;
     } catch (const IllegalTransition& e) {
@@ -221,6 +227,7 @@ Json FatGraftingLogic::stateJson() const {
              {"result", result_ ? result_->report : Json(nullptr)},
              {"result_model_id", resultModelId_.empty() ? Json(nullptr) : Json(resultModelId_)},
              {"failure", lastFailure_},
+             {"suggested_volume", suggested_ ? toJson(*suggested_) : Json(nullptr)},
              {"error", lastError_.empty() ? Json(nullptr) : Json(lastError_)}};
     {
         std::lock_guard<std::mutex> lock(jobMutex_);
@@ -493,6 +500,28 @@ Json FatGraftingLogic::setParameters(const Json& args) {
     }
     postState();
     return Json{{"parameters", toJson(params_)}, {"region_invalidated", invalidated}};
+}
+
+Json FatGraftingLogic::hostEvent(const Json& args) {
+    if (!args.contains("event") || !args["event"].is_object()) throw UserError("\"event\" must be an object");
+    std::optional<SuggestedVolume> s;
+    try {
+        s = suggestedVolumeFrom(args["event"]);
+    } catch (const std::invalid_argument& e) {
+        throw UserError(e.what());
+    }
+    if (!s) return Json{{"accepted", false}};
+    suggested_ = *s;
+    Json event = toJson(*s);
+    event["type"] = "volume.suggested";
+    host_.postEvent(event);
+    postState();
+    return Json{{"accepted", true}, {"suggested_volume", toJson(*s)}};
+}
+
+Json FatGraftingLogic::useSuggestedVolume() {
+    if (!suggested_) throw UserError("no volume has been suggested (run compare's mirror first)");
+    return setParameters(Json{{"volume_cm3", suggested_->volumeCm3}});
 }
 
 Json FatGraftingLogic::startSimulation(const Json& args) {

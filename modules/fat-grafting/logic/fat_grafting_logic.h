@@ -15,6 +15,7 @@
 #include "logic/state_machine.h"
 #include "planner/json.h"
 #include "planner/sdk/logic_host.h"
+#include "logic/suggested_volume.h"
 #include "planner/sdk/worker.h"
 
 namespace planner::fat_grafting {
@@ -68,6 +69,8 @@ private:
     Json exportResult(const Json& args);
     Json saveSession() const;
     Json loadSession(const Json& args);
+    Json hostEvent(const Json& args);
+    Json useSuggestedVolume();
     // A reopened session's result: the region is built again from the session's markers and
     // parameters (worker), then the stored result model and its report are matched to it.
     void restoreResult(const std::string& resultModelId);
@@ -101,6 +104,7 @@ private:
     std::string restoringResultId_;  // set while a region job restores that result
     std::string pickModelId_;  // the model clicks place markers on now (empty: pick mode off)
     Json lastFailure_;  // the report of a run that gave no result
+    std::optional<SuggestedVolume> suggested_;  // from another module, through the host
     std::string lastError_;
 
     Job job_ = Job::None;

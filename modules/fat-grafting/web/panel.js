@@ -112,6 +112,13 @@
     setIfIdle('tolerance', p.tolerance);
     setIfIdle('time-budget-s', p.time_budget_s);
     setIfIdle('target-edge-mm', p.target_edge_mm);
+    // A volume another module measured (compare's mirror: the deficit on this side), offered, never imposed.
+    var sv = s.suggested_volume;
+    $('suggested-volume').hidden = !sv;
+    if (sv) {
+      $('suggested-volume-text').textContent = 'Suggested by ' + (sv.from_module || 'another module') + ': ' + fmt(sv.volume_cm3, 2) + ' cm³';
+      $('use-suggested-volume').disabled = s.busy || p.volume_cm3 === sv.volume_cm3;
+    }
     var r = s.region;
     $('region-stats').textContent = r
       ? 'Region: ' + fmt(r.area_cm2) + ' cm², ' + r.interior_vertices + ' free vertices (refined to ' +
@@ -256,6 +263,7 @@
       call('params.set', p).then(function () { return call('simulate.start'); }).then(refresh, shown);
     });
     $('cancel').addEventListener('click', function () { call('simulate.cancel').then(refresh, shown); });
+    $('use-suggested-volume').addEventListener('click', function () { call('volume.use_suggested').then(refresh, shown); });
     $('discard').addEventListener('click', function () { call('discard').then(refresh, shown); });
     $('export').addEventListener('click', function () {
       call('export', { out: $('export-dir').value }).then(function (r) {

@@ -14,6 +14,7 @@ using namespace planner::host;
 namespace {
 
 std::string fixture(const std::string& name) { return std::string(PLANNER_FIXTURE_MODULE_DIR) + "/libfixture-" + name + ".so"; }
+std::string abiFixture(const std::string& name) { return std::string(PLANNER_ABI_FIXTURE_DIR) + "/libfixture-" + name + ".so"; }
 
 }  // namespace
 
@@ -61,8 +62,44 @@ TEST(AbiValidator, TheEchoFixturePasses) {
 TEST(AbiValidator, WrongAbiVersionIsRefusedByVersion) {
     const ProbeResult probe = probeOutOfProcess(fixture("wrong_abi"));
     EXPECT_FALSE(probe.ok);
-    EXPECT_NE(probe.message.find("ABI version 99"), std::string::npos) << probe.message;
-    EXPECT_NE(probe.message.find("version 1"), std::string::npos) << probe.message;
+    EXPECT_NE(probe.message.find("module ABI 99.0"), std::string::npos) << probe.message;
+    EXPECT_NE(probe.message.find("loads modules of ABI 1.x only"), std::string::npos) << probe.message;
+}
+
+// ABI growth (issue 16): any minor of the host's major loads, another major is refused by name.
+TEST(AbiValidator, AModuleOfAnotherMinorLoadsAndAnotherMajorIsRefused) {
+    ASSERT_EQ(PLANNER_MODULE_ABI_MAJOR, 1u);
+    ASSERT_GE(PLANNER_MODULE_ABI_MINOR, 1u) << "the 1.0 case below needs a host newer than 1.0";
+    struct Case {
+        const char* fixture;
+        unsigned handed;  // what the module must receive in PlannerHostV1.abi_version
+    };
+    // Built against the 1.0 header, whose create wants exactly 1u: the host hands it 1.0.
+    // Built for 1.7 (newer than this host): it gets the host's own 1.x and asks for interfaces by id.
+    for (const Case c : {Case{"abi_1_0", 1u}, Case{"abi_1_7", PLANNER_MODULE_ABI_VERSION}}) {
+        SCOPED_TRACE(c.fixture);
+        const ProbeResult probe = probeOutOfProcess(abiFixture(c.fixture));
+        ASSERT_TRUE(probe.ok) << probe.message;
+        std::string error;
+        auto library = ModuleLibrary::open(abiFixture(c.fixture), error);
+        ASSERT_TRUE(library) << error;
+        ModelStore store;
+        BlockingMainThreadQueue queue;
+        ModuleInstance module(library, store, queue);
+        const CallResult handed = module.call("host_abi", planner::Json::object());
+        ASSERT_TRUE(handed.ok) << handed.value.dump();
+        EXPECT_EQ(handed.value["host_abi"], c.handed);
+    }
+    EXPECT_EQ(abiVersionText(1u), "1.0");
+    EXPECT_EQ(abiVersionText(0x00070001u), "1.7");
+
+    const ProbeResult next = probeOutOfProcess(abiFixture("abi_2_0"));
+    EXPECT_FALSE(next.ok);
+    EXPECT_NE(next.message.find("built for module ABI 2.0"), std::string::npos) << next.message;
+    EXPECT_NE(next.message.find("rebuild the module against a 1.x SDK"), std::string::npos) << next.message;
+    std::string error;
+    EXPECT_FALSE(ModuleLibrary::open(abiFixture("abi_2_0"), error));
+    EXPECT_NE(error.find("ABI 2.0"), std::string::npos) << error;
 }
 
 TEST(AbiValidator, MissingEntrySymbolIsRefused) {

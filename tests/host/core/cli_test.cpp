@@ -37,7 +37,7 @@ TEST(PlannerCli, ADroppedInModuleAppearsAndBadOnesAreRefused) {
     fs::remove_all(drop);
     EXPECT_EQ(code, 0) << out;
     EXPECT_NE(out.find("echo\t1.0.0\tABI 1"), std::string::npos) << out;
-    EXPECT_NE(out.find("REFUSED\tlibdropped-old.so was refused: it was built for module ABI version 99"), std::string::npos) << out;
+    EXPECT_NE(out.find("REFUSED\tlibdropped-old.so was refused: it was built for module ABI 99.0"), std::string::npos) << out;
 }
 
 TEST(PlannerCli, AnUnknownModuleIsAClearError) {

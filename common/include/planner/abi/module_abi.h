@@ -1,8 +1,8 @@
 /*
- * The planner module ABI, version 1: the whole contract between the host and a module.
+ * The planner module ABI, version 1.1: the whole contract between the host and a module.
  *
  * Plain C so that a module built by any compiler, at any time, against this header loads
- * into any host of the same ABI version. A module exports exactly one symbol:
+ * into any host of the same ABI major version. A module exports exactly one symbol:
  *
  *     const PlannerModuleEntry* planner_module_entry(void);
  *
@@ -27,7 +27,18 @@
 extern "C" {
 #endif
 
-#define PLANNER_MODULE_ABI_VERSION 1u
+/* Versions: major in the low 16 bits, minor in the high 16 (so the 1.0 header's plain `1u` reads
+ * as 1.0). A minor adds only (interface ids, commands); a major may change what exists. The host
+ * loads a module of its own major whatever the minor, and refuses any other major. In
+ * PlannerHostV1.abi_version it hands each module the version both speak (its own major, the
+ * lower minor): a module built for 1.0, which compared that field with 1u, still accepts it.
+ * Minor history: 1.1 gave the field its minor. */
+#define PLANNER_MODULE_ABI_MAKE_VERSION(major, minor) ((uint32_t)(major) | ((uint32_t)(minor) << 16))
+#define PLANNER_MODULE_ABI_MAJOR_OF(version) ((uint32_t)(version) & 0xFFFFu)
+#define PLANNER_MODULE_ABI_MINOR_OF(version) ((uint32_t)(version) >> 16)
+#define PLANNER_MODULE_ABI_MAJOR 1u
+#define PLANNER_MODULE_ABI_MINOR 1u
+#define PLANNER_MODULE_ABI_VERSION PLANNER_MODULE_ABI_MAKE_VERSION(PLANNER_MODULE_ABI_MAJOR, PLANNER_MODULE_ABI_MINOR)
 #define PLANNER_MODULE_ENTRY_SYMBOL "planner_module_entry"
 
 /* Interface ids: the suffix is the interface's own version. */
@@ -68,7 +79,7 @@ typedef struct PlannerModelStoreV1 {
 
 /* What the host hands a module at creation. Lives as long as the module instance. */
 typedef struct PlannerHostV1 {
-    uint32_t abi_version; /* PLANNER_MODULE_ABI_VERSION of the host */
+    uint32_t abi_version; /* the version host and module both speak (see above) */
     void* host_ctx;       /* first argument of every host function below */
     /* any thread. */
     void (*log)(void* host_ctx, int level, const char* message);
@@ -100,7 +111,7 @@ typedef struct PlannerMainThreadV1 {
 } PlannerMainThreadV1;
 
 typedef struct PlannerModuleEntry {
-    uint32_t abi_version; /* must stay the first member: PLANNER_MODULE_ABI_VERSION */
+    uint32_t abi_version; /* must stay the first member: PLANNER_MODULE_ABI_VERSION it was built with */
     const char* id;       /* stable, lowercase, e.g. "fat-grafting" */
     const char* name;     /* human-readable */
     const char* version;  /* the module's own version, "1.2.0" */

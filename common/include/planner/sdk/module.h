@@ -60,7 +60,8 @@ PLANNER_API void logCreateFailure(const PlannerHostV1* host, const char* moduleI
 template <class ModuleClass>
 struct EntryGlue {
     static void* create(const PlannerHostV1* host) {
-        if (host == nullptr || host->abi_version != PLANNER_MODULE_ABI_VERSION) return nullptr;
+        // Any minor of our major: what a newer minor adds is asked for by interface id.
+        if (host == nullptr || PLANNER_MODULE_ABI_MAJOR_OF(host->abi_version) != PLANNER_MODULE_ABI_MAJOR) return nullptr;
         try {
             return static_cast<Module*>(new ModuleClass(Host(host)));
         } catch (const std::exception& e) {

@@ -24,6 +24,12 @@ struct ProbeResult {
     bool fromCache = false;  // the verdict of an earlier probe of the same unchanged file
 };
 
+// "1.1" for an abi_version field.
+std::string abiVersionText(unsigned version);
+// What the host hands a module built for `moduleVersion` (of its major) in PlannerHostV1: the
+// host's major and the lower of the two minors (see module_abi.h).
+uint32_t negotiatedAbiVersion(uint32_t moduleVersion);
+
 // Folders searched, in order: the modules folder beside the executable, then every entry of
 // PLANNER_MODULE_PATH (colon-separated).
 std::vector<std::string> moduleSearchPath(const std::string& executableDir);
