@@ -2,6 +2,9 @@
 // result model with its per-vertex distances, the mirror's suggested volume, cancel, refusals.
 #include <gtest/gtest.h>
 
+#include <stdlib.h>
+
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -159,7 +162,14 @@ TEST_F(CompareModuleLogic, ExportWritesThePlyCsvReportAndManifest) {
     ASSERT_TRUE(host.waitIdle(logic));
     const fs::path dir = fs::path(PLANNER_BINARY_DIR) / "compare-logic-export";
     fs::remove_all(dir);
+    // What an export killed half-way left behind (main's writer: no marker, some files).
+    std::string pattern = dir.string() + ".tmp-XXXXXX";
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    const fs::path stale(pattern);
+    std::ofstream(stale / "compared.ply") << "ply half";
+    fs::last_write_time(stale, fs::file_time_type::clock::now() - std::chrono::hours(2));
     const Json written = logic.call("export", {{"out", dir.string()}});
+    EXPECT_FALSE(fs::exists(stale)) << "the killed run's temporary was not swept";
     EXPECT_EQ(written["files"].size(), 4u);
     EXPECT_FALSE(written.contains("exit_code"));
     for (const char* f : {"compared.ply", "distances.csv", "report.json", "export-manifest.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
@@ -177,6 +187,8 @@ TEST_F(CompareModuleLogic, ExportWritesThePlyCsvReportAndManifest) {
     EXPECT_THROW(logic.call("export", {{"out", dir.string()}}), UserError);
     EXPECT_NO_THROW(logic.call("export", {{"out", dir.string()}, {"force", true}}));
     EXPECT_TRUE(fs::exists(dir / "consent.pdf"));
+    for (const auto& e : fs::directory_iterator(dir.parent_path()))
+        EXPECT_EQ(e.path().filename().string().rfind("compare-logic-export.tmp-", 0), std::string::npos) << e.path();
     EXPECT_THROW(logic.call("export.check", {{"out", (dir / "consent.pdf").string()}}), UserError);
     fs::remove_all(dir);
 }
