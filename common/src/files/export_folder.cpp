@@ -298,7 +298,9 @@ void commitExport(const fs::path& tmp, const fs::path& dir, const ExportKind& ki
         syncFolder(folderText(dir));
         return;
     }
-    if (before.foreign.empty() && exchangeFolders(tmp, dir)) {
+    // Not through a symbolic link: the exchange would replace the link, not the folder it names.
+    const bool realFolder = fs::symlink_status(dir, ec).type() == fs::file_type::directory;
+    if (before.foreign.empty() && realFolder && exchangeFolders(tmp, dir)) {
         // `tmp` now holds the earlier export. Something may have been put there since the check:
         // then give it back and go file by file, which leaves foreign entries where they are.
         const ExportInspection old = inspectExportFolder(tmp, kind);

@@ -200,3 +200,14 @@ TEST_F(ExportFolderTier, FoldersAreNamedAndCheckedBeforeAnyWork) {
     EXPECT_FALSE(fs::exists(root / "new"));  // a check creates nothing
     EXPECT_TRUE(temporaries().empty());
 }
+
+// DIR a symbolic link to the user's folder: the export goes into that folder, the link stays.
+TEST_F(ExportFolderTier, AnExportThroughASymbolicLinkKeepsTheLink) {
+    const fs::path real = root / "real";
+    fs::create_directories(real);
+    fs::create_directory_symlink(real, out);
+    exportText("one");
+    exportText("two");
+    EXPECT_TRUE(fs::is_symlink(out));
+    EXPECT_EQ(slurp(real / "result.ply"), "ply two");
+}

@@ -79,6 +79,12 @@ module.exports = async ({ panel, server, check, headScan }) => {
   check((await text('label:has(#volume-cm3)')).indexOf('cm³') >= 0, 'the volume is labelled in cm³');
   check(await page.inputValue('#volume-cm3') === '10', 'the default volume is 10 cm³: ' + await page.inputValue('#volume-cm3'));
 
+  // A volume another module suggests (compare's mirror) comes only from the host (host.event is
+  // a host method to the panel's bridge, which a panel cannot call): none here, none shown.
+  check(await page.isHidden('#suggested-volume'), 'no suggestion is shown before one arrives');
+  const hostOnly = await panel.call('host.event', { event: { type: 'volume.suggested', for_module: 'fat-grafting', volume_cm3: 7 } });
+  check(!hostOnly.ok, 'a panel cannot hand the module a host event: ' + JSON.stringify(hostOnly));
+
   // A bad volume, three ways: absurdly negative (refused by the module), empty (refused by the
   // panel), and 1000 cm³ into a cheek (solved, and reported infeasible). Never a result model.
   const modelsBefore = await modelCount();
