@@ -5,11 +5,9 @@
 
   var current = null;
 
-  function $(id) { return document.getElementById(id); }
-
-  function fmt(x, digits) {
-    return typeof x === 'number' && isFinite(x) ? x.toFixed(digits === undefined ? 2 : digits) : '–';
-  }
+  // The helpers every panel shares: the host's panel-kit.js.
+  var kit = window.plannerPanel;
+  var $ = kit.$, fmt = kit.fmt, shown = kit.shown;
 
   function showError(message) {
     var box = $('error');
@@ -17,19 +15,8 @@
     box.hidden = !message;
   }
 
-  function call(method, args) {
-    showError('');
-    return window.planner.call(method, args || {}).catch(function (e) {
-      showError(e && e.message ? e.message : String(e));
-      throw e;
-    });
-  }
-
-  function shown() {}
-
-  function refresh() {
-    return window.planner.call('state', {}).then(render, function (e) { showError(e.message); });
-  }
+  var call = kit.caller(showError);
+  var refresh = kit.refresher(function (s) { return render(s); }, showError);
 
   function option(value, text) {
     var o = document.createElement('option');
@@ -60,14 +47,7 @@
     });
   }
 
-  function renderSteps(s) {
-    for (var k = 1; k <= 4; k++) {
-      var b = $('step-' + k);
-      b.disabled = !s.steps_enabled[k - 1];
-      b.className = s.step === k ? 'current' : '';
-      $('page-' + k).hidden = s.step !== k;
-    }
-  }
+  var renderSteps = kit.renderSteps;
 
   function renderOutline(s) {
     var list = $('outline');

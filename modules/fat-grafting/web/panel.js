@@ -7,11 +7,9 @@
   var dismissedError = null;  // the module's error the surgeon has moved on from (a step change)
   var shownResultId = null;   // the result the export status line is about
 
-  function $(id) { return document.getElementById(id); }
-
-  function fmt(x, digits) {
-    return typeof x === 'number' && isFinite(x) ? x.toFixed(digits === undefined ? 2 : digits) : '–';
-  }
+  // The helpers every panel shares: the host's panel-kit.js.
+  var kit = window.plannerPanel;
+  var $ = kit.$, fmt = kit.fmt, shown = kit.shown;
 
   // The module names parameters by their command keys; the surgeon reads the form's labels.
   var FIELD_NAMES = {
@@ -33,20 +31,8 @@
     box.hidden = !message;
   }
 
-  function call(method, args) {
-    showError('');
-    return window.planner.call(method, args || {}).catch(function (e) {
-      showError(e && e.message ? e.message : String(e));
-      throw e;
-    });
-  }
-
-  // The end of a click's promise chain: call() has already shown the message.
-  function shown() {}
-
-  function refresh() {
-    return window.planner.call('state', {}).then(render, function (e) { showError(e.message); });
-  }
+  var call = kit.caller(showError);
+  var refresh = kit.refresher(function (s) { return render(s); }, showError);
 
   function refreshModels() {
     return window.planner.call('models.list', {}).then(function (models) {
@@ -66,14 +52,7 @@
     });
   }
 
-  function renderSteps(s) {
-    for (var k = 1; k <= 4; k++) {
-      var b = $('step-' + k);
-      b.disabled = !s.steps_enabled[k - 1];
-      b.className = s.step === k ? 'current' : '';
-      $('page-' + k).hidden = s.step !== k;
-    }
-  }
+  var renderSteps = kit.renderSteps;
 
   function renderMarkers(s) {
     var list = $('markers');
