@@ -2,6 +2,9 @@
 // result model with its per-vertex distances, the mirror's suggested volume, cancel, refusals.
 #include <gtest/gtest.h>
 
+#include <stdlib.h>
+
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
@@ -98,6 +101,24 @@ TEST_F(CompareModuleLogic, CancelReturnsAtOnceAndKeepsNothing) {
     EXPECT_THROW(logic.call("compare.cancel", {}), UserError);  // nothing runs
 }
 
+// A job whose code throws something that is not a std::exception (the host's postEvent, on the
+// worker, throws an int) ends with an error, and the module takes the next command (issue 16).
+TEST_F(CompareModuleLogic, ANonStdThrowInTheJobEndsItWithAnErrorAndTheNextJobRuns) {
+    logic.call("select", {{"a", a}, {"b", b}});
+    host.beforePost = [this](const Json& e) {
+        if (!host.onMainThread() && e.value("type", "") == "progress") throw 42;
+    };
+    logic.call("compare.start", {});
+    ASSERT_TRUE(host.waitIdle(logic, 60)) << "still busy after a non-std throw";
+    const Json err = host.waitFor("error", 5);
+    ASSERT_TRUE(err.is_object());
+    EXPECT_NE(err.dump().find("internal error in the comparison"), std::string::npos) << err.dump();
+    host.beforePost = nullptr;
+    logic.call("compare.start", {});
+    ASSERT_FALSE(host.waitFor("completed", 60).is_null());
+    ASSERT_TRUE(host.waitIdle(logic));
+}
+
 TEST_F(CompareModuleLogic, ReadableRefusals) {
     EXPECT_THROW(logic.call("select", {{"a", "nope"}}), UserError);
     EXPECT_THROW(logic.call("select", {{"a", a}, {"b", a}}), UserError);
@@ -141,7 +162,14 @@ TEST_F(CompareModuleLogic, ExportWritesThePlyCsvReportAndManifest) {
     ASSERT_TRUE(host.waitIdle(logic));
     const fs::path dir = fs::path(PLANNER_BINARY_DIR) / "compare-logic-export";
     fs::remove_all(dir);
+    // What an export killed half-way left behind (main's writer: no marker, some files).
+    std::string pattern = dir.string() + ".tmp-XXXXXX";
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    const fs::path stale(pattern);
+    std::ofstream(stale / "compared.ply") << "ply half";
+    fs::last_write_time(stale, fs::file_time_type::clock::now() - std::chrono::hours(2));
     const Json written = logic.call("export", {{"out", dir.string()}});
+    EXPECT_FALSE(fs::exists(stale)) << "the killed run's temporary was not swept";
     EXPECT_EQ(written["files"].size(), 4u);
     EXPECT_FALSE(written.contains("exit_code"));
     for (const char* f : {"compared.ply", "distances.csv", "report.json", "export-manifest.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
@@ -159,6 +187,8 @@ TEST_F(CompareModuleLogic, ExportWritesThePlyCsvReportAndManifest) {
     EXPECT_THROW(logic.call("export", {{"out", dir.string()}}), UserError);
     EXPECT_NO_THROW(logic.call("export", {{"out", dir.string()}, {"force", true}}));
     EXPECT_TRUE(fs::exists(dir / "consent.pdf"));
+    for (const auto& e : fs::directory_iterator(dir.parent_path()))
+        EXPECT_EQ(e.path().filename().string().rfind("compare-logic-export.tmp-", 0), std::string::npos) << e.path();
     EXPECT_THROW(logic.call("export.check", {{"out", (dir / "consent.pdf").string()}}), UserError);
     fs::remove_all(dir);
 }

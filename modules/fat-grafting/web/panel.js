@@ -7,11 +7,9 @@
   var dismissedError = null;  // the module's error the surgeon has moved on from (a step change)
   var shownResultId = null;   // the result the export status line is about
 
-  function $(id) { return document.getElementById(id); }
-
-  function fmt(x, digits) {
-    return typeof x === 'number' && isFinite(x) ? x.toFixed(digits === undefined ? 2 : digits) : '–';
-  }
+  // The helpers every panel shares: the host's panel-kit.js.
+  var kit = window.plannerPanel;
+  var $ = kit.$, fmt = kit.fmt, shown = kit.shown;
 
   // The module names parameters by their command keys; the surgeon reads the form's labels.
   var FIELD_NAMES = {
@@ -33,20 +31,8 @@
     box.hidden = !message;
   }
 
-  function call(method, args) {
-    showError('');
-    return window.planner.call(method, args || {}).catch(function (e) {
-      showError(e && e.message ? e.message : String(e));
-      throw e;
-    });
-  }
-
-  // The end of a click's promise chain: call() has already shown the message.
-  function shown() {}
-
-  function refresh() {
-    return window.planner.call('state', {}).then(render, function (e) { showError(e.message); });
-  }
+  var call = kit.caller(showError);
+  var refresh = kit.refresher(function (s) { return render(s); }, showError);
 
   function refreshModels() {
     return window.planner.call('models.list', {}).then(function (models) {
@@ -66,14 +52,7 @@
     });
   }
 
-  function renderSteps(s) {
-    for (var k = 1; k <= 4; k++) {
-      var b = $('step-' + k);
-      b.disabled = !s.steps_enabled[k - 1];
-      b.className = s.step === k ? 'current' : '';
-      $('page-' + k).hidden = s.step !== k;
-    }
-  }
+  var renderSteps = kit.renderSteps;
 
   function renderMarkers(s) {
     var list = $('markers');
@@ -112,6 +91,13 @@
     setIfIdle('tolerance', p.tolerance);
     setIfIdle('time-budget-s', p.time_budget_s);
     setIfIdle('target-edge-mm', p.target_edge_mm);
+    // A volume another module measured (compare's mirror: the deficit on this side), offered, never imposed.
+    var sv = s.suggested_volume;
+    $('suggested-volume').hidden = !sv;
+    if (sv) {
+      $('suggested-volume-text').textContent = 'Suggested by ' + (sv.from_module || 'another module') + ': ' + fmt(sv.volume_cm3, 2) + ' cm³';
+      $('use-suggested-volume').disabled = s.busy || p.volume_cm3 === sv.volume_cm3;
+    }
     var r = s.region;
     $('region-stats').textContent = r
       ? 'Region: ' + fmt(r.area_cm2) + ' cm², ' + r.interior_vertices + ' free vertices (refined to ' +
@@ -256,6 +242,7 @@
       call('params.set', p).then(function () { return call('simulate.start'); }).then(refresh, shown);
     });
     $('cancel').addEventListener('click', function () { call('simulate.cancel').then(refresh, shown); });
+    $('use-suggested-volume').addEventListener('click', function () { call('volume.use_suggested').then(refresh, shown); });
     $('discard').addEventListener('click', function () { call('discard').then(refresh, shown); });
     $('export').addEventListener('click', function () {
       call('export', { out: $('export-dir').value }).then(function (r) {
