@@ -59,6 +59,12 @@ public:
     std::string add(const std::string& name, const TriMesh& mesh, Json metadata = Json::object()) {
         return addModel(name, mesh, metadata);
     }
+    // The surgeon deleting a model in the host's list.
+    void remove(const std::string& id) {
+        models_.erase(id);
+        names_.erase(id);
+    }
+    std::string name(const std::string& id) const { return names_.at(id); }
     std::size_t modelCount() const { return models_.size(); }
     const sdk::Model& model(const std::string& id) const { return models_.at(id); }
 

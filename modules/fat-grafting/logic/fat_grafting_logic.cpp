@@ -8,6 +8,7 @@
 #include "logic/cli_plan.h"
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
+#include "logic/result_name.h"
 #include "logic/unit_conversion.h"
 #include "logic/volume_limits.h"
 #include "planner/geometry/markups.h"
@@ -280,6 +281,12 @@ void FatGraftingLogic::requireModel() const {
     if (modelId_.empty()) throw UserError("choose a model first (step 1)");
 }
 
+bool FatGraftingLogic::modelInStore(const std::string& id) {
+    for (const auto& m : host_.listModels())
+        if (m.id == id) return true;
+    return false;
+}
+
 void FatGraftingLogic::dropData() {
     if (machine_.state() == State::Ready) machine_.transition(State::Null);
     prepared_.reset();
@@ -506,6 +513,8 @@ Json FatGraftingLogic::startSimulation(const Json& args) {
                             "confirm the region again");
         params_ = next;
     }
+    if (!modelInStore(prepared_->modelId))
+        throw UserError("the model \"" + modelName_ + "\" was deleted: choose a model again (step 1)");
     if (const std::string problem = volumeProblem(*prepared_, params_); !problem.empty()) throw UserError(problem);
     lastError_.clear();
     lastFailure_ = nullptr;
@@ -633,11 +642,23 @@ void FatGraftingLogic::onJobFinished() {  // main thread
                                  {"message", lastError_}});
             }
         } else {
+            if (!modelInStore(prepared_->modelId)) {
+                // The surgeon deleted the model while it ran: a result of a model that is gone
+                // is refused, and the region built on it goes too.
+                lastError_ = "the model \"" + modelName_ + "\" was deleted while the simulation ran: its result was not kept";
+                dropData();
+                modelId_.clear();
+                step_ = 1;
+                postOverlay();
+                host_.postEvent({{"type", "error"}, {"message", lastError_}, {"job", "simulate"}});
+                postState();
+                return;
+            }
             try {
-                char volume[32];
-                std::snprintf(volume, sizeof volume, "%g", std::abs(params_.volumeCm3));
-                // Liposuction: "− 3 cm³", never "+ -3 cm³".
-                const std::string name = modelName_ + (params_.volumeCm3 < 0 ? " − " : " + ") + volume + " cm³";
+                int run = 1;  // the results already derived from this model, plus this one
+                for (const auto& m : host_.listModels())
+                    if (m.metadata.is_object() && m.metadata.value("derived_from", std::string()) == prepared_->modelId) ++run;
+                const std::string name = resultName(modelName_, params_.volumeCm3, run, localClockHHMM());
                 const Json meta = resultMetadata(*prepared_, *o.result, modelMetadata_);
                 const std::string id = host_.addModel(name, o.result->meshDm, meta);
                 result_ = o.result;

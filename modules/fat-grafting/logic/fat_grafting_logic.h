@@ -75,6 +75,7 @@ private:
     // helpers
     void requireIdle(const char* what) const;
     void requireModel() const;
+    bool modelInStore(const std::string& id);  // main thread
     void dropData();  // READY -> NULL, forgets the prepared region and result
     void markersChanged();
     void startJob(Job job, Worker::Job work);
