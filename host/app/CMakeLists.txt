@@ -31,10 +31,13 @@ add_executable(planner
   main_window.cpp
   model_list_widget.cpp
   model_view.cpp
+  draped_outline.cpp
   view_interaction.cpp
   panel_scheme_handler.cpp
   session_io.cpp
-  unit_scale_dialog.cpp)
+  unit_scale_dialog.cpp
+  unsaved_changes.cpp
+  module_parking.cpp)
 set_target_properties(planner PROPERTIES AUTOMOC ON)
 target_link_libraries(planner PRIVATE planner_app_bridge planner_session planner_vtk
   Qt5::Widgets Qt5::WebEngineWidgets

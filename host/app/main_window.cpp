@@ -4,6 +4,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileDialog>
@@ -12,6 +13,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
 #include <QWebChannel>
 #include <QWebEnginePage>
 #include <QWebEngineProfile>
@@ -24,6 +27,7 @@
 #include "session_file.h"
 #include "session_io.h"
 #include "unit_scale_dialog.h"
+#include "unsaved_changes.h"
 
 namespace planner::app {
 
@@ -46,10 +50,12 @@ MainWindow::MainWindow(host::ModelStore& store, ActiveModule& module, PanelBridg
       panel_(new QWebEngineView(panelDock_)),
       channel_(new QWebChannel(this)),
       scheme_(new PanelSchemeHandler(files_, this)) {
-    setWindowTitle(tr("Surgery Planner"));
+    savedModuleState_ = moduleStateNow(module_);
+    setWindowTitle(windowTitleFor(sessionPath_));
     setCentralWidget(view_);
 
-    auto* listDock = new QDockWidget(tr("Models"), this);
+    listDock_ = new QDockWidget(tr("Models"), this);
+    auto* listDock = listDock_;
     listDock->setObjectName("models");
     listDock->setWidget(list_);
     addDockWidget(Qt::LeftDockWidgetArea, listDock);
@@ -87,33 +93,124 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::buildMenus() {
+    // Every action says what it does (a tooltip in the menu, the status bar while hovered).
+    auto tip = [](QAction* action, const QString& text) {
+        action->setToolTip(text);
+        action->setStatusTip(text);
+        return action;
+    };
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Open model…"), this, &MainWindow::openModelDialog, QKeySequence::Open);
-    file->addAction(tr("&Export model…"), this, [this] {
-        const std::string id = list_->currentModelId();
-        if (!id.empty()) exportModelDialog(QString::fromStdString(id));
-    });
+    tip(file->addAction(tr("&Open model…"), this, &MainWindow::openModelDialog, QKeySequence::Open),
+        tr("Open a scan (PLY, STL, OBJ, glTF); you are asked its unit and scale"));
+    tip(file->addAction(tr("&Export model…"), this,
+                        [this] {
+                            const std::string id = list_->currentModelId();
+                            if (!id.empty()) exportModelDialog(QString::fromStdString(id));
+                        }),
+        tr("Write the selected model to a mesh file, in the unit you choose"));
     file->addSeparator();
-    file->addAction(tr("Open &session…"), this, &MainWindow::openSessionDialog);
-    file->addAction(tr("&Save session…"), this, &MainWindow::saveSessionDialog, QKeySequence::Save);
+    tip(file->addAction(tr("Open &session…"), this, &MainWindow::openSessionDialog),
+        tr("Reopen a saved session: its models, the module's markers and results"));
+    tip(file->addAction(tr("&Save session"), this, &MainWindow::saveSession, QKeySequence::Save),
+        tr("Save the models, markers and results to the session's file"));
+    tip(file->addAction(tr("Save session &as…"), this, &MainWindow::saveSessionDialog, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)),
+        tr("Save the session to another file"));
     file->addSeparator();
-    file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+    tip(file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit), tr("Quit (asks first if work is unsaved)"));
+    file->setToolTipsVisible(true);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    tip(edit->addAction(tr("&Undo"), this, [this] { undoInModule(false); }, QKeySequence::Undo),
+        tr("Undo the last marker added, moved or deleted"));
+    tip(edit->addAction(tr("&Redo"), this, [this] { undoInModule(true); }, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)),
+        tr("Redo the marker change undone last"));
+    edit->setToolTipsVisible(true);
 
     modulesMenu_ = menuBar()->addMenu(tr("&Modules"));
     rebuildModulesMenu();
 
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
-    viewMenu->addAction(tr("&Reset camera"), this, [this] { view_->resetCamera(); view_->render(); });
-    viewMenu->addAction(tr("&Single view, no overlays"), this, [this] {
-        // The module may still be waiting for markers: clicks keep placing them.
-        view_->resetViewState(true);
-        statusBar()->showMessage(view_->pickModeActive()
-                                     ? tr("Single view: overlays hidden until the module draws them again; a click on "
-                                          "the model still places a marker")
-                                     : tr("Single view, no overlays"),
-                                 10000);
-    });
-    viewMenu->addAction(panelDock_->toggleViewAction());
+    tip(viewMenu->addAction(tr("&Reset camera"), this, [this] { view_->resetCamera(); view_->render(); }),
+        tr("Back to the front view of the whole model (key r in the view)"));
+    tip(viewMenu->addAction(tr("&Single view, no overlays"), this,
+                            [this] {
+                                // The module may still be waiting for markers: clicks keep placing them.
+                                view_->singleView();
+                                statusBar()->showMessage(view_->pickModeActive()
+                                                             ? tr("Single view: overlays hidden until the module draws them "
+                                                                  "again; a click on the model still places a marker")
+                                                             : tr("Single view, no overlays"),
+                                                         10000);
+                            }),
+        tr("One view of the visible models, without markers or colours"));
+    viewMenu->addSeparator();
+    // The views a surgeon expects, also on the toolbar. Azimuth: + turns to the patient's left.
+    QToolBar* bar = addToolBar(tr("Views"));
+    bar->setObjectName("views");
+    struct Direction {
+        QString text, tipText;
+        double azimuth;
+    };
+    for (const Direction& d : {Direction{tr("&Front"), tr("Look at the face from the front"), 0.0},
+                               Direction{tr("¾ &left"), tr("Three-quarter view of the patient's left side"), 45.0},
+                               Direction{tr("Profile l&eft"), tr("The patient's left profile"), 90.0},
+                               Direction{tr("¾ ri&ght"), tr("Three-quarter view of the patient's right side"), -45.0},
+                               Direction{tr("Profile righ&t"), tr("The patient's right profile"), -90.0}}) {
+        const double azimuth = d.azimuth;
+        QAction* action = tip(viewMenu->addAction(d.text, this, [this, azimuth] {
+            view_->viewFrom(azimuth);
+            view_->render();
+        }), d.tipText);
+        bar->addAction(action);
+    }
+    QAction* zoom = tip(viewMenu->addAction(tr("&Zoom to region"), this, [this] {
+        if (view_->focusRegion()) view_->render();
+        else statusBar()->showMessage(tr("No region yet: outline one with markers and confirm it"), 6000);
+    }), tr("Put the camera on the region the module outlined"));
+    bar->addAction(zoom);
+    QAction* snapshot = tip(viewMenu->addAction(tr("Save s&napshot…"), this, &MainWindow::snapshotDialog),
+                            tr("Save what the 3D view shows as a PNG image"));
+    bar->addSeparator();
+    bar->addAction(snapshot);
+    viewMenu->addSeparator();
+    // A closed dock comes back from here (not only from a title bar's context menu).
+    for (auto [dock, text] : {std::pair<QDockWidget*, QString>{listDock_, tr("&Models list")},
+                              std::pair<QDockWidget*, QString>{panelDock_, tr("Module &panel")}}) {
+        QAction* action = tip(viewMenu->addAction(text), tr("Show or hide the %1").arg(QString(text).remove('&').toLower()));
+        action->setCheckable(true);
+        action->setChecked(dock->isVisible());
+        connect(action, &QAction::toggled, dock, [dock](bool on) {
+            dock->setVisible(on);
+            if (on) dock->raise();
+        });
+        connect(dock, &QDockWidget::visibilityChanged, action, [action, dock](bool) {
+            const QSignalBlocker block(action);
+            action->setChecked(!dock->isHidden());
+        });
+    }
+    viewMenu->setToolTipsVisible(true);
+}
+
+void MainWindow::snapshotDialog() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save snapshot"), QString(), tr("PNG images (*.png)"));
+    if (path.isEmpty()) return;
+    if (!path.endsWith(".png", Qt::CaseInsensitive)) path += ".png";
+    if (view_->saveSnapshot(path)) statusBar()->showMessage(tr("Saved the view to %1").arg(path), 6000);
+    else showError(tr("Save snapshot"), tr("Cannot write %1").arg(path));
+}
+
+void MainWindow::undoInModule(bool redo) {
+    // The module's own undo if it has one, else its markers' (fat grafting).
+    const std::string generic = redo ? "redo" : "undo";
+    const std::string markers = redo ? "markers.redo" : "markers.undo";
+    const std::string command = module_.hasCommand(generic) ? generic : module_.hasCommand(markers) ? markers : std::string();
+    if (command.empty()) {
+        statusBar()->showMessage(tr("Nothing to undo here"), 4000);
+        return;
+    }
+    const Json reply = module_.call(command, Json::object());
+    if (!reply.value("ok", false))
+        statusBar()->showMessage(QString::fromStdString(reply.value("error", std::string("nothing to undo"))), 6000);
 }
 
 void MainWindow::rebuildModulesMenu() {
@@ -144,7 +241,9 @@ void MainWindow::rebuildModulesMenu() {
     modulesMenu_->setToolTipsVisible(true);
 }
 
-void MainWindow::activateModule(const std::string& moduleId) {
+void MainWindow::activateModule(const std::string& moduleId) { switchModule(moduleId, true); }
+
+void MainWindow::switchModule(const std::string& moduleId, bool bringBackItsWork) {
     const ModuleChoice* choice = nullptr;
     for (const ModuleChoice& m : modules_)
         if (m.descriptor.id == moduleId || (!m.ok && m.path.find(moduleId) != std::string::npos)) {
@@ -153,10 +252,19 @@ void MainWindow::activateModule(const std::string& moduleId) {
         }
     if (!choice) throw std::runtime_error("no module '" + moduleId + "' in the module search path");
     if (!choice->ok) throw std::runtime_error("the module '" + moduleId + "' was refused: " + choice->message);
+    if (choice->descriptor.id == module_.id()) return;  // already active: keep its work
+    parking_.park(module_);
     view_->resetViewState();
     module_.activate(choice->path);
     rebuildModulesMenu();
     showPanel();
+    if (bringBackItsWork) {
+        const std::string problem = parking_.bringBack(module_);
+        if (!problem.empty())
+            statusBar()->showMessage(tr("The module's earlier work could not be brought back: %1").arg(QString::fromStdString(problem)),
+                                     10000);
+    }
+    scheduleTitleUpdate();
 }
 
 void MainWindow::showPanel() {
@@ -182,12 +290,22 @@ bool MainWindow::waitForPanel(int timeoutMs) {
 void MainWindow::onStoreChange(const std::string& id) {
     list_->syncModel(id);
     view_->syncModel(id);
+    ++storeRevision_;
+    scheduleTitleUpdate();
 }
 
 void MainWindow::onModuleEvent(const Json& event) {
     const std::string type = event.value("type", "");
+    if (type == "view.overlay") list_->markModuleModel(event.value("model_id", Json()).is_string() ? event["model_id"].get<std::string>()
+                                                                                                  : std::string());
     if (type.rfind("view.", 0) == 0) view_->handleViewEvent(event);
-    else if (type == "error") statusBar()->showMessage(QString::fromStdString(event.value("message", "error")), 10000);
+    if (type == "session.restored" && settlingAfterLoad_) {
+        // The reopened session's result is back: that is the state the file holds.
+        settlingAfterLoad_ = false;
+        savedModuleState_ = moduleStateNow(module_);
+    }
+    if (type != "progress") scheduleTitleUpdate();
+    if (type == "error") statusBar()->showMessage(QString::fromStdString(event.value("message", "error")), 10000);
 }
 
 void MainWindow::runViewCommand(const QString& command, const QString& argsJson) {
@@ -248,25 +366,85 @@ void MainWindow::exportModelDialog(const QString& modelId) {
     }
 }
 
-void MainWindow::saveSessionTo(const std::string& path) { session::saveSession(path, captureSession(store_, module_)); }
+void MainWindow::saveSessionTo(const std::string& path) {
+    session::saveSession(path, captureSession(store_, module_));
+    markSaved(QString::fromStdString(path));
+}
 
 void MainWindow::loadSessionFrom(const std::string& path) {
     const session::Session s = session::loadSession(path);  // throws before anything changes
     view_->resetViewState();
-    restoreSession(s, store_, module_, [this](const std::string& id) { activateModule(id); });
+    parking_.clear();  // the other modules' work belonged to the models being replaced
+    restoreSession(s, store_, module_, [this](const std::string& id) { switchModule(id, false); });
     view_->resetCamera();
     view_->render();
+    settlingAfterLoad_ = true;
+    markSaved(QString::fromStdString(path));
 }
 
-void MainWindow::saveSessionDialog() {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save session"), QString(), tr("Planner sessions (*.planner)"));
-    if (path.isEmpty()) return;
+void MainWindow::markSaved(const QString& path) {
+    sessionPath_ = path;
+    savedStoreRevision_ = storeRevision_;
+    savedModuleState_ = moduleStateNow(module_);
+    updateTitle();
+}
+
+bool MainWindow::hasUnsavedChanges() {
+    return storeRevision_ != savedStoreRevision_ || moduleStateNow(module_) != savedModuleState_;
+}
+
+void MainWindow::scheduleTitleUpdate() {
+    if (titleUpdatePending_) return;
+    titleUpdatePending_ = true;
+    // Once per burst of events: asking the module its state on each would be wasted.
+    QTimer::singleShot(0, this, [this] {
+        titleUpdatePending_ = false;
+        updateTitle();
+    });
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(windowTitleFor(sessionPath_));
+    setWindowModified(hasUnsavedChanges());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!hasUnsavedChanges()) return event->accept();
+    switch (askToSaveChanges(this, sessionPath_)) {
+    case UnsavedChoice::Save:
+        if (saveSession()) event->accept();
+        else event->ignore();
+        return;
+    case UnsavedChoice::Discard:
+        return event->accept();
+    case UnsavedChoice::Cancel:
+        return event->ignore();
+    }
+}
+
+bool MainWindow::saveSession() {
+    if (sessionPath_.isEmpty()) return saveSessionDialog();
+    try {
+        saveSessionTo(sessionPath_.toStdString());
+        statusBar()->showMessage(tr("Saved %1").arg(sessionPath_), 6000);
+        return true;
+    } catch (const std::exception& e) {
+        showError(tr("Save session"), QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool MainWindow::saveSessionDialog() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save session"), sessionPath_, tr("Planner sessions (*.planner)"));
+    if (path.isEmpty()) return false;
     if (!path.endsWith(".planner")) path += ".planner";
     try {
         saveSessionTo(path.toStdString());
         statusBar()->showMessage(tr("Saved %1").arg(path), 6000);
+        return true;
     } catch (const std::exception& e) {
         showError(tr("Save session"), QString::fromStdString(e.what()));
+        return false;
     }
 }
 

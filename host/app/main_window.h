@@ -8,11 +8,13 @@
 #include <QMainWindow>
 
 #include "active_module.h"
+#include "module_parking.h"
 #include "panel_bridge.h"
 #include "panel_files.h"
 #include "planner/host/model_store.h"
 #include "planner/units.h"
 
+class QCloseEvent;
 class QDockWidget;
 class QLabel;
 class QMenu;
@@ -42,16 +44,28 @@ public:
     bool waitForPanel(int timeoutMs);
     ModelView* view() { return view_; }
 
+protected:
+    void closeEvent(QCloseEvent* event) override;  // unsaved work: Save / Discard / Cancel
+
 private:
+    void switchModule(const std::string& moduleId, bool bringBackItsWork);
+    // Unsaved changes: the store's revision or the module's state differ from the last save.
+    bool hasUnsavedChanges();
+    void scheduleTitleUpdate();
+    void updateTitle();
+    void markSaved(const QString& path);
+    bool saveSession();  // to the session's file, or asks one; false if not saved
     void buildMenus();
     void rebuildModulesMenu();
+    void undoInModule(bool redo);
+    void snapshotDialog();  // Edit > Undo / Redo: the module's last marker change
     void onStoreChange(const std::string& id);
     void onModuleEvent(const Json& event);
     void runViewCommand(const QString& command, const QString& argsJson);
     void showPanel();
     void openModelDialog();
     void exportModelDialog(const QString& modelId);
-    void saveSessionDialog();
+    bool saveSessionDialog();
     void openSessionDialog();
     void showError(const QString& title, const QString& message);
 
@@ -67,9 +81,16 @@ private:
     QWebChannel* channel_;
     PanelSchemeHandler* scheme_;
     QMenu* modulesMenu_ = nullptr;
+    QDockWidget* listDock_ = nullptr;
     int storeToken_ = 0;
     int moduleToken_ = 0;
     bool panelLoaded_ = false;
+    ModuleParking parking_;
+    QString sessionPath_;
+    long storeRevision_ = 0, savedStoreRevision_ = 0;
+    Json savedModuleState_;
+    bool titleUpdatePending_ = false;
+    bool settlingAfterLoad_ = false;  // a reopened session's module is still restoring its result
 };
 
 }  // namespace planner::app

@@ -3,7 +3,9 @@
 #include <QColorDialog>
 #include <QHeaderView>
 #include <QInputDialog>
+#include <QKeyEvent>
 #include <QMenu>
+#include <QMessageBox>
 #include <QPixmap>
 
 namespace planner::app {
@@ -26,6 +28,11 @@ ModelListWidget::ModelListWidget(host::ModelStore& store, QWidget* parent) : QTr
     header()->setStretchLastSection(false);
     header()->setSectionResizeMode(0, QHeaderView::Stretch);
     setRootIsDecorated(false);
+    // Long result names keep their end ("… run 2 · 14:05"), which tells runs apart; the
+    // tooltip has the whole name.
+    setTextElideMode(Qt::ElideMiddle);
+    setToolTip(tr("The models: the check box shows or hides one, double-click renames, right-click for colour, "
+                  "opacity, export and delete (Delete key)"));
     setContextMenuPolicy(Qt::CustomContextMenu);
     setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     connect(this, &QTreeWidget::itemChanged, this, &ModelListWidget::onItemChanged);
@@ -57,13 +64,44 @@ void ModelListWidget::syncModel(const std::string& id) {
             item->setFlags(item->flags() | Qt::ItemIsEditable | Qt::ItemIsUserCheckable);
         }
         item->setText(0, QString::fromStdString(model->name));
-        item->setToolTip(0, QString::fromStdString(model->id + ": " + std::to_string(model->mesh.V.rows()) +
-                                                   " vertices, " + std::to_string(model->mesh.F.rows()) + " triangles"));
+        const bool chosen = id == moduleModel_;
+        QFont font = item->font(0);
+        font.setBold(chosen);
+        item->setFont(0, font);
+        item->setToolTip(0, QString::fromStdString(model->name + "\n" + model->id + ": " + std::to_string(model->mesh.V.rows()) +
+                                                   " vertices, " + std::to_string(model->mesh.F.rows()) + " triangles") +
+                                (chosen ? tr("\nThe module works on this model") : QString()));
         item->setCheckState(0, model->visible ? Qt::Checked : Qt::Unchecked);
         item->setIcon(0, swatch(model->color));
         item->setText(1, QString::number(model->opacity, 'f', 2));
     }
     syncing_ = false;
+}
+
+void ModelListWidget::markModuleModel(const std::string& id) {
+    if (id == moduleModel_) return;
+    const std::string before = moduleModel_;
+    moduleModel_ = id;
+    if (!before.empty()) syncModel(before);
+    if (!id.empty()) syncModel(id);
+}
+
+void ModelListWidget::confirmAndDelete(const std::string& id) {
+    const host::StoredModel* model = store_.find(id);
+    if (!model) return;
+    QString text = tr("Delete “%1”?").arg(QString::fromStdString(model->name));
+    if (id == moduleModel_) text += tr("\nThe module works on this model: its markers and region go with it.");
+    const auto answer = QMessageBox::question(this, tr("Delete model"), text, QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+    if (answer == QMessageBox::Yes && store_.find(id)) store_.remove(id);
+}
+
+void ModelListWidget::keyPressEvent(QKeyEvent* event) {
+    if (event->key() == Qt::Key_Delete && state() != QAbstractItemView::EditingState) {
+        const std::string id = currentModelId();
+        if (!id.empty()) confirmAndDelete(id);
+        return;
+    }
+    QTreeWidget::keyPressEvent(event);
 }
 
 void ModelListWidget::onItemChanged(QTreeWidgetItem* item, int column) {
@@ -89,7 +127,7 @@ void ModelListWidget::showMenu(const QPoint& at) {
     QAction* rename = menu.addAction(tr("Rename"));
     QAction* exportModel = menu.addAction(tr("Export…"));
     menu.addSeparator();
-    QAction* remove = menu.addAction(tr("Delete"));
+    QAction* remove = menu.addAction(tr("&Delete…"));
     QAction* chosen = menu.exec(viewport()->mapToGlobal(at));
     host::StoredModel* model = store_.findMutable(id);
     if (!chosen || !model) return;
@@ -112,7 +150,7 @@ void ModelListWidget::showMenu(const QPoint& at) {
     } else if (chosen == exportModel) {
         emit exportRequested(QString::fromStdString(id));
     } else if (chosen == remove) {
-        store_.remove(id);
+        confirmAndDelete(id);
     }
 }
 

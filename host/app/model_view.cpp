@@ -28,8 +28,11 @@
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkTubeFilter.h>
+#include <vtkStaticCellLocator.h>
 
+#include <QImage>
+
+#include "draped_outline.h"
 #include "panel_bridge.h"
 #include "planner/vtk/poly_data.h"
 #include "view_interaction.h"
@@ -81,7 +84,11 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
       scalarBar_(vtkSmartPointer<vtkScalarBarActor>::New()),
       scaleBarLine_(vtkSmartPointer<vtkPolyData>::New()),
       scaleBar_(vtkSmartPointer<vtkActor2D>::New()),
-      scaleBarText_(vtkSmartPointer<vtkTextActor>::New()) {
+      scaleBarText_(vtkSmartPointer<vtkTextActor>::New()),
+      markerSphere_(vtkSmartPointer<vtkSphereSource>::New()) {
+    markerSphere_->SetRadius(0.02);
+    markerSphere_->SetThetaResolution(16);
+    markerSphere_->SetPhiResolution(12);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(widget_);
@@ -117,19 +124,15 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
     scaleBarText_->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
     auto beforeRender = vtkSmartPointer<vtkCallbackCommand>::New();
     beforeRender->SetClientData(this);
-    beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ModelView*>(self)->updateScaleBar(); });
+    beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+        static_cast<ModelView*>(self)->updateScaleBar();
+        static_cast<ModelView*>(self)->updateMarkerSize();
+    });
     window_->AddObserver(vtkCommand::StartEvent, beforeRender);
     rebuildScene();
 }
 
 ModelView::~ModelView() = default;
-
-double ModelView::modelSize(const std::string& id) const {
-    const auto it = actors_.find(id);
-    if (it == actors_.end() || !it->second.poly) return 1.0;
-    const double d = it->second.poly->GetLength();
-    return d > 0 ? d : 1.0;
-}
 
 void ModelView::syncModel(const std::string& id) {
     const host::StoredModel* model = store_.find(id);
@@ -152,6 +155,7 @@ void ModelView::syncModel(const std::string& id) {
 void ModelView::rebuildModel(const std::string& id) {
     const host::StoredModel* model = store_.find(id);
     ModelActors& a = actors_[id];
+    a.locator = nullptr;
     try {
         a.poly = vtk::toPolyData(model->mesh);
     } catch (const std::exception& e) {
@@ -227,46 +231,73 @@ void ModelView::rebuildModel(const std::string& id) {
 void ModelView::rebuildOverlay(const std::string& id) {
     auto a = actors_.find(id);
     if (a == actors_.end()) return;
-    a->second.overlay.clear();
+    ModelActors& actors = a->second;
+    actors.overlay.clear();
+    actors.labels.clear();
+    actors.region = nullptr;
     const auto it = overlays_.find(id);
     if (it == overlays_.end()) return;
-    const Overlay& o = it->second;
-    const double size = modelSize(id);
+    Overlay& o = it->second;
+    o.draped.clear();
     const host::StoredModel* model = store_.find(id);
 
     if (!o.triangles.empty() && model) {
         static const double regionColour[3] = {0.95, 0.8, 0.2};
         auto region = vtk::trianglesSubset(model->mesh, o.triangles);
-        auto actor = actorFor(region, regionColour);
-        actor->GetProperty()->SetOpacity(0.75);
+        actors.region = actorFor(region, regionColour);
+        actors.region->GetProperty()->SetOpacity(0.6);
         // Drawn just in front of the surface it lies on.
-        actor->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
-        actor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2);
-        a->second.overlay.push_back(actor);
+        actors.region->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
+        actors.region->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2);
     }
-    if (o.polyline.size() >= 2) {
+    if (o.polyline.size() >= 2 && actors.poly) {
+        // On the skin, not straight through it: sampled every 1 mm, each sample on the surface,
+        // lifted 0.4 mm along its normal; a line a few pixels wide whatever the zoom.
         static const double outlineColour[3] = {0.1, 0.9, 0.3};
-        auto tube = vtkSmartPointer<vtkTubeFilter>::New();
-        tube->SetInputData(vtk::closedPolylinePolyData(o.polyline));
-        tube->SetRadius(0.0025 * size);
-        tube->SetNumberOfSides(8);
-        tube->Update();
-        vtkSmartPointer<vtkPolyData> tubes = tube->GetOutput();
-        a->second.overlay.push_back(actorFor(tubes, outlineColour));
+        if (!actors.locator) {
+            actors.locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+            actors.locator->SetDataSet(actors.poly);
+            actors.locator->BuildLocator();
+        }
+        o.draped = drapeClosedPolyline(actors.poly, actors.locator, o.polyline, 0.01, 0.004);
+        auto actor = actorFor(vtk::closedPolylinePolyData(o.draped), outlineColour);
+        actor->GetProperty()->SetLineWidth(3);
+        actor->GetProperty()->RenderLinesAsTubesOn();
+        actor->GetProperty()->LightingOff();
+        actors.overlay.push_back(actor);
     }
     if (!o.points.empty()) {
         static const double markerColour[3] = {0.15, 0.45, 1.0};
-        auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-        sphere->SetRadius(0.012 * size);
-        sphere->SetThetaResolution(16);
-        sphere->SetPhiResolution(12);
         auto glyphs = vtkSmartPointer<vtkGlyph3D>::New();
         glyphs->SetInputData(vtk::pointsPolyData(o.points));
-        glyphs->SetSourceConnection(sphere->GetOutputPort());
+        glyphs->SetSourceConnection(markerSphere_->GetOutputPort());  // its radius follows the zoom
         glyphs->ScalingOff();
-        glyphs->Update();
-        vtkSmartPointer<vtkPolyData> balls = glyphs->GetOutput();
-        a->second.overlay.push_back(actorFor(balls, markerColour));
+        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+        mapper->SetInputConnection(glyphs->GetOutputPort());
+        mapper->ScalarVisibilityOff();
+        auto balls = vtkSmartPointer<vtkActor>::New();
+        balls->SetMapper(mapper);
+        balls->GetProperty()->SetColor(markerColour[0], markerColour[1], markerColour[2]);
+        balls->PickableOff();
+        actors.overlay.push_back(balls);
+        // Their numbers, beside each marker, drawn over the scene: in 3D they sink into the skin
+        // where it turns away from the camera.
+        for (size_t i = 0; i < o.points.size(); ++i) {
+            auto anchor = vtkSmartPointer<vtkCoordinate>::New();
+            anchor->SetCoordinateSystemToWorld();
+            anchor->SetValue(o.points[i].x(), o.points[i].y(), o.points[i].z());
+            auto label = vtkSmartPointer<vtkTextActor>::New();
+            label->SetInput(std::to_string(i + 1).c_str());
+            label->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+            label->GetPositionCoordinate()->SetReferenceCoordinate(anchor);
+            label->GetPositionCoordinate()->SetValue(7, 4);  // pixels right and up of the marker
+            label->GetTextProperty()->SetFontSize(16);
+            label->GetTextProperty()->BoldOn();
+            label->GetTextProperty()->SetColor(1.0, 1.0, 0.85);
+            label->GetTextProperty()->ShadowOn();
+            label->PickableOff();
+            actors.labels.push_back(label);
+        }
     }
 }
 
@@ -307,7 +338,10 @@ void ModelView::rebuildScene() {
         a->second.surface->SetPickable(r != nullptr);
         if (!r) continue;
         r->AddActor(a->second.surface);
+        // A comparison shows the skin before and after: the region's fill would hide the "before".
+        if (a->second.region && !compare_) r->AddActor(a->second.region);
         for (auto& o : a->second.overlay) r->AddActor(o);
+        for (auto& l : a->second.labels) r->AddViewProp(l);
         if (scalars_.count(id)) scalarModel = id;
     }
     if (!scalarModel.empty())
@@ -327,10 +361,13 @@ void ModelView::rebuildScene() {
     }
 }
 
-void ModelView::resetCamera() {
+void ModelView::resetCamera() { viewFrom(0.0); }
+
+void ModelView::viewFrom(double azimuthDeg) {
     if (renderers_.empty()) return;
-    // Face the model: the scans look along +z with +y up.
-    camera_->SetPosition(0, 0, 1);
+    // Face the model: the scans look along +z with +y up; turned about +y.
+    const double turn = azimuthDeg * M_PI / 180.0;
+    camera_->SetPosition(std::sin(turn), 0, std::cos(turn));
     camera_->SetFocalPoint(0, 0, 0);
     camera_->SetViewUp(0, 1, 0);
     double bounds[6];
@@ -354,6 +391,105 @@ void ModelView::resetCamera() {
     for (auto& r : renderers_) r->ResetCameraClippingRange();
 }
 
+bool ModelView::focusRegion() {
+    for (const auto& [id, o] : overlays_) {
+        const host::StoredModel* model = store_.find(id);
+        if (o.triangles.empty() || !model || !rendererOf(id)) continue;
+        const auto& V = model->mesh.V;
+        const auto& F = model->mesh.F;
+        Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300), normal = Vec3::Zero();
+        for (int t : o.triangles) {
+            if (t < 0 || t >= F.rows()) continue;
+            const Vec3 p0 = V.row(F(t, 0)), p1 = V.row(F(t, 1)), p2 = V.row(F(t, 2));
+            normal += (p1 - p0).cross(p2 - p0);  // area-weighted
+            for (const Vec3& p : {p0, p1, p2}) {
+                lo = lo.cwiseMin(p);
+                hi = hi.cwiseMax(p);
+            }
+        }
+        if (!(hi.x() >= lo.x())) continue;
+        const Vec3 centre = (lo + hi) / 2;
+        // The region and a margin around it: the surgeon sees the cheek, not the whole bust.
+        const Vec3 half = (hi - lo) / 2 * 1.3;
+        Vec3 look = normal.norm() > 0 ? Vec3(normal.normalized()) : Vec3(0, 0, 1);
+        Vec3 up(0, 1, 0);
+        up -= look * up.dot(look);
+        if (up.norm() < 1e-6) up = Vec3(0, 0, -1);
+        camera_->SetFocalPoint(centre.x(), centre.y(), centre.z());
+        camera_->SetPosition(centre.x() + look.x(), centre.y() + look.y(), centre.z() + look.z());
+        camera_->SetViewUp(up.x(), up.y(), up.z());
+        const double bounds[6] = {centre.x() - half.x(), centre.x() + half.x(), centre.y() - half.y(),
+                                  centre.y() + half.y(), centre.z() - half.z(), centre.z() + half.z()};
+        renderers_.front()->ResetCamera(bounds);
+        if (compare_ && renderers_.size() > 1) camera_->Zoom(1.25);  // as resetCamera: tall viewports
+        for (auto& r : renderers_) r->ResetCameraClippingRange();
+        return true;
+    }
+    return false;
+}
+
+double ModelView::visibleHeightDm() const {
+    return camera_->GetParallelProjection() ? 2.0 * camera_->GetParallelScale()
+                                            : 2.0 * camera_->GetDistance() * std::tan(camera_->GetViewAngle() * M_PI / 360.0);
+}
+
+double ModelView::markerRadiusDm() const { return markerSphere_->GetRadius(); }
+
+Vec3 ModelView::focalPoint() const {
+    double f[3];
+    camera_->GetFocalPoint(f);
+    return Vec3(f[0], f[1], f[2]);
+}
+
+QPoint ModelView::widgetPositionOf(const Vec3& world) const {
+    vtkRenderer* r = renderers_.front();
+    r->SetWorldPoint(world.x(), world.y(), world.z(), 1.0);
+    r->WorldToDisplay();
+    double d[3];
+    r->GetDisplayPoint(d);
+    // Display pixels, origin bottom left; Qt's widget pixels, origin top left.
+    const double ratio = widget_->devicePixelRatioF();
+    return QPoint(static_cast<int>(d[0] / ratio), static_cast<int>(widget_->height() - d[1] / ratio));
+}
+
+std::vector<std::string> ModelView::drawnModelIds() const {
+    std::vector<std::string> out;
+    for (const auto& r : renderers_)
+        for (const std::string& id : store_.ids()) {
+            const auto a = actors_.find(id);
+            if (a != actors_.end() && r->HasViewProp(a->second.surface)) out.push_back(id);
+        }
+    return out;
+}
+
+std::vector<Vec3> ModelView::drawnOutline(const std::string& id) const {
+    const auto it = overlays_.find(id);
+    return it == overlays_.end() ? std::vector<Vec3>() : it->second.draped;
+}
+
+bool ModelView::regionFillDrawn(const std::string& id) const {
+    const auto a = actors_.find(id);
+    if (a == actors_.end() || !a->second.region) return false;
+    for (const auto& r : renderers_)
+        if (r->HasViewProp(a->second.region)) return true;
+    return false;
+}
+
+void ModelView::updateMarkerSize() {
+    // About 0.6 % of the visible height (~5 pixels in an 800-pixel view), between 0.5 and 4 mm:
+    // small enough not to hide the cheek, big enough to grab.
+    const double h = visibleHeightDm();
+    if (!(h > 0) || !std::isfinite(h)) return;
+    const double radius = std::clamp(0.006 * h, 0.005, 0.04);
+    if (std::abs(radius - markerSphere_->GetRadius()) > 0.01 * radius) markerSphere_->SetRadius(radius);
+}
+
+bool ModelView::saveSnapshot(const QString& path) {
+    render();
+    const QImage image = widget_->grabFramebuffer();
+    return !image.isNull() && image.save(path, "PNG");
+}
+
 void ModelView::updateScaleBar() {
     if (renderers_.empty()) return;
     vtkRenderer* r = renderers_.front();
@@ -362,10 +498,7 @@ void ModelView::updateScaleBar() {
     scaleBar_->SetVisibility(any);
     scaleBarText_->SetVisibility(any);
     if (!any || size[1] <= 0) return;
-    // Visible height at the focal point, in dm (the store's unit).
-    const double heightDm = camera_->GetParallelProjection()
-                                ? 2.0 * camera_->GetParallelScale()
-                                : 2.0 * camera_->GetDistance() * std::tan(camera_->GetViewAngle() * M_PI / 360.0);
+    const double heightDm = visibleHeightDm();  // the store's unit
     const double mmPerPixel = heightDm * 100.0 / size[1];
     if (!(mmPerPixel > 0) || !std::isfinite(mmPerPixel)) return;
     // The longest 1, 2 or 5 x 10^k mm that fits in ~120 pixels.
@@ -402,6 +535,20 @@ void ModelView::resetViewState(bool keepPickMode) {
     shownIds_.clear();
     compare_ = false;
     if (!keepPickMode) pickCommand_.clear();
+    for (const std::string& id : store_.ids()) rebuildModel(id);
+    rebuildScene();
+    render();
+}
+
+void ModelView::singleView() {
+    std::string keep;
+    if (pickModeActive() && store_.find(pickModel_)) keep = pickModel_;
+    else if (!shownIds_.empty()) keep = shownIds_.back();
+    overlays_.clear();
+    scalars_.clear();
+    shownIds_.clear();
+    if (!keep.empty()) shownIds_.push_back(keep);
+    compare_ = false;
     for (const std::string& id : store_.ids()) rebuildModel(id);
     rebuildScene();
     render();
@@ -476,6 +623,7 @@ void ModelView::handleViewEvent(const Json& event) {
         for (const auto& [id, s] : scalars_) if (store_.find(id)) rebuildModel(id);
         rebuildScene();
         resetCamera();
+        focusRegion();  // a result: the region, not the whole bust
         render();
     }
 }
@@ -541,8 +689,13 @@ void ModelView::onDrag(int x, int y) {
     if (!hit) return;
     dragPosition_ = hit->position;
     dragTriangle_ = hit->triangle;
-    auto& points = overlays_[pickModel_].points;
-    if (static_cast<size_t>(dragIndex_) < points.size()) points[static_cast<size_t>(dragIndex_)] = hit->position;
+    Overlay& overlay = overlays_[pickModel_];
+    const size_t index = static_cast<size_t>(dragIndex_);
+    // The outline runs through the markers (the module sends them as its polyline): it moves too.
+    const bool outlineIsMarkers = overlay.polyline.size() == overlay.points.size() && index < overlay.polyline.size() &&
+                                  overlay.polyline[index] == overlay.points[index];
+    if (index < overlay.points.size()) overlay.points[index] = hit->position;
+    if (outlineIsMarkers) overlay.polyline[index] = hit->position;
     rebuildOverlay(pickModel_);
     rebuildScene();
     render();

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <QPoint>
 #include <QWidget>
 #include <vtkSmartPointer.h>
 
@@ -19,6 +20,9 @@ class vtkActor2D;
 class vtkCamera;
 class vtkGenericOpenGLRenderWindow;
 class vtkPolyData;
+class vtkProp;
+class vtkSphereSource;
+class vtkStaticCellLocator;
 class vtkRenderer;
 class vtkScalarBarActor;
 class vtkTextActor;
@@ -33,13 +37,33 @@ public:
 
     // After the store added, changed or removed `id`.
     void syncModel(const std::string& id);
-    void resetCamera();
+    void resetCamera();  // the front view of every shown model
+    // From the front turned `azimuthDeg` about the vertical (+90: from the model's left, +x),
+    // framing every shown model.
+    void viewFrom(double azimuthDeg);
+    // The camera on the module's region (looking along its mean normal), if one is drawn.
+    bool focusRegion();
     void render();
+    // What the view shows now, as a PNG file; false if it cannot be written.
+    bool saveSnapshot(const QString& path);
+    // The marker spheres' radius now (dm): a fixed fraction of the visible height.
+    double markerRadiusDm() const;
+    double visibleHeightDm() const;  // at the camera's focal point
+    Vec3 focalPoint() const;
+    QPoint widgetPositionOf(const Vec3& world) const;  // in the first viewport, Qt's pixels
+    // What is drawn now (for the tests): the models in the viewports, in order, and a model's
+    // outline as drawn (on its surface); whether its region fill is drawn.
+    std::vector<std::string> drawnModelIds() const;
+    std::vector<Vec3> drawnOutline(const std::string& id) const;
+    bool regionFillDrawn(const std::string& id) const;
     // A view.pick / view.overlay / view.show event; other events are ignored.
     void handleViewEvent(const Json& event);
     // Back to one viewport with every visible model, no overlays; no pick mode unless
     // `keepPickMode` (the menu's "Single view": the module still waits for markers).
     void resetViewState(bool keepPickMode = false);
+    // The menu's "Single view, no overlays": one viewport, and of a comparison only one model
+    // (the one picked on, else the last shown: the result), never two drawn over each other.
+    void singleView();
     bool pickModeActive() const { return !pickCommand_.empty(); }
 
 signals:
@@ -52,6 +76,7 @@ private:
         std::vector<Vec3> points;
         std::vector<Vec3> polyline;
         std::vector<int> triangles;
+        std::vector<Vec3> draped;  // the polyline as drawn, on the surface
     };
     struct Scalars {
         std::string name;
@@ -66,14 +91,17 @@ private:
     struct ModelActors {
         vtkSmartPointer<vtkPolyData> poly;
         vtkSmartPointer<vtkActor> surface;
-        std::vector<vtkSmartPointer<vtkActor>> overlay;
+        vtkSmartPointer<vtkActor> region;  // the module's highlighted triangles (not in a comparison)
+        std::vector<vtkSmartPointer<vtkActor>> overlay;  // outline, markers
+        std::vector<vtkSmartPointer<vtkProp>> labels;   // the markers' numbers
+        vtkSmartPointer<vtkStaticCellLocator> locator;  // built on first need: draping the outline
     };
 
     void rebuildModel(const std::string& id);
     void updateScaleBar();  // before every render: its length in mm at the camera's focal point
+    void updateMarkerSize();  // before every render: the spheres a few pixels across
     void rebuildOverlay(const std::string& id);
     void rebuildScene();
-    double modelSize(const std::string& id) const;
     vtkRenderer* rendererOf(const std::string& id) const;
     int markerNear(const std::string& id, int x, int y) const;
 
@@ -92,6 +120,7 @@ private:
     vtkSmartPointer<vtkPolyData> scaleBarLine_;
     vtkSmartPointer<vtkActor2D> scaleBar_;
     vtkSmartPointer<vtkTextActor> scaleBarText_;
+    vtkSmartPointer<vtkSphereSource> markerSphere_;  // shared by every marker glyph
     std::map<std::string, ModelActors> actors_;
     std::map<std::string, Overlay> overlays_;
     std::map<std::string, Scalars> scalars_;

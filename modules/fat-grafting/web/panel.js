@@ -56,11 +56,15 @@
       models.forEach(function (m) {
         var li = document.createElement('li');
         var b = document.createElement('button');
-        b.textContent = m.name + ' (' + m.vertex_count + ' vertices)';
+        var chosen = !!(current && current.model && current.model.id === m.id);
+        // The whole name (it wraps, never cut), the chosen one marked.
+        b.textContent = (chosen ? '✓ ' : '') + m.name + ' (' + m.vertex_count + ' vertices)';
+        b.title = m.name + ': ' + m.vertex_count + ' vertices' + (chosen ? ' (chosen)' : ' (click to choose it)');
         b.id = 'model-' + m.id;
+        if (chosen) b.setAttribute('aria-current', 'true');
         b.addEventListener('click', function () { call('select_model', { model_id: m.id }).then(refresh, shown); });
         li.appendChild(b);
-        if (current && current.model && current.model.id === m.id) li.className = 'selected';
+        if (chosen) li.className = 'selected';
         list.appendChild(li);
       });
     });
@@ -243,6 +247,18 @@
         $('markers-status').textContent = 'Saved ' + r.markers.length + ' markers to ' + file + ' (mm)';
         return refresh();
       }, shown);
+    });
+    // Ctrl+Z / Ctrl+Shift+Z (Ctrl+Y) undo and redo marker changes while the panel has the
+    // keyboard, except in a text field, where they edit the text.
+    document.addEventListener('keydown', function (e) {
+      if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+      var tag = document.activeElement && document.activeElement.tagName;
+      if (tag === 'INPUT' || tag === 'TEXTAREA' || tag === 'SELECT') return;
+      var key = e.key.toLowerCase();
+      var redo = key === 'y' || (key === 'z' && e.shiftKey);
+      if (key !== 'z' && key !== 'y') return;
+      e.preventDefault();
+      call(redo ? 'markers.redo' : 'markers.undo').then(refresh, shown);
     });
     // A click on the banner dismisses it.
     $('error').addEventListener('click', function () { showError(''); });

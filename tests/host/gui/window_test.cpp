@@ -13,17 +13,14 @@
 
 #include "session_file.h"
 #include "test_paths.h"
+#include "window_steps.h"
 #include "xdo_window.h"
 
 using namespace planner;
 
 namespace {
 
-std::filesystem::path outDir() {
-    auto dir = std::filesystem::temp_directory_path() / ("planner-window-test-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return dir;
-}
+std::filesystem::path outDir() { return test::windowTestDir(); }
 
 // A cube `side` units across, in a PLY that names no unit (as the shared head scan).
 std::string cubeWithoutUnit(double side) {
@@ -93,18 +90,7 @@ TEST_F(Window, UnitDialogAsksTheScaleAndRemembersIt) {
 
 namespace {
 
-// File > Save session (Ctrl+S) in the window, the path typed into Qt's file dialog.
-bool saveSessionByKeys(const std::string& mainWindow, const std::string& path) {
-    test::focus(mainWindow);
-    test::xdo("key --delay 50 ctrl+s");
-    const std::string dialog = test::waitForWindow("^Save session$", 20);
-    if (dialog.empty()) return false;
-    test::focus(dialog);
-    test::xdo("type --delay 20 '" + path + "'");
-    test::xdo("key Return");
-    for (int i = 0; i < 100 && !std::filesystem::exists(path); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    return std::filesystem::exists(path);
-}
+using test::saveSessionByKeys;
 
 size_t markersIn(const std::string& sessionPath) {
     return session::loadSession(sessionPath).moduleState.value("markers", Json::array()).size();
@@ -122,18 +108,12 @@ TEST_F(Window, DragRotatesClickPlacesAndSingleViewKeepsPicking) {
     test::PlannerProcess p(planner, {"--model", test::phantomHead(), "--units", "mm", "--script", script}, outDir() / "config2",
                            (outDir() / "picking.log").string());
     ASSERT_TRUE(p.started());
-    const std::string window = test::waitForWindow("^Surgery Planner$");
+    const std::string window = test::waitForWindow("^Surgery Planner");
     ASSERT_FALSE(window.empty());
     // The script's reply to select_model is printed when it ran; then the event loop delivers
     // the module's view.pick (pick mode on).
     const auto log = (outDir() / "picking.log").string();
-    bool selected = false;
-    for (int i = 0; i < 300 && !selected; ++i) {
-        std::ifstream in(log);
-        selected = std::string(std::istreambuf_iterator<char>(in), {}).find("\"vertex_count\"") != std::string::npos;
-        if (!selected) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    ASSERT_TRUE(selected) << "the script did not select the model; see " << log;
+    ASSERT_TRUE(test::waitForLog(log, "\"vertex_count\"")) << "the script did not select the model; see " << log;
     std::this_thread::sleep_for(std::chrono::seconds(1));
     // The window is 1280 x 800 at the origin (no window manager): the view spans x 262..893
     // (model list left, panel right), the phantom's face at its centre.

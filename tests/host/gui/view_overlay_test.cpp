@@ -1,0 +1,156 @@
+// The real 3D view's overlays and result camera (issue 14, defects 5 and 8), under xvfb-run:
+// the view is fed the module's view.* events as the window feeds them, and what it draws is
+// checked (the models in its viewports, the outline's points, the camera, the marker size).
+#include <cmath>
+#include <cstdlib>
+
+#include <QApplication>
+#include <QMouseEvent>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+#include <gtest/gtest.h>
+
+#include "model_view.h"
+#include "planner/geometry/bvh.h"
+#include "planner/host/model_store.h"
+#include "planner/host/script_runner.h"
+#include "test_paths.h"
+
+using namespace planner;
+
+namespace {
+
+void pump(int ms) {
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < ms) QApplication::processEvents(QEventLoop::AllEvents, 20);
+}
+
+Json jsonPoint(const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
+
+// The phantom (mm) with a region on its left cheek: the triangles within 2 cm of a point of
+// the left front, and six markers around it (surface vertices).
+struct Scene {
+    host::ModelStore store;
+    std::string id;
+    std::vector<int> triangles;
+    std::vector<Vec3> markers;
+    Vec3 centre;
+
+    Scene() {
+        id = host::loadModelFile(store, test::phantomHead(), "mm", 1.0);
+        const TriMesh& m = store.find(id)->mesh;
+        Eigen::Index best = 0;
+        for (Eigen::Index i = 0; i < m.vertexCount(); ++i)
+            if (m.V(i, 0) + m.V(i, 2) > m.V(best, 0) + m.V(best, 2)) best = i;
+        centre = m.V.row(best);
+        for (Eigen::Index t = 0; t < m.triangleCount(); ++t) {
+            const Vec3 c = (m.V.row(m.F(t, 0)) + m.V.row(m.F(t, 1)) + m.V.row(m.F(t, 2))) / 3.0;
+            if ((c - centre).norm() < 0.2) triangles.push_back(static_cast<int>(t));
+        }
+        const Vec3 side = Vec3(-centre.z(), 0, centre.x()).normalized();
+        for (int k = 0; k < 6; ++k) {
+            const double a = k * M_PI / 3;
+            const Vec3 target = centre + 0.15 * (std::cos(a) * Vec3(0, 1, 0) + std::sin(a) * side);
+            Eigen::Index near = 0;
+            for (Eigen::Index i = 0; i < m.vertexCount(); ++i)
+                if ((m.V.row(i).transpose() - target).norm() < (m.V.row(near).transpose() - target).norm()) near = i;
+            markers.push_back(m.V.row(near));
+        }
+    }
+    Json overlay() const {
+        Json points = Json::array();
+        for (const Vec3& p : markers) points.push_back(jsonPoint(p));
+        return Json{{"type", "view.overlay"}, {"model_id", id}, {"points", points}, {"polyline", points},
+                    {"highlight_triangles", triangles}};
+    }
+    // A "result": the phantom again, as the module adds one.
+    std::string addResult() {
+        return store.add("result", store.find(id)->mesh);
+    }
+};
+
+class View : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
+        view.resize(640, 640);
+        view.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+        token = scene.store.subscribe([this](host::ModelChange, const std::string& id) { view.syncModel(id); });
+        for (const std::string& id : scene.store.ids()) view.syncModel(id);
+    }
+    void TearDown() override { scene.store.unsubscribe(token); }
+    Scene scene;
+    app::ModelView view{scene.store};
+    int token = 0;
+};
+
+}  // namespace
+
+// Defect 8: the result camera frames the region (not the whole bust), the "before" view has no
+// region fill over it, and "Single view" draws one model, not both over each other.
+TEST_F(View, ResultViewFramesTheRegionWithoutFillAndSingleViewDrawsOneModel) {
+    view.handleViewEvent(scene.overlay());
+    view.resetCamera();
+    view.render();
+    const double wholeHeight = view.visibleHeightDm();
+    EXPECT_TRUE(view.regionFillDrawn(scene.id)) << "step 3: the region is shown filled";
+
+    const std::string result = scene.addResult();
+    view.handleViewEvent({{"type", "view.show"}, {"model_ids", {scene.id, result}}, {"compare", true}});
+    view.render();
+    EXPECT_EQ((std::vector<std::string>{scene.id, result}), view.drawnModelIds());
+    EXPECT_LT(view.visibleHeightDm(), 0.6 * wholeHeight) << "the result view shows the whole model, not the region";
+    EXPECT_LT((view.focalPoint() - scene.centre).norm(), 0.1) << "the camera is not on the region";
+    EXPECT_FALSE(view.regionFillDrawn(scene.id)) << "the region's fill hides the skin of the \"before\" view";
+
+    view.singleView();
+    EXPECT_EQ(std::vector<std::string>{result}, view.drawnModelIds()) << "single view draws both models over each other";
+}
+
+// Defect 5: markers a few pixels across whatever the zoom (not 15 mm), the outline on the skin
+// (every drawn point just above the surface, none under it), and following a dragged marker.
+TEST_F(View, MarkersSizedToTheViewAndTheOutlineOnTheSurface) {
+    view.handleViewEvent(scene.overlay());
+    view.resetCamera();
+    view.render();
+    auto pixels = [this] { return view.markerRadiusDm() / view.visibleHeightDm() * view.height(); };
+    EXPECT_LE(view.markerRadiusDm(), 0.04) << "marker spheres wider than 8 mm";
+    EXPECT_GT(pixels(), 2.0);
+    EXPECT_LT(pixels(), 8.0);
+    ASSERT_TRUE(view.focusRegion());
+    view.render();
+    EXPECT_LT(view.markerRadiusDm(), 0.02) << "zoomed in, the spheres keep their size in mm and hide the cheek";
+    EXPECT_GT(pixels(), 2.0);
+    EXPECT_LT(pixels(), 8.0);
+
+    const geometry::TriangleBvh bvh(scene.store.find(scene.id)->mesh);
+    auto checkOnSurface = [&](const char* when) {
+        const std::vector<Vec3> outline = view.drawnOutline(scene.id);
+        ASSERT_GT(outline.size(), 6 * 5u) << when << ": the outline is not sampled along the surface";
+        double worst = 0;
+        for (const Vec3& p : outline) worst = std::max(worst, std::abs(bvh.closestPoint(p).distance - 0.004));
+        EXPECT_LT(worst, 0.002) << when << ": an outline point is not 0.4 mm above the skin (off by " << worst * 100 << " mm)";
+    };
+    checkOnSurface("drawn");
+
+    // Drag marker 1 (the module's drag command is not needed for the view to follow).
+    view.handleViewEvent({{"type", "view.pick"}, {"command", "markers.add"}, {"drag_command", "markers.move"}, {"model_id", scene.id}});
+    const std::vector<Vec3> before = view.drawnOutline(scene.id);
+    auto* widget = view.findChild<QVTKOpenGLNativeWidget*>();
+    ASSERT_NE(widget, nullptr);
+    const QPoint at = view.widgetPositionOf(scene.markers[0]);
+    QTest::mousePress(widget, Qt::LeftButton, Qt::NoModifier, at);
+    for (int k = 1; k <= 5; ++k) {
+        // QTest::mouseMove carries no button: the event a held left button sends.
+        QMouseEvent move(QEvent::MouseMove, at + QPoint(6 * k, 0), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(widget, &move);
+    }
+    pump(50);
+    const std::vector<Vec3> during = view.drawnOutline(scene.id);
+    QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, at + QPoint(30, 0));
+    ASSERT_FALSE(during.empty());
+    EXPECT_NE(before, during) << "the outline did not follow the dragged marker";
+    checkOnSurface("while dragging");
+}
