@@ -43,9 +43,22 @@ module.exports = async ({ panel, server, check, headScan }) => {
   check(opened.ok, 'host.load_model: ' + JSON.stringify(opened));
   await waitFor((n) => document.querySelectorAll('#models li').length === n, listed + 1, 10000);
   check(await page.isVisible('#model-' + opened.result.id), 'the newly opened model has its button');
+  // Every control says what it does (issue 14, defect 9).
+  const untitled = await page.$$eval('button, input, select', (els) =>
+    els.filter((e) => !e.title && !(e.closest('label') && e.closest('label').title)).map((e) => e.id || e.outerHTML));
+  check(untitled.length === 0, 'controls without a tooltip: ' + untitled.join(', '));
   await page.click(modelButton);
 
   // ---- step 2: markers from the marker file through the panel's own path field and Load.
+  await pageShown(2);
+  // Back on step 1 the chosen model is marked (issue 14, defect 7), with its whole name in the tooltip.
+  await page.click('#step-1');
+  await pageShown(1);
+  await page.waitForSelector(modelButton + '[aria-current="true"]', { timeout: 10000 });
+  check(/^✓ /.test(await text(modelButton)), 'the chosen model is marked: ' + await text(modelButton));
+  check(!(await page.getAttribute('#model-' + opened.result.id, 'aria-current')), 'only the chosen model is marked');
+  check((await page.getAttribute(modelButton, 'title')).indexOf('(chosen)') > 0, 'the tooltip says which is chosen');
+  await page.click('#step-2');
   await pageShown(2);
   check(await page.isDisabled('#confirm-region'), 'Confirm region is disabled without markers');
   await page.fill('#markers-path', markerFile);
@@ -57,6 +70,12 @@ module.exports = async ({ panel, server, check, headScan }) => {
   await page.click('#markers-undo');
   await waitFor(() => document.querySelectorAll('#markers li').length === 0);
   await page.click('#markers-redo');
+  await waitFor((n) => document.querySelectorAll('#markers li').length === n, markerCount);
+  // Ctrl+Z / Ctrl+Shift+Z with the panel's keyboard (not in a text field) undo and redo (defect 9).
+  await page.focus('#markers-undo');
+  await page.keyboard.press('Control+z');
+  await waitFor(() => document.querySelectorAll('#markers li').length === 0);
+  await page.keyboard.press('Control+Shift+z');
   await waitFor((n) => document.querySelectorAll('#markers li').length === n, markerCount);
   check(await errorText() === '', 'no error after loading markers: ' + await errorText());
   // Saving markers says so (issue 14, defect 6).
@@ -196,7 +215,8 @@ module.exports = async ({ panel, server, check, headScan }) => {
   check(!/(Removed|removal|Closed volume (before|after)) ?-/.test(removal), 'no negative volume in the report: ' + removal);
   const models = (await panel.call('models.list', {})).result;
   const lipo = models[models.length - 1].name;
-  check(/ − 2 cm³$/.test(lipo) && !/\+ -/.test(lipo), 'the result model is named as a removal: ' + lipo);
+  // Named as a removal, and told apart from the earlier run (issue 14, defect 7).
+  check(/ − 2 cm³ · run 2 · \d\d:\d\d$/.test(lipo) && !/\+ -/.test(lipo), 'the result model is named as a removal, run 2: ' + lipo);
   check(await errorText() === '', 'no error after the removal: ' + await errorText());
   check((await text('#export-status')).trim() === '', 'no "Written to" under a result never exported: ' +
     await text('#export-status'));
