@@ -27,10 +27,11 @@ ModelListWidget::ModelListWidget(host::ModelStore& store, QWidget* parent) : QTr
     setHeaderLabels({tr("Model"), tr("Opacity")});
     header()->setStretchLastSection(false);
     header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);  // the names get the room
     setRootIsDecorated(false);
-    // Long result names keep their end ("… run 2 · 14:05"), which tells runs apart; the
-    // tooltip has the whole name.
-    setTextElideMode(Qt::ElideMiddle);
+    // Long result names keep their end ("…8 cm³ · run 2 · 14:05"), which tells runs apart;
+    // the tooltip has the whole name.
+    setTextElideMode(Qt::ElideLeft);
     setToolTip(tr("The models: the check box shows or hides one, double-click renames, right-click for colour, "
                   "opacity, export and delete (Delete key)"));
     setContextMenuPolicy(Qt::CustomContextMenu);

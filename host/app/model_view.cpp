@@ -107,7 +107,7 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
     scalarBar_->SetNumberOfLabels(5);
     scalarBar_->SetWidth(0.8);
     scalarBar_->SetHeight(0.13);
-    scalarBar_->SetPosition(0.1, 0.08);
+    scalarBar_->SetPosition(0.1, 0.12);  // above a comparison's model names
     scalarBar_->SetBarRatio(0.35);
     scalarBar_->SetLabelFormat("%.1f");
     scalarBar_->UnconstrainedFontSizeOn();  // readable in a narrow side-by-side viewport
@@ -350,11 +350,19 @@ void ModelView::rebuildScene() {
         for (size_t i = 0; i < shownIds_.size() && i < renderers_.size(); ++i) {
             const host::StoredModel* m = store_.find(shownIds_[i]);
             auto label = vtkSmartPointer<vtkTextActor>::New();
-            label->SetInput(m ? m->name.c_str() : shownIds_[i].c_str());
-            label->GetTextProperty()->SetFontSize(16);
+            // A result's name in lines ("head + 8 cm³", "run 2", "14:05"): a narrow viewport
+            // would cut off what tells the runs apart.
+            std::string text = m ? m->name : shownIds_[i];
+            for (size_t at = text.find(" · "); at != std::string::npos; at = text.find(" · ", at + 1))
+                text.replace(at, std::string(" · ").size(), "\n");
+            label->SetInput(text.c_str());
+            label->GetTextProperty()->SetFontSize(15);
             // Per viewport: display coordinates would put every label in the first one.
             label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-            label->GetPositionCoordinate()->SetValue(0.03, 0.03);
+            // Bottom left, under the colour bar (the scale bar holds the top left).
+            label->GetPositionCoordinate()->SetValue(0.03, 0.02);
+            label->GetTextProperty()->SetVerticalJustificationToBottom();
+            label->GetTextProperty()->ShadowOn();
             renderers_[i]->AddActor2D(label);
             labels_.push_back(label);
         }
@@ -409,8 +417,6 @@ bool ModelView::focusRegion() {
         }
         if (!(hi.x() >= lo.x())) continue;
         const Vec3 centre = (lo + hi) / 2;
-        // The region and a margin around it: the surgeon sees the cheek, not the whole bust.
-        const Vec3 half = (hi - lo) / 2 * 1.3;
         Vec3 look = normal.norm() > 0 ? Vec3(normal.normalized()) : Vec3(0, 0, 1);
         Vec3 up(0, 1, 0);
         up -= look * up.dot(look);
@@ -418,10 +424,15 @@ bool ModelView::focusRegion() {
         camera_->SetFocalPoint(centre.x(), centre.y(), centre.z());
         camera_->SetPosition(centre.x() + look.x(), centre.y() + look.y(), centre.z() + look.z());
         camera_->SetViewUp(up.x(), up.y(), up.z());
-        const double bounds[6] = {centre.x() - half.x(), centre.x() + half.x(), centre.y() - half.y(),
-                                  centre.y() + half.y(), centre.z() - half.z(), centre.z() + half.z()};
-        renderers_.front()->ResetCamera(bounds);
-        if (compare_ && renderers_.size() > 1) camera_->Zoom(1.25);  // as resetCamera: tall viewports
+        // The region and a margin around it, whole in the (first) viewport's width and height:
+        // the surgeon sees the cheek, not the whole bust. (ResetCamera fits the height only, and
+        // side-by-side viewports are tall and narrow.)
+        const double radius = 0.5 * (hi - lo).norm() * 1.15;
+        const int* size = renderers_.front()->GetSize();
+        const double aspect = size[1] > 0 ? double(size[0]) / size[1] : 1.0;
+        const double height = 2.0 * radius * std::max(1.0, 1.0 / std::max(aspect, 1e-3));
+        const double distance = 0.5 * height / std::tan(camera_->GetViewAngle() * M_PI / 360.0);
+        camera_->SetPosition(centre.x() + distance * look.x(), centre.y() + distance * look.y(), centre.z() + distance * look.z());
         for (auto& r : renderers_) r->ResetCameraClippingRange();
         return true;
     }
@@ -476,11 +487,11 @@ bool ModelView::regionFillDrawn(const std::string& id) const {
 }
 
 void ModelView::updateMarkerSize() {
-    // About 0.6 % of the visible height (~5 pixels in an 800-pixel view), between 0.5 and 4 mm:
-    // small enough not to hide the cheek, big enough to grab.
+    // 0.7 % of the visible height (~5 pixels in a 700-pixel view; 3-4 mm on a whole bust, under
+    // 1 mm zoomed on a cheek): small enough not to hide the skin, big enough to see and grab.
     const double h = visibleHeightDm();
     if (!(h > 0) || !std::isfinite(h)) return;
-    const double radius = std::clamp(0.006 * h, 0.005, 0.04);
+    const double radius = std::max(0.007 * h, 0.003);
     if (std::abs(radius - markerSphere_->GetRadius()) > 0.01 * radius) markerSphere_->SetRadius(radius);
 }
 

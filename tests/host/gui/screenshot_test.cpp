@@ -70,15 +70,16 @@ TEST_F(Screenshot, ShowsTheLoadedModelInTheView) {
     // The view is the middle of the window (model list left, no panel without a module).
     const int modelPixels = count(image, 0.25, 0.95, 0.1, 0.9, skin);
     EXPECT_GT(modelPixels, 20000) << "the model is not visible in " << withModel;
-    // The scale bar (issue 14, defect 1): a white bar and its "N mm" top left of the view.
+    // The scale bar (issue 14, defect 1): a white bar and its "N mm" top left of the view (under
+    // the toolbar, whose light grey would count as white).
     auto white = [](QColor c) { return c.red() > 225 && c.green() > 225 && c.blue() > 225; };
-    EXPECT_GT(count(image, 0.21, 0.45, 0.03, 0.09, white), 150) << "no scale bar in " << withModel;
+    EXPECT_GT(count(image, 0.21, 0.45, 0.075, 0.12, white), 150) << "no scale bar in " << withModel;
 
     const auto empty = (outDir() / "empty.png").string();
     ASSERT_EQ(0, runPlanner("--screenshot " + empty));
     EXPECT_LT(count(QImage(QString::fromStdString(empty)), 0.25, 0.95, 0.1, 0.9, skin), 100)
         << "an empty view has model-coloured pixels: the check above proves nothing";
-    EXPECT_LT(count(QImage(QString::fromStdString(empty)), 0.21, 0.45, 0.03, 0.09, white), 20) << "a scale bar without a model";
+    EXPECT_LT(count(QImage(QString::fromStdString(empty)), 0.21, 0.45, 0.075, 0.12, white), 20) << "a scale bar without a model";
 }
 
 TEST_F(Screenshot, ShowsModuleOverlaysScalarsAndPanel) {
@@ -99,7 +100,8 @@ TEST_F(Screenshot, ShowsModuleOverlaysScalarsAndPanel) {
     auto mapGreen = [](QColor c) { return c.green() > 150 && c.red() < 120 && c.blue() < 80; };
     auto header = [](QColor c) { return std::abs(c.red() - 31) < 12 && std::abs(c.green() - 157) < 12 && std::abs(c.blue() - 85) < 12; };
     auto magenta = [](QColor c) { return std::abs(c.red() - 208) < 12 && std::abs(c.green() - 48) < 12 && std::abs(c.blue() - 138) < 12; };
-    EXPECT_GT(count(image, 0.2, 0.72, 0.05, 0.95, blue), 200) << "no markers in " << shot;
+    // Markers a few pixels across (issue 14, defect 5: not 15 mm spheres hiding the cheek).
+    EXPECT_GT(count(image, 0.2, 0.72, 0.05, 0.95, blue), 60) << "no markers in " << shot;
     EXPECT_GT(count(image, 0.2, 0.72, 0.05, 0.95, mapRed), 500) << "no scalar colours in " << shot;
     EXPECT_GT(count(image, 0.2, 0.72, 0.05, 0.95, mapGreen), 500) << "no scalar colours in " << shot;
     EXPECT_GT(count(image, 0.65, 1.0, 0.0, 0.5, header), 5000) << "no panel in " << shot;
@@ -134,7 +136,7 @@ TEST_F(Screenshot, SessionSaveQuitLoadGivesTheSameModelsAndMarkers) {
 
     auto blue = [](QColor c) { return c.blue() > 180 && c.red() < 90 && c.blue() > c.green() + 60; };
     const QImage image(QString::fromStdString(shot));
-    EXPECT_GT(count(image, 0.2, 0.72, 0.05, 0.95, blue), 200) << "the restored markers are not drawn in " << shot;
+    EXPECT_GT(count(image, 0.2, 0.72, 0.05, 0.95, blue), 60) << "the restored markers are not drawn in " << shot;
     EXPECT_GT(count(image, 0.2, 0.72, 0.05, 0.95, skin), 5000) << "the restored model is not drawn in " << shot;
 }
 
@@ -172,7 +174,7 @@ static void checkFatGraftingScreenshot(const std::string& model, const std::stri
     auto mapBlue = [](QColor c) { return c.blue() > 170 && c.red() < 80 && c.blue() > c.green() + 70; };
     auto rainbowBlue = [](QColor c) { return c.blue() > 150 && c.red() < 40 && c.green() < 40; };
     EXPECT_GT(count(image, viewLeft, split, 0.1, 0.8, skin), 8000) << "the model is not visible in " << shot;
-    EXPECT_GT(count(image, viewLeft, split, 0.1, 0.8, marker), 150) << "no markers in " << shot;
+    EXPECT_GT(count(image, viewLeft, split, 0.1, 0.8, marker), 60) << "no markers in " << shot;
     // Skin tone (green well above blue), not the map's pinks (green close to blue).
     auto skinTone = [](QColor c) { return skin(c) && c.green() > c.blue() + 15; };
     EXPECT_LT(count(image, split, viewRight, 0.1, 0.8, skinTone), 2000) << "the result is not coloured in " << shot;

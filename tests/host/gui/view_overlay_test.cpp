@@ -116,7 +116,7 @@ TEST_F(View, MarkersSizedToTheViewAndTheOutlineOnTheSurface) {
     view.resetCamera();
     view.render();
     auto pixels = [this] { return view.markerRadiusDm() / view.visibleHeightDm() * view.height(); };
-    EXPECT_LE(view.markerRadiusDm(), 0.04) << "marker spheres wider than 8 mm";
+    EXPECT_LE(view.markerRadiusDm(), 0.04) << "marker spheres wider than 8 mm on the whole head";
     EXPECT_GT(pixels(), 2.0);
     EXPECT_LT(pixels(), 8.0);
     ASSERT_TRUE(view.focusRegion());
