@@ -76,8 +76,8 @@ if(PLANNER_REQUIRE_ALL_TESTS)
 endif()
 
 # The real window driven by xdotool (dialogs, clicks, drags); skips without a DISPLAY or xdotool.
-add_executable(host_window_tests window_test.cpp window_session_test.cpp)
-target_link_libraries(host_window_tests PRIVATE planner_session planner_test_support GTest::gtest GTest::gtest_main)
+add_executable(host_window_tests window_test.cpp window_session_test.cpp window_edit_test.cpp)
+target_link_libraries(host_window_tests PRIVATE planner_session planner_test_support Qt5::Gui GTest::gtest GTest::gtest_main)
 target_compile_options(host_window_tests PRIVATE ${PLANNER_WARNINGS})
 target_compile_definitions(host_window_tests PRIVATE
   PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"

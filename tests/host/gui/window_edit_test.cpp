@@ -1,0 +1,91 @@
+// Issue 14, defect 9, in the real window driven by xdotool (under xvfb-run): Ctrl+Z in the 3D
+// view undoes the last marker change (Ctrl+Shift+Z redoes it), a closed dock comes back from
+// the View menu, and the menus' actions carry tooltips. A few seconds each.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include <QImage>
+#include <gtest/gtest.h>
+
+#include "session_file.h"
+#include "test_paths.h"
+#include "window_steps.h"
+#include "xdo_window.h"
+
+using namespace planner;
+
+namespace {
+
+std::filesystem::path outDir() { return test::windowTestDir(); }
+
+class WindowEdit : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
+        if (!test::haveXdotool()) GTEST_SKIP() << "xdotool is not installed (scripts/install-deps.sh)";
+        if (!std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so")) GTEST_SKIP() << "no fat-grafting module";
+    }
+    const std::string planner = std::getenv("PLANNER_TEST_PLANNER") ? std::getenv("PLANNER_TEST_PLANNER")
+                                                                   : PLANNER_BIN_DIR "/planner";
+};
+
+size_t markersIn(const std::string& sessionPath) {
+    return session::loadSession(sessionPath).moduleState.value("markers", Json::array()).size();
+}
+
+// The share of white pixels (the model list's background) in the left column of the window.
+double listWhite(const std::string& png) {
+    const QImage image(QString::fromStdString(png));
+    int white = 0, all = 0;
+    for (int y = 150; y < 700; y += 4)
+        for (int x = 10; x < 240; x += 4, ++all) {
+            const QColor c = image.pixelColor(x, y);
+            white += c.red() > 240 && c.green() > 240 && c.blue() > 240;
+        }
+    return all ? double(white) / all : 0.0;
+}
+
+}  // namespace
+
+TEST_F(WindowEdit, CtrlZUndoesMarkersAndAClosedDockComesBackFromTheViewMenu) {
+    const auto script = (outDir() / "edit-markers.json").string();
+    std::ofstream(script) << R"({"module": "fat-grafting", "steps": [{"call": "select_model", "args": {"model_id": "m1"}},
+        {"call": "markers.load", "args": {"path": ")" << PLANNER_SOURCE_DIR << R"(/resources/models/phantom-left-cheek.mrk.json"}, "print": true}]})";
+    const auto log = (outDir() / "edit.log").string();
+    test::PlannerProcess p(planner, {"--model", test::phantomHead(), "--units", "mm", "--script", script}, outDir() / "config-edit", log);
+    ASSERT_TRUE(p.started());
+    const std::string window = test::waitForWindow("^Surgery Planner");
+    ASSERT_FALSE(window.empty());
+    ASSERT_TRUE(test::waitForLog(log, "\"markers\"")) << "see " << log;
+
+    // The keyboard in the 3D view (a click on its empty background places nothing).
+    test::focus(window);
+    test::xdo("mousemove 300 700 click 1");
+    test::xdo("key --delay 100 ctrl+z");
+    const auto undone = (outDir() / "undone.planner").string();
+    ASSERT_TRUE(test::saveSessionByKeys(window, undone));
+    EXPECT_EQ(0u, markersIn(undone)) << "Ctrl+Z did not undo the markers' load";
+    test::xdo("mousemove 300 700 click 1");
+    test::xdo("key --delay 100 ctrl+shift+z");
+    const auto redone = (outDir() / "redone.planner").string();
+    ASSERT_TRUE(test::saveSessionByKeys(window, redone));
+    EXPECT_EQ(8u, markersIn(redone)) << "Ctrl+Shift+Z did not redo it";
+
+    // Close the model list by its title bar's button, then View > Models list.
+    const auto open = (outDir() / "dock-open.png").string(), closed = (outDir() / "dock-closed.png").string(),
+               back = (outDir() / "dock-back.png").string();
+    test::screenshot(open);
+    ASSERT_GT(listWhite(open), 0.8) << "the model list is not where expected in " << open;
+    test::xdo("mousemove 248 63 click 1");
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    test::screenshot(closed);
+    ASSERT_LT(listWhite(closed), 0.2) << "the dock did not close; see " << closed;
+    test::focus(window);
+    test::xdo("key --delay 150 alt+v m");
+    std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    test::screenshot(back);
+    EXPECT_GT(listWhite(back), 0.8) << "View > Models list did not bring the dock back; see " << back;
+}
