@@ -253,8 +253,11 @@ void MainWindow::switchModule(const std::string& moduleId, bool bringBackItsWork
     if (!choice) throw std::runtime_error("no module '" + moduleId + "' in the module search path");
     if (!choice->ok) throw std::runtime_error("the module '" + moduleId + "' was refused: " + choice->message);
     if (choice->descriptor.id == module_.id()) return;  // already active: keep its work
+    // Choosing a module is no work of its own: a clean session stays clean.
+    const bool wasClean = !hasUnsavedChanges();
     parking_.park(module_);
     view_->resetViewState();
+    list_->markModuleModel({});
     module_.activate(choice->path);
     rebuildModulesMenu();
     showPanel();
@@ -264,6 +267,7 @@ void MainWindow::switchModule(const std::string& moduleId, bool bringBackItsWork
             statusBar()->showMessage(tr("The module's earlier work could not be brought back: %1").arg(QString::fromStdString(problem)),
                                      10000);
     }
+    if (wasClean) savedModuleState_ = moduleStateNow(module_);
     scheduleTitleUpdate();
 }
 
