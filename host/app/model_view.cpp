@@ -452,6 +452,12 @@ Vec3 ModelView::focalPoint() const {
     return Vec3(f[0], f[1], f[2]);
 }
 
+Vec3 ModelView::cameraPosition() const {
+    double p[3];
+    camera_->GetPosition(p);
+    return Vec3(p[0], p[1], p[2]);
+}
+
 QPoint ModelView::widgetPositionOf(const Vec3& world) const {
     vtkRenderer* r = renderers_.front();
     r->SetWorldPoint(world.x(), world.y(), world.z(), 1.0);

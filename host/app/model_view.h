@@ -50,6 +50,7 @@ public:
     double markerRadiusDm() const;
     double visibleHeightDm() const;  // at the camera's focal point
     Vec3 focalPoint() const;
+    Vec3 cameraPosition() const;
     QPoint widgetPositionOf(const Vec3& world) const;  // in the first viewport, Qt's pixels
     // What is drawn now (for the tests): the models in the viewports, in order, and a model's
     // outline as drawn (on its surface); whether its region fill is drawn.

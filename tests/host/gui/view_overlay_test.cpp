@@ -3,8 +3,10 @@
 // checked (the models in its viewports, the outline's points, the camera, the marker size).
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 
 #include <QApplication>
+#include <QImage>
 #include <QMouseEvent>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
@@ -153,4 +155,31 @@ TEST_F(View, MarkersSizedToTheViewAndTheOutlineOnTheSurface) {
     ASSERT_FALSE(during.empty());
     EXPECT_NE(before, during) << "the outline did not follow the dragged marker";
     checkOnSurface("while dragging");
+}
+
+// The views a surgeon expects: the left profile looks from the patient's left (+x), and a
+// snapshot is a PNG of the view with the model in it.
+TEST_F(View, ProfileLooksFromTheLeftAndASnapshotIsThePicture) {
+    view.viewFrom(90.0);
+    view.render();
+    auto* widget = view.findChild<QVTKOpenGLNativeWidget*>();
+    ASSERT_NE(widget, nullptr);
+    EXPECT_GT((view.cameraPosition() - view.focalPoint()).normalized().x(), 0.99) << "not looking from +x";
+    view.viewFrom(45.0);
+    const Vec3 threeQuarter = (view.cameraPosition() - view.focalPoint()).normalized();
+    EXPECT_NEAR(threeQuarter.x(), threeQuarter.z(), 1e-9);
+    EXPECT_GT(threeQuarter.x(), 0.7);
+    view.viewFrom(90.0);
+    const auto png = (std::filesystem::temp_directory_path() / "planner-view-snapshot.png").string();
+    ASSERT_TRUE(view.saveSnapshot(QString::fromStdString(png)));
+    const QImage shot(QString::fromStdString(png));
+    ASSERT_FALSE(shot.isNull());
+    EXPECT_EQ(widget->height(), static_cast<int>(shot.height() / widget->devicePixelRatioF()));
+    int skin = 0;
+    for (int y = 0; y < shot.height(); y += 4)
+        for (int x = 0; x < shot.width(); x += 4) {
+            const QColor c = shot.pixelColor(x, y);
+            skin += c.red() > 120 && c.red() > c.blue() + 30;
+        }
+    EXPECT_GT(skin, 500) << "the snapshot does not show the model: " << png;
 }
