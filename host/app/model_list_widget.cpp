@@ -92,6 +92,7 @@ void ModelListWidget::confirmAndDelete(const std::string& id) {
     if (!model) return;
     QString text = tr("Delete “%1”?").arg(QString::fromStdString(model->name));
     if (id == moduleModel_) text += tr("\nThe module works on this model: its markers and region go with it.");
+    text += tr("\nThis cannot be undone (the session file keeps it until you save).");
     const auto answer = QMessageBox::question(this, tr("Delete model"), text, QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
     if (answer == QMessageBox::Yes && store_.find(id)) store_.remove(id);
 }

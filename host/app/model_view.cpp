@@ -61,6 +61,31 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* poly, const double rgb[3]) {
     return actor;
 }
 
+// {"vertices": [[x,y,z]...], "triangles": [[a,b,c]...]} -> V #V x 3, F #F x 3; empty if malformed.
+TriMesh meshFrom(const Json& value) {
+    TriMesh mesh;
+    if (!value.is_object()) return mesh;
+    const std::vector<Vec3> vertices = pointsFrom(value.value("vertices", Json()));
+    const Json tris = value.value("triangles", Json());
+    if (vertices.empty() || !tris.is_array()) return mesh;
+    std::vector<Eigen::Vector3i> faces;
+    for (const Json& t : tris) {
+        if (!t.is_array() || t.size() != 3) return TriMesh();
+        Eigen::Vector3i f;
+        for (int k = 0; k < 3; ++k) {
+            if (!t[k].is_number_integer()) return TriMesh();
+            f[k] = t[k].get<int>();
+            if (f[k] < 0 || f[k] >= static_cast<int>(vertices.size())) return TriMesh();
+        }
+        faces.push_back(f);
+    }
+    mesh.V.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+    for (size_t i = 0; i < vertices.size(); ++i) mesh.V.row(static_cast<Eigen::Index>(i)) = vertices[i].transpose();
+    mesh.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+    for (size_t i = 0; i < faces.size(); ++i) mesh.F.row(static_cast<Eigen::Index>(i)) = faces[i].transpose();
+    return mesh;
+}
+
 Json positionJson(const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
 
 // "displacement_mm" -> "displacement (mm)": a short last word after '_' is read as the unit.
@@ -241,11 +266,11 @@ void ModelView::rebuildOverlay(const std::string& id) {
     o.draped.clear();
     const host::StoredModel* model = store_.find(id);
 
-    if (!o.triangles.empty() && model) {
+    if ((o.regionMesh.F.rows() > 0 || !o.triangles.empty()) && model) {
         static const double regionColour[3] = {0.95, 0.8, 0.2};
-        auto region = vtk::trianglesSubset(model->mesh, o.triangles);
+        auto region = o.regionMesh.F.rows() > 0 ? vtk::toPolyData(o.regionMesh) : vtk::trianglesSubset(model->mesh, o.triangles);
         actors.region = actorFor(region, regionColour);
-        actors.region->GetProperty()->SetOpacity(0.6);
+        actors.region->GetProperty()->SetOpacity(0.5);
         // Drawn just in front of the surface it lies on.
         actors.region->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
         actors.region->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2);
@@ -402,11 +427,17 @@ void ModelView::viewFrom(double azimuthDeg) {
 bool ModelView::focusRegion() {
     for (const auto& [id, o] : overlays_) {
         const host::StoredModel* model = store_.find(id);
-        if (o.triangles.empty() || !model || !rendererOf(id)) continue;
-        const auto& V = model->mesh.V;
-        const auto& F = model->mesh.F;
+        const bool own = o.regionMesh.F.rows() > 0;
+        if ((!own && o.triangles.empty()) || !model || !rendererOf(id)) continue;
+        const auto& V = own ? o.regionMesh.V : model->mesh.V;
+        const auto& F = own ? o.regionMesh.F : model->mesh.F;
+        std::vector<int> rows = o.triangles;
+        if (own) {
+            rows.resize(static_cast<size_t>(F.rows()));
+            for (size_t t = 0; t < rows.size(); ++t) rows[t] = static_cast<int>(t);
+        }
         Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300), normal = Vec3::Zero();
-        for (int t : o.triangles) {
+        for (int t : rows) {
             if (t < 0 || t >= F.rows()) continue;
             const Vec3 p0 = V.row(F(t, 0)), p1 = V.row(F(t, 1)), p2 = V.row(F(t, 2));
             normal += (p1 - p0).cross(p2 - p0);  // area-weighted
@@ -427,7 +458,7 @@ bool ModelView::focusRegion() {
         // The region and a margin around it, whole in the (first) viewport's width and height:
         // the surgeon sees the cheek, not the whole bust. (ResetCamera fits the height only, and
         // side-by-side viewports are tall and narrow.)
-        const double radius = 0.5 * (hi - lo).norm() * 1.15;
+        const double radius = 0.5 * (hi - lo).norm() * 1.4;
         const int* size = renderers_.front()->GetSize();
         const double aspect = size[1] > 0 ? double(size[0]) / size[1] : 1.0;
         const double height = 2.0 * radius * std::max(1.0, 1.0 / std::max(aspect, 1e-3));
@@ -602,8 +633,18 @@ void ModelView::handleViewEvent(const Json& event) {
             if (tris.is_array())
                 for (const Json& t : tris)
                     if (t.is_number_integer()) o.triangles.push_back(t.get<int>());
+            o.regionMesh = meshFrom(event.value("highlight_mesh", Json()));
+            // A region just confirmed: the camera goes to it (on the whole bust it is a few
+            // pixels wide and its markers' numbers crowd).
+            const auto before = overlays_.find(id);
+            auto hasRegion = [](const Overlay& x) { return !x.triangles.empty() || x.regionMesh.F.rows() > 0; };
+            const bool newRegion = hasRegion(o) && (before == overlays_.end() || !hasRegion(before->second));
             overlays_[id] = std::move(o);
             rebuildOverlay(id);
+            rebuildScene();
+            if (newRegion) focusRegion();
+            render();
+            return;
         }
         rebuildScene();
         render();

@@ -76,7 +76,8 @@ private:
     struct Overlay {
         std::vector<Vec3> points;
         std::vector<Vec3> polyline;
-        std::vector<int> triangles;
+        std::vector<int> triangles;  // highlight_triangles: rows of the stored model's F
+        TriMesh regionMesh;           // highlight_mesh: the region's own triangles (dm)
         std::vector<Vec3> draped;  // the polyline as drawn, on the surface
     };
     struct Scalars {

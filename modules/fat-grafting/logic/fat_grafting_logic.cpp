@@ -8,6 +8,7 @@
 #include "logic/cli_plan.h"
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
+#include "logic/region_overlay.h"
 #include "logic/result_name.h"
 #include "logic/unit_conversion.h"
 #include "logic/volume_limits.h"
@@ -256,7 +257,11 @@ void FatGraftingLogic::postOverlay() {
     Json points = Json::array();
     for (const auto& m : markers_.markers()) points.push_back({m.position.x(), m.position.y(), m.position.z()});
     Json event{{"type", "view.overlay"}, {"model_id", modelId_}, {"points", points}, {"polyline", points}};
-    if (prepared_ && prepared_->modelId == modelId_) event["highlight_triangles"] = prepared_->region.triangles;
+    if (prepared_ && prepared_->modelId == modelId_) {
+        event["highlight_mesh"] = regionMeshJson(prepared_->region);
+        // The outline as the region was cut (the spline through the markers), not the polygon.
+        if (prepared_->region.curve.size() >= 3) event["polyline"] = regionCurveJson(prepared_->region);
+    }
     host_.postEvent(event);
 }
 

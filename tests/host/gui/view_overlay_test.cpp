@@ -66,6 +66,24 @@ struct Scene {
         return Json{{"type", "view.overlay"}, {"model_id", id}, {"points", points}, {"polyline", points},
                     {"highlight_triangles", triangles}};
     }
+    // The same region as its own small mesh ("highlight_mesh", as fat grafting sends its refined
+    // region), vertices renumbered.
+    Json overlayWithMesh() const {
+        const TriMesh& m = store.find(id)->mesh;
+        Json vertices = Json::array(), tris = Json::array();
+        for (int t : triangles) {
+            Json tri = Json::array();
+            for (int k = 0; k < 3; ++k) {
+                tri.push_back(vertices.size());
+                vertices.push_back(jsonPoint(m.V.row(m.F(t, k)).transpose()));
+            }
+            tris.push_back(tri);
+        }
+        Json e = overlay();
+        e.erase("highlight_triangles");
+        e["highlight_mesh"] = {{"vertices", vertices}, {"triangles", tris}};
+        return e;
+    }
     // A "result": the phantom again, as the module adds one.
     std::string addResult() {
         return store.add("result", store.find(id)->mesh);
@@ -93,11 +111,14 @@ protected:
 // Defect 8: the result camera frames the region (not the whole bust), the "before" view has no
 // region fill over it, and "Single view" draws one model, not both over each other.
 TEST_F(View, ResultViewFramesTheRegionWithoutFillAndSingleViewDrawsOneModel) {
-    view.handleViewEvent(scene.overlay());
     view.resetCamera();
     view.render();
     const double wholeHeight = view.visibleHeightDm();
+    view.handleViewEvent(scene.overlay());
+    EXPECT_LT(view.visibleHeightDm(), 0.6 * wholeHeight) << "a region just confirmed is not framed";
     EXPECT_TRUE(view.regionFillDrawn(scene.id)) << "step 3: the region is shown filled";
+    view.resetCamera();
+    view.render();
 
     const std::string result = scene.addResult();
     view.handleViewEvent({{"type", "view.show"}, {"model_ids", {scene.id, result}}, {"compare", true}});
@@ -182,4 +203,15 @@ TEST_F(View, ProfileLooksFromTheLeftAndASnapshotIsThePicture) {
             skin += c.red() > 120 && c.red() > c.blue() + 30;
         }
     EXPECT_GT(skin, 500) << "the snapshot does not show the model: " << png;
+}
+
+// A region sent as its own mesh is drawn (filled) and framed like one given by triangle rows.
+TEST_F(View, ARegionSentAsItsOwnMeshIsDrawnAndFramed) {
+    view.resetCamera();
+    view.render();
+    const double wholeHeight = view.visibleHeightDm();
+    view.handleViewEvent(scene.overlayWithMesh());
+    EXPECT_TRUE(view.regionFillDrawn(scene.id));
+    EXPECT_LT(view.visibleHeightDm(), 0.6 * wholeHeight);
+    EXPECT_LT((view.focalPoint() - scene.centre).norm(), 0.1);
 }
