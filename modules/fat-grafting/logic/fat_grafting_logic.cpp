@@ -660,11 +660,18 @@ void FatGraftingLogic::onJobFinished() {  // main thread
                 return;
             }
             try {
-                int run = 1;  // the results already derived from this model, plus this one
+                // One more than the highest run of the results derived from this model still in
+                // the store (a deleted run 1 does not make the next one "run 2" twice).
+                int run = 1, derived = 0;
                 for (const auto& m : host_.listModels())
-                    if (m.metadata.is_object() && m.metadata.value("derived_from", std::string()) == prepared_->modelId) ++run;
+                    if (m.metadata.is_object() && m.metadata.value("derived_from", std::string()) == prepared_->modelId) {
+                        ++derived;
+                        const Json r = m.metadata.value("run", Json());
+                        run = std::max(run, (r.is_number_integer() ? r.get<int>() : derived) + 1);
+                    }
                 const std::string name = resultName(modelName_, params_.volumeCm3, run, localClockHHMM());
-                const Json meta = resultMetadata(*prepared_, *o.result, modelMetadata_);
+                Json meta = resultMetadata(*prepared_, *o.result, modelMetadata_);
+                meta["run"] = run;
                 const std::string id = host_.addModel(name, o.result->meshDm, meta);
                 result_ = o.result;
                 resultModelId_ = id;

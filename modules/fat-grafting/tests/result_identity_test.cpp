@@ -49,18 +49,28 @@ TEST(ResultName, NamesTheVolumeTheRunAndTheTime) {
 
 TEST_F(Runs, TwoRunsOfOneVolumeHaveDifferentNames) {
     prepareRegion();
-    std::vector<std::string> names;
+    std::vector<std::string> names, ids;
     for (int k = 0; k < 2; ++k) {
         call("params.set", {{"volume_cm3", 2.0}});
         const std::size_t from = host.events.size();
         call("simulate.start");
         const Json done = finish(from);
         ASSERT_EQ("completed", done.value("type", "")) << done.dump();
-        names.push_back(host.name(done["result_model_id"]));
+        ids.push_back(done["result_model_id"]);
+        names.push_back(host.name(ids.back()));
     }
     EXPECT_NE(names[0], names[1]);
     EXPECT_NE(std::string::npos, names[0].find("sphere + 2 cm³ · run 1")) << names[0];
     EXPECT_NE(std::string::npos, names[1].find("sphere + 2 cm³ · run 2")) << names[1];
+    EXPECT_EQ(2, host.model(ids[1]).metadata.value("run", 0));
+
+    // Run 1 deleted: the next is run 3, not a second "run 2".
+    host.remove(ids[0]);
+    const std::size_t from = host.events.size();
+    call("simulate.start");
+    const Json done = finish(from);
+    ASSERT_EQ("completed", done.value("type", "")) << done.dump();
+    EXPECT_NE(std::string::npos, host.name(done["result_model_id"]).find("run 3")) << host.name(done["result_model_id"]);
 }
 
 TEST_F(Runs, AModelDeletedDuringARunGetsNoResult) {
