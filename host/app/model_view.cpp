@@ -300,6 +300,9 @@ void ModelView::rebuildOverlay(const std::string& id) {
         auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
         mapper->SetInputConnection(glyphs->GetOutputPort());
         mapper->ScalarVisibilityOff();
+        // In front of the region's fill (itself pulled forward): half of each sphere is in the skin.
+        mapper->SetResolveCoincidentTopologyToPolygonOffset();
+        mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-6, -6);
         auto balls = vtkSmartPointer<vtkActor>::New();
         balls->SetMapper(mapper);
         balls->GetProperty()->SetColor(markerColour[0], markerColour[1], markerColour[2]);
