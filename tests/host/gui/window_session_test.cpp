@@ -132,3 +132,32 @@ TEST_F(WindowSession, SwitchingModulesKeepsTheMarkers) {
     EXPECT_EQ("fat-grafting", s.activeModule) << "not back in fat grafting; see " << (outDir() / "switched-back.png");
     EXPECT_EQ(markers, s.moduleState.value("markers", Json::array()).size()) << "switching modules dropped the markers";
 }
+
+// A reopened session with a result is not "unsaved" once the module has restored its result:
+// the title names the file without the star, and quitting does not ask.
+TEST_F(WindowSession, AReopenedSessionWithItsResultIsClean) {
+    if (!std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so")) GTEST_SKIP() << "no fat-grafting module";
+    const auto script = (outDir() / "result-run.json").string();
+    std::ofstream(script) << R"({"module": "fat-grafting", "steps": [{"call": "select_model", "args": {"model_id": "m1"}},
+        {"call": "markers.load", "args": {"path": ")" << PLANNER_SOURCE_DIR << R"(/resources/models/phantom-left-cheek.mrk.json"}},
+        {"call": "params.set", "args": {"target_edge_mm": 3}}, {"call": "region.confirm", "args": {}},
+        {"wait_for": "region.ready", "timeout_s": 120, "fail_on": ["error"]},
+        {"call": "simulate.start", "args": {"volume_cm3": 4}}, {"wait_for": "completed", "timeout_s": 120, "fail_on": ["error"]}]})";
+    const auto saved = (outDir() / "with-result.planner").string();
+    auto args = phantom;
+    args.insert(args.end(), {"--script", script, "--save-session", saved});
+    {
+        test::PlannerProcess batch(planner, args, outDir() / "config-reopen", (outDir() / "reopen-batch.log").string());
+        ASSERT_EQ(0, batch.waitExit(120)) << "see " << (outDir() / "reopen-batch.log");
+    }
+    const auto log = (outDir() / "reopen.log").string();
+    test::PlannerProcess p(planner, {"--session", saved}, outDir() / "config-reopen", log);
+    const std::string window = test::waitForWindow("^Surgery Planner.*with-result\\.planner$", 30);
+    ASSERT_FALSE(window.empty()) << "the reopened session's title is not clean; see " << log;
+    std::this_thread::sleep_for(std::chrono::seconds(2));  // the result's restore has had its time
+    EXPECT_FALSE(test::waitForWindow("^Surgery Planner.*with-result\\.planner$", 5).empty())
+        << "the restored result made the session look unsaved";
+    test::focus(window);
+    test::xdo("key --delay 50 ctrl+q");
+    EXPECT_EQ(0, p.waitExit(10)) << "quitting a clean reopened session asked or hung; see " << log;
+}
