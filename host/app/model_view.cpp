@@ -28,8 +28,11 @@
 #include <vtkSphereSource.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkTubeFilter.h>
+#include <vtkStaticCellLocator.h>
 
+#include <QImage>
+
+#include "draped_outline.h"
 #include "panel_bridge.h"
 #include "planner/vtk/poly_data.h"
 #include "view_interaction.h"
@@ -58,6 +61,31 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* poly, const double rgb[3]) {
     return actor;
 }
 
+// {"vertices": [[x,y,z]...], "triangles": [[a,b,c]...]} -> V #V x 3, F #F x 3; empty if malformed.
+TriMesh meshFrom(const Json& value) {
+    TriMesh mesh;
+    if (!value.is_object()) return mesh;
+    const std::vector<Vec3> vertices = pointsFrom(value.value("vertices", Json()));
+    const Json tris = value.value("triangles", Json());
+    if (vertices.empty() || !tris.is_array()) return mesh;
+    std::vector<Eigen::Vector3i> faces;
+    for (const Json& t : tris) {
+        if (!t.is_array() || t.size() != 3) return TriMesh();
+        Eigen::Vector3i f;
+        for (int k = 0; k < 3; ++k) {
+            if (!t[k].is_number_integer()) return TriMesh();
+            f[k] = t[k].get<int>();
+            if (f[k] < 0 || f[k] >= static_cast<int>(vertices.size())) return TriMesh();
+        }
+        faces.push_back(f);
+    }
+    mesh.V.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+    for (size_t i = 0; i < vertices.size(); ++i) mesh.V.row(static_cast<Eigen::Index>(i)) = vertices[i].transpose();
+    mesh.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+    for (size_t i = 0; i < faces.size(); ++i) mesh.F.row(static_cast<Eigen::Index>(i)) = faces[i].transpose();
+    return mesh;
+}
+
 Json positionJson(const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
 
 // "displacement_mm" -> "displacement (mm)": a short last word after '_' is read as the unit.
@@ -81,7 +109,11 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
       scalarBar_(vtkSmartPointer<vtkScalarBarActor>::New()),
       scaleBarLine_(vtkSmartPointer<vtkPolyData>::New()),
       scaleBar_(vtkSmartPointer<vtkActor2D>::New()),
-      scaleBarText_(vtkSmartPointer<vtkTextActor>::New()) {
+      scaleBarText_(vtkSmartPointer<vtkTextActor>::New()),
+      markerSphere_(vtkSmartPointer<vtkSphereSource>::New()) {
+    markerSphere_->SetRadius(0.02);
+    markerSphere_->SetThetaResolution(16);
+    markerSphere_->SetPhiResolution(12);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(widget_);
@@ -100,7 +132,7 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
     scalarBar_->SetNumberOfLabels(5);
     scalarBar_->SetWidth(0.8);
     scalarBar_->SetHeight(0.13);
-    scalarBar_->SetPosition(0.1, 0.08);
+    scalarBar_->SetPosition(0.1, 0.12);  // above a comparison's model names
     scalarBar_->SetBarRatio(0.35);
     scalarBar_->SetLabelFormat("%.1f");
     scalarBar_->UnconstrainedFontSizeOn();  // readable in a narrow side-by-side viewport
@@ -117,19 +149,15 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
     scaleBarText_->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
     auto beforeRender = vtkSmartPointer<vtkCallbackCommand>::New();
     beforeRender->SetClientData(this);
-    beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ModelView*>(self)->updateScaleBar(); });
+    beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+        static_cast<ModelView*>(self)->updateScaleBar();
+        static_cast<ModelView*>(self)->updateMarkerSize();
+    });
     window_->AddObserver(vtkCommand::StartEvent, beforeRender);
     rebuildScene();
 }
 
 ModelView::~ModelView() = default;
-
-double ModelView::modelSize(const std::string& id) const {
-    const auto it = actors_.find(id);
-    if (it == actors_.end() || !it->second.poly) return 1.0;
-    const double d = it->second.poly->GetLength();
-    return d > 0 ? d : 1.0;
-}
 
 void ModelView::syncModel(const std::string& id) {
     const host::StoredModel* model = store_.find(id);
@@ -152,6 +180,7 @@ void ModelView::syncModel(const std::string& id) {
 void ModelView::rebuildModel(const std::string& id) {
     const host::StoredModel* model = store_.find(id);
     ModelActors& a = actors_[id];
+    a.locator = nullptr;
     try {
         a.poly = vtk::toPolyData(model->mesh);
     } catch (const std::exception& e) {
@@ -227,46 +256,76 @@ void ModelView::rebuildModel(const std::string& id) {
 void ModelView::rebuildOverlay(const std::string& id) {
     auto a = actors_.find(id);
     if (a == actors_.end()) return;
-    a->second.overlay.clear();
+    ModelActors& actors = a->second;
+    actors.overlay.clear();
+    actors.labels.clear();
+    actors.region = nullptr;
     const auto it = overlays_.find(id);
     if (it == overlays_.end()) return;
-    const Overlay& o = it->second;
-    const double size = modelSize(id);
+    Overlay& o = it->second;
+    o.draped.clear();
     const host::StoredModel* model = store_.find(id);
 
-    if (!o.triangles.empty() && model) {
+    if ((o.regionMesh.F.rows() > 0 || !o.triangles.empty()) && model) {
         static const double regionColour[3] = {0.95, 0.8, 0.2};
-        auto region = vtk::trianglesSubset(model->mesh, o.triangles);
-        auto actor = actorFor(region, regionColour);
-        actor->GetProperty()->SetOpacity(0.75);
+        auto region = o.regionMesh.F.rows() > 0 ? vtk::toPolyData(o.regionMesh) : vtk::trianglesSubset(model->mesh, o.triangles);
+        actors.region = actorFor(region, regionColour);
+        actors.region->GetProperty()->SetOpacity(0.5);
         // Drawn just in front of the surface it lies on.
-        actor->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
-        actor->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2);
-        a->second.overlay.push_back(actor);
+        actors.region->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
+        actors.region->GetMapper()->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2);
     }
-    if (o.polyline.size() >= 2) {
+    if (o.polyline.size() >= 2 && actors.poly) {
+        // On the skin, not straight through it: sampled every 1 mm, each sample on the surface,
+        // lifted 0.4 mm along its normal; a line a few pixels wide whatever the zoom.
         static const double outlineColour[3] = {0.1, 0.9, 0.3};
-        auto tube = vtkSmartPointer<vtkTubeFilter>::New();
-        tube->SetInputData(vtk::closedPolylinePolyData(o.polyline));
-        tube->SetRadius(0.0025 * size);
-        tube->SetNumberOfSides(8);
-        tube->Update();
-        vtkSmartPointer<vtkPolyData> tubes = tube->GetOutput();
-        a->second.overlay.push_back(actorFor(tubes, outlineColour));
+        if (!actors.locator) {
+            actors.locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+            actors.locator->SetDataSet(actors.poly);
+            actors.locator->BuildLocator();
+        }
+        o.draped = drapeClosedPolyline(actors.poly, actors.locator, o.polyline, 0.01, 0.004);
+        auto actor = actorFor(vtk::closedPolylinePolyData(o.draped), outlineColour);
+        actor->GetProperty()->SetLineWidth(3);
+        actor->GetProperty()->RenderLinesAsTubesOn();
+        actor->GetProperty()->LightingOff();
+        actors.overlay.push_back(actor);
     }
     if (!o.points.empty()) {
         static const double markerColour[3] = {0.15, 0.45, 1.0};
-        auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-        sphere->SetRadius(0.012 * size);
-        sphere->SetThetaResolution(16);
-        sphere->SetPhiResolution(12);
         auto glyphs = vtkSmartPointer<vtkGlyph3D>::New();
         glyphs->SetInputData(vtk::pointsPolyData(o.points));
-        glyphs->SetSourceConnection(sphere->GetOutputPort());
+        glyphs->SetSourceConnection(markerSphere_->GetOutputPort());  // its radius follows the zoom
         glyphs->ScalingOff();
-        glyphs->Update();
-        vtkSmartPointer<vtkPolyData> balls = glyphs->GetOutput();
-        a->second.overlay.push_back(actorFor(balls, markerColour));
+        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+        mapper->SetInputConnection(glyphs->GetOutputPort());
+        mapper->ScalarVisibilityOff();
+        // In front of the region's fill (itself pulled forward): half of each sphere is in the skin.
+        mapper->SetResolveCoincidentTopologyToPolygonOffset();
+        mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-6, -6);
+        auto balls = vtkSmartPointer<vtkActor>::New();
+        balls->SetMapper(mapper);
+        balls->GetProperty()->SetColor(markerColour[0], markerColour[1], markerColour[2]);
+        balls->PickableOff();
+        actors.overlay.push_back(balls);
+        // Their numbers, beside each marker, drawn over the scene: in 3D they sink into the skin
+        // where it turns away from the camera.
+        for (size_t i = 0; i < o.points.size(); ++i) {
+            auto anchor = vtkSmartPointer<vtkCoordinate>::New();
+            anchor->SetCoordinateSystemToWorld();
+            anchor->SetValue(o.points[i].x(), o.points[i].y(), o.points[i].z());
+            auto label = vtkSmartPointer<vtkTextActor>::New();
+            label->SetInput(std::to_string(i + 1).c_str());
+            label->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+            label->GetPositionCoordinate()->SetReferenceCoordinate(anchor);
+            label->GetPositionCoordinate()->SetValue(7, 4);  // pixels right and up of the marker
+            label->GetTextProperty()->SetFontSize(16);
+            label->GetTextProperty()->BoldOn();
+            label->GetTextProperty()->SetColor(1.0, 1.0, 0.85);
+            label->GetTextProperty()->ShadowOn();
+            label->PickableOff();
+            actors.labels.push_back(label);
+        }
     }
 }
 
@@ -307,7 +366,10 @@ void ModelView::rebuildScene() {
         a->second.surface->SetPickable(r != nullptr);
         if (!r) continue;
         r->AddActor(a->second.surface);
+        // A comparison shows the skin before and after: the region's fill would hide the "before".
+        if (a->second.region && !compare_) r->AddActor(a->second.region);
         for (auto& o : a->second.overlay) r->AddActor(o);
+        for (auto& l : a->second.labels) r->AddViewProp(l);
         if (scalars_.count(id)) scalarModel = id;
     }
     if (!scalarModel.empty())
@@ -316,21 +378,32 @@ void ModelView::rebuildScene() {
         for (size_t i = 0; i < shownIds_.size() && i < renderers_.size(); ++i) {
             const host::StoredModel* m = store_.find(shownIds_[i]);
             auto label = vtkSmartPointer<vtkTextActor>::New();
-            label->SetInput(m ? m->name.c_str() : shownIds_[i].c_str());
-            label->GetTextProperty()->SetFontSize(16);
+            // A result's name in lines ("head + 8 cm³", "run 2", "14:05"): a narrow viewport
+            // would cut off what tells the runs apart.
+            std::string text = m ? m->name : shownIds_[i];
+            for (size_t at = text.find(" · "); at != std::string::npos; at = text.find(" · ", at + 1))
+                text.replace(at, std::string(" · ").size(), "\n");
+            label->SetInput(text.c_str());
+            label->GetTextProperty()->SetFontSize(15);
             // Per viewport: display coordinates would put every label in the first one.
             label->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-            label->GetPositionCoordinate()->SetValue(0.03, 0.03);
+            // Bottom left, under the colour bar (the scale bar holds the top left).
+            label->GetPositionCoordinate()->SetValue(0.03, 0.02);
+            label->GetTextProperty()->SetVerticalJustificationToBottom();
+            label->GetTextProperty()->ShadowOn();
             renderers_[i]->AddActor2D(label);
             labels_.push_back(label);
         }
     }
 }
 
-void ModelView::resetCamera() {
+void ModelView::resetCamera() { viewFrom(0.0); }
+
+void ModelView::viewFrom(double azimuthDeg) {
     if (renderers_.empty()) return;
-    // Face the model: the scans look along +z with +y up.
-    camera_->SetPosition(0, 0, 1);
+    // Face the model: the scans look along +z with +y up; turned about +y.
+    const double turn = azimuthDeg * M_PI / 180.0;
+    camera_->SetPosition(std::sin(turn), 0, std::cos(turn));
     camera_->SetFocalPoint(0, 0, 0);
     camera_->SetViewUp(0, 1, 0);
     double bounds[6];
@@ -354,6 +427,120 @@ void ModelView::resetCamera() {
     for (auto& r : renderers_) r->ResetCameraClippingRange();
 }
 
+bool ModelView::focusRegion() {
+    for (const auto& [id, o] : overlays_) {
+        const host::StoredModel* model = store_.find(id);
+        const bool own = o.regionMesh.F.rows() > 0;
+        if ((!own && o.triangles.empty()) || !model || !rendererOf(id)) continue;
+        const auto& V = own ? o.regionMesh.V : model->mesh.V;
+        const auto& F = own ? o.regionMesh.F : model->mesh.F;
+        std::vector<int> rows = o.triangles;
+        if (own) {
+            rows.resize(static_cast<size_t>(F.rows()));
+            for (size_t t = 0; t < rows.size(); ++t) rows[t] = static_cast<int>(t);
+        }
+        Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300), normal = Vec3::Zero();
+        for (int t : rows) {
+            if (t < 0 || t >= F.rows()) continue;
+            const Vec3 p0 = V.row(F(t, 0)), p1 = V.row(F(t, 1)), p2 = V.row(F(t, 2));
+            normal += (p1 - p0).cross(p2 - p0);  // area-weighted
+            for (const Vec3& p : {p0, p1, p2}) {
+                lo = lo.cwiseMin(p);
+                hi = hi.cwiseMax(p);
+            }
+        }
+        if (!(hi.x() >= lo.x())) continue;
+        const Vec3 centre = (lo + hi) / 2;
+        Vec3 look = normal.norm() > 0 ? Vec3(normal.normalized()) : Vec3(0, 0, 1);
+        Vec3 up(0, 1, 0);
+        up -= look * up.dot(look);
+        if (up.norm() < 1e-6) up = Vec3(0, 0, -1);
+        camera_->SetFocalPoint(centre.x(), centre.y(), centre.z());
+        camera_->SetPosition(centre.x() + look.x(), centre.y() + look.y(), centre.z() + look.z());
+        camera_->SetViewUp(up.x(), up.y(), up.z());
+        // The region and a margin around it, whole in the (first) viewport's width and height:
+        // the surgeon sees the cheek, not the whole bust. (ResetCamera fits the height only, and
+        // side-by-side viewports are tall and narrow.)
+        const double radius = 0.5 * (hi - lo).norm() * 1.4;
+        const int* size = renderers_.front()->GetSize();
+        const double aspect = size[1] > 0 ? double(size[0]) / size[1] : 1.0;
+        const double height = 2.0 * radius * std::max(1.0, 1.0 / std::max(aspect, 1e-3));
+        const double distance = 0.5 * height / std::tan(camera_->GetViewAngle() * M_PI / 360.0);
+        camera_->SetPosition(centre.x() + distance * look.x(), centre.y() + distance * look.y(), centre.z() + distance * look.z());
+        for (auto& r : renderers_) r->ResetCameraClippingRange();
+        return true;
+    }
+    return false;
+}
+
+double ModelView::visibleHeightDm() const {
+    return camera_->GetParallelProjection() ? 2.0 * camera_->GetParallelScale()
+                                            : 2.0 * camera_->GetDistance() * std::tan(camera_->GetViewAngle() * M_PI / 360.0);
+}
+
+double ModelView::markerRadiusDm() const { return markerSphere_->GetRadius(); }
+
+Vec3 ModelView::focalPoint() const {
+    double f[3];
+    camera_->GetFocalPoint(f);
+    return Vec3(f[0], f[1], f[2]);
+}
+
+Vec3 ModelView::cameraPosition() const {
+    double p[3];
+    camera_->GetPosition(p);
+    return Vec3(p[0], p[1], p[2]);
+}
+
+QPoint ModelView::widgetPositionOf(const Vec3& world) const {
+    vtkRenderer* r = renderers_.front();
+    r->SetWorldPoint(world.x(), world.y(), world.z(), 1.0);
+    r->WorldToDisplay();
+    double d[3];
+    r->GetDisplayPoint(d);
+    // Display pixels, origin bottom left; Qt's widget pixels, origin top left.
+    const double ratio = widget_->devicePixelRatioF();
+    return QPoint(static_cast<int>(d[0] / ratio), static_cast<int>(widget_->height() - d[1] / ratio));
+}
+
+std::vector<std::string> ModelView::drawnModelIds() const {
+    std::vector<std::string> out;
+    for (const auto& r : renderers_)
+        for (const std::string& id : store_.ids()) {
+            const auto a = actors_.find(id);
+            if (a != actors_.end() && r->HasViewProp(a->second.surface)) out.push_back(id);
+        }
+    return out;
+}
+
+std::vector<Vec3> ModelView::drawnOutline(const std::string& id) const {
+    const auto it = overlays_.find(id);
+    return it == overlays_.end() ? std::vector<Vec3>() : it->second.draped;
+}
+
+bool ModelView::regionFillDrawn(const std::string& id) const {
+    const auto a = actors_.find(id);
+    if (a == actors_.end() || !a->second.region) return false;
+    for (const auto& r : renderers_)
+        if (r->HasViewProp(a->second.region)) return true;
+    return false;
+}
+
+void ModelView::updateMarkerSize() {
+    // 0.7 % of the visible height (~5 pixels in a 700-pixel view; 3-4 mm on a whole bust, under
+    // 1 mm zoomed on a cheek): small enough not to hide the skin, big enough to see and grab.
+    const double h = visibleHeightDm();
+    if (!(h > 0) || !std::isfinite(h)) return;
+    const double radius = std::max(0.007 * h, 0.003);
+    if (std::abs(radius - markerSphere_->GetRadius()) > 0.01 * radius) markerSphere_->SetRadius(radius);
+}
+
+bool ModelView::saveSnapshot(const QString& path) {
+    render();
+    const QImage image = widget_->grabFramebuffer();
+    return !image.isNull() && image.save(path, "PNG");
+}
+
 void ModelView::updateScaleBar() {
     if (renderers_.empty()) return;
     vtkRenderer* r = renderers_.front();
@@ -362,10 +549,7 @@ void ModelView::updateScaleBar() {
     scaleBar_->SetVisibility(any);
     scaleBarText_->SetVisibility(any);
     if (!any || size[1] <= 0) return;
-    // Visible height at the focal point, in dm (the store's unit).
-    const double heightDm = camera_->GetParallelProjection()
-                                ? 2.0 * camera_->GetParallelScale()
-                                : 2.0 * camera_->GetDistance() * std::tan(camera_->GetViewAngle() * M_PI / 360.0);
+    const double heightDm = visibleHeightDm();  // the store's unit
     const double mmPerPixel = heightDm * 100.0 / size[1];
     if (!(mmPerPixel > 0) || !std::isfinite(mmPerPixel)) return;
     // The longest 1, 2 or 5 x 10^k mm that fits in ~120 pixels.
@@ -407,6 +591,20 @@ void ModelView::resetViewState(bool keepPickMode) {
     render();
 }
 
+void ModelView::singleView() {
+    std::string keep;
+    if (pickModeActive() && store_.find(pickModel_)) keep = pickModel_;
+    else if (!shownIds_.empty()) keep = shownIds_.back();
+    overlays_.clear();
+    scalars_.clear();
+    shownIds_.clear();
+    if (!keep.empty()) shownIds_.push_back(keep);
+    compare_ = false;
+    for (const std::string& id : store_.ids()) rebuildModel(id);
+    rebuildScene();
+    render();
+}
+
 void ModelView::handleViewEvent(const Json& event) {
     const std::string type = event.value("type", "");
     if (type == "view.pick") {
@@ -438,8 +636,18 @@ void ModelView::handleViewEvent(const Json& event) {
             if (tris.is_array())
                 for (const Json& t : tris)
                     if (t.is_number_integer()) o.triangles.push_back(t.get<int>());
+            o.regionMesh = meshFrom(event.value("highlight_mesh", Json()));
+            // A region just confirmed: the camera goes to it (on the whole bust it is a few
+            // pixels wide and its markers' numbers crowd).
+            const auto before = overlays_.find(id);
+            auto hasRegion = [](const Overlay& x) { return !x.triangles.empty() || x.regionMesh.F.rows() > 0; };
+            const bool newRegion = hasRegion(o) && (before == overlays_.end() || !hasRegion(before->second));
             overlays_[id] = std::move(o);
             rebuildOverlay(id);
+            rebuildScene();
+            if (newRegion) focusRegion();
+            render();
+            return;
         }
         rebuildScene();
         render();
@@ -476,6 +684,7 @@ void ModelView::handleViewEvent(const Json& event) {
         for (const auto& [id, s] : scalars_) if (store_.find(id)) rebuildModel(id);
         rebuildScene();
         resetCamera();
+        focusRegion();  // a result: the region, not the whole bust
         render();
     }
 }
@@ -541,8 +750,13 @@ void ModelView::onDrag(int x, int y) {
     if (!hit) return;
     dragPosition_ = hit->position;
     dragTriangle_ = hit->triangle;
-    auto& points = overlays_[pickModel_].points;
-    if (static_cast<size_t>(dragIndex_) < points.size()) points[static_cast<size_t>(dragIndex_)] = hit->position;
+    Overlay& overlay = overlays_[pickModel_];
+    const size_t index = static_cast<size_t>(dragIndex_);
+    // The outline runs through the markers (the module sends them as its polyline): it moves too.
+    const bool outlineIsMarkers = overlay.polyline.size() == overlay.points.size() && index < overlay.polyline.size() &&
+                                  overlay.polyline[index] == overlay.points[index];
+    if (index < overlay.points.size()) overlay.points[index] = hit->position;
+    if (outlineIsMarkers) overlay.polyline[index] = hit->position;
     rebuildOverlay(pickModel_);
     rebuildScene();
     render();

@@ -8,6 +8,8 @@
 #include "logic/cli_plan.h"
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
+#include "logic/region_overlay.h"
+#include "logic/result_name.h"
 #include "logic/unit_conversion.h"
 #include "logic/volume_limits.h"
 #include "planner/geometry/markups.h"
@@ -262,7 +264,11 @@ void FatGraftingLogic::postOverlay() {
     Json points = Json::array();
     for (const auto& m : markers_.markers()) points.push_back({m.position.x(), m.position.y(), m.position.z()});
     Json event{{"type", "view.overlay"}, {"model_id", modelId_}, {"points", points}, {"polyline", points}};
-    if (prepared_ && prepared_->modelId == modelId_) event["highlight_triangles"] = prepared_->region.triangles;
+    if (prepared_ && prepared_->modelId == modelId_) {
+        event["highlight_mesh"] = regionMeshJson(prepared_->region);
+        // The outline as the region was cut (the spline through the markers), not the polygon.
+        if (prepared_->region.curve.size() >= 3) event["polyline"] = regionCurveJson(prepared_->region);
+    }
     host_.postEvent(event);
 }
 
@@ -285,6 +291,12 @@ void FatGraftingLogic::requireIdle(const char* what) const {
 
 void FatGraftingLogic::requireModel() const {
     if (modelId_.empty()) throw UserError("choose a model first (step 1)");
+}
+
+bool FatGraftingLogic::modelInStore(const std::string& id) {
+    for (const auto& m : host_.listModels())
+        if (m.id == id) return true;
+    return false;
 }
 
 void FatGraftingLogic::dropData() {
@@ -535,6 +547,8 @@ Json FatGraftingLogic::startSimulation(const Json& args) {
                             "confirm the region again");
         params_ = next;
     }
+    if (!modelInStore(prepared_->modelId))
+        throw UserError("the model \"" + modelName_ + "\" was deleted: choose a model again (step 1)");
     if (const std::string problem = volumeProblem(*prepared_, params_); !problem.empty()) throw UserError(problem);
     lastError_.clear();
     lastFailure_ = nullptr;
@@ -668,12 +682,31 @@ void FatGraftingLogic::onJobFinished() {  // main thread
                                  {"message", lastError_}});
             }
         } else {
+            if (!modelInStore(prepared_->modelId)) {
+                // The surgeon deleted the model while it ran: a result of a model that is gone
+                // is refused, and the region built on it goes too.
+                lastError_ = "the model \"" + modelName_ + "\" was deleted while the simulation ran: its result was not kept";
+                dropData();
+                modelId_.clear();
+                step_ = 1;
+                postOverlay();
+                host_.postEvent({{"type", "error"}, {"message", lastError_}, {"job", "simulate"}});
+                postState();
+                return;
+            }
             try {
-                char volume[32];
-                std::snprintf(volume, sizeof volume, "%g", std::abs(params_.volumeCm3));
-                // Liposuction: "− 3 cm³", never "+ -3 cm³".
-                const std::string name = modelName_ + (params_.volumeCm3 < 0 ? " − " : " + ") + volume + " cm³";
-                const Json meta = resultMetadata(*prepared_, *o.result, modelMetadata_);
+                // One more than the highest run of the results derived from this model still in
+                // the store (a deleted run 1 does not make the next one "run 2" twice).
+                int run = 1, derived = 0;
+                for (const auto& m : host_.listModels())
+                    if (m.metadata.is_object() && m.metadata.value("derived_from", std::string()) == prepared_->modelId) {
+                        ++derived;
+                        const Json r = m.metadata.value("run", Json());
+                        run = std::max(run, (r.is_number_integer() ? r.get<int>() : derived) + 1);
+                    }
+                const std::string name = resultName(modelName_, params_.volumeCm3, run, localClockHHMM());
+                Json meta = resultMetadata(*prepared_, *o.result, modelMetadata_);
+                meta["run"] = run;
                 const std::string id = host_.addModel(name, o.result->meshDm, meta);
                 result_ = o.result;
                 resultModelId_ = id;
