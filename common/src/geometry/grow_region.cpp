@@ -1,6 +1,7 @@
 #include "planner/geometry/grow_region.h"
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <functional>
 #include <limits>
@@ -137,19 +138,24 @@ GrownRegion growRegion(const Region& region, double width) {
     // ~15 % longer than the surface's distance, by an amount that depends on how the triangles
     // lie: two triangulations of one cheek clamped their skin up to a millimetre apart). Only
     // vertices reachable outside the region within 1.5 x the width along edges count, so the band
-    // does not jump across a fold to skin that is near in space only.
-    std::vector<double> dist;
+    // does not jump across a fold to skin that is near in space only. Where that band is not a
+    // disc (beside a hole of the scan, which the straight distance reaches sooner), the path's
+    // band of the same width is tried before the width is halved.
+    std::vector<double> straight, path;
     if (width > 0) {
-        const std::vector<double> path = distanceOutside(m, inRegion, region.boundaryLoop);
+        path = distanceOutside(m, inRegion, region.boundaryLoop);
         std::vector<Vec3> loop;
         for (int v : region.boundaryLoop) loop.push_back(m.V.row(v).transpose());
         const detail::OutlinePolyline outline(std::move(loop));
-        dist.assign(path.size(), std::numeric_limits<double>::infinity());
+        straight.assign(path.size(), std::numeric_limits<double>::infinity());
         for (size_t v = 0; v < path.size(); ++v)
-            if (path[v] <= 1.5 * width) dist[v] = std::min(path[v], outline.distance(m.V.row(static_cast<Eigen::Index>(v)).transpose(), path[v]));
+            if (path[v] <= 1.5 * width)
+                straight[v] = std::min(path[v], outline.distance(m.V.row(static_cast<Eigen::Index>(v)).transpose(), path[v]));
     }
 
-    for (double w = width; w > 0; w *= 0.5) {
+    for (int attempt = 0; width > 0; ++attempt) {
+        const double w = width * std::pow(0.5, attempt / 2);
+        const std::vector<double>& dist = attempt % 2 == 0 ? straight : path;
         std::vector<char> inPatch = inRegion;
         for (size_t t = 0; t < nf; ++t) {
             if (inPatch[t]) continue;

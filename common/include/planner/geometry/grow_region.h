@@ -16,7 +16,8 @@ struct GrownRegion {
 // surface the band encloses, so that the patch stays a disc: one boundary loop, which becomes
 // the fixed rim (`patch.fixed`), oriented with the patch's triangles as region.h says.
 // Where the band would not be a disc (it reaches a hole or the scan's open border, or closes
-// around a handle), the width is halved until it is; 0 returns the region itself.
+// around a handle), the band of vertices within `width` along edges is tried, then the width is
+// halved until one is; 0 returns the region itself.
 // `patch.surface`, `curve` and `spanningArea` are the region's; `patch.area` is the patch's.
 PLANNER_API GrownRegion growRegion(const Region& region, double width);
 
