@@ -6,6 +6,7 @@
 #include "cli.h"
 #include "cli_args.h"
 #include "contained_run.h"
+#include "module_help.h"
 #include "planner/host/blocking_queue.h"
 #include "planner/host/module_instance.h"
 #include "planner/host/module_library.h"
@@ -63,6 +64,16 @@ int run(const Args& args, const ChildChannel& out) {
 
     if (!isScript) {
         const Args flagArgs(args.begin() + 1, args.end());
+        if (std::find(flagArgs.begin(), flagArgs.end(), "--help") != flagArgs.end() ||
+            std::find(flagArgs.begin(), flagArgs.end(), "-h") != flagArgs.end()) {
+            const host::CallResult flags = module.call("cli.flags", Json::object());
+            if (!flags.ok || !flags.value.is_object() || !flags.value.contains("flags")) {
+                std::cerr << "planner-cli: module '" << id << "' does not describe its flags (no cli.flags)\n";
+                return kExitUsage;
+            }
+            out.printText(moduleHelpText(flags.value));
+            return kExitOk;
+        }
         const host::CallResult plan = module.call("cli.plan", Json{{"flags", parseFlags(flagArgs)}});
         if (!plan.ok) {
             // The module read the flags and refused them: a usage error.

@@ -20,7 +20,7 @@
 namespace planner::cli {
 namespace {
 
-// Lines on the pipe, child to parent: "print JSON", "module ID", and the module-call notes of
+// Lines on the pipe, child to parent: "print JSON", "text JSON-STRING", "module ID", and the module-call notes of
 // module_call_notes.h ("enter ID\tWHAT", "leave", "crash TEXT").
 void writeLine(int fd, const std::string& line) {
     const std::string l = line + "\n";
@@ -70,6 +70,10 @@ void hear(const std::string& line, Heard& heard) {
         // Only whole values reach stdout; the child printed them compact, we print them as before.
         const Json value = Json::parse(line.substr(6), nullptr, false);
         if (!value.is_discarded()) std::cout << value.dump(2) << std::endl;
+    } else if (line.rfind("text ", 0) == 0) {
+        // Text asked for on stdout (--help, --xml): sent as a JSON string, printed as it is.
+        const Json value = Json::parse(line.substr(5), nullptr, false);
+        if (value.is_string()) std::cout << value.get<std::string>() << std::flush;
     } else if (line.rfind("module ", 0) == 0) {
         heard.module = line.substr(7);
     } else if (line.rfind("enter ", 0) == 0) {
@@ -107,6 +111,8 @@ bool drain(int fd, std::string& buffer, Heard& heard) {
 }  // namespace
 
 void ChildChannel::print(const Json& value) const { writeLine(fd_, "print " + value.dump()); }
+
+void ChildChannel::printText(const std::string& text) const { writeLine(fd_, "text " + Json(text).dump()); }
 
 void ChildChannel::moduleOpened(const std::string& id) const { writeLine(fd_, "module " + id); }
 

@@ -16,6 +16,7 @@ class ChildChannel {
 public:
     explicit ChildChannel(int fd) : fd_(fd) {}
     void print(const Json& value) const;           // a value for the parent's stdout
+    void printText(const std::string& text) const;  // text for stdout, as it is (--help, --xml)
     void moduleOpened(const std::string& id) const;  // the module the run is for (for messages)
 
 private:

@@ -7,20 +7,25 @@
 #include "cli.h"
 #include "cli_args.h"
 #include "contained_run.h"
+#include "module_help.h"
 #include "planner/parse_number.h"
 
 namespace {
 
-void usage() {
-    std::cout << "usage:\n"
+// On stdout when asked for (--help), on stderr after a usage error.
+void usage(std::ostream& out) {
+    out << "usage:\n"
+                 "  planner-cli --version                 the version (" PLANNER_VERSION ")\n"
                  "  planner-cli modules [--json]          list the modules found (and the refused ones)\n"
                  "  planner-cli probe LIBRARY.so          check one library out of process\n"
                  "  planner-cli run SCRIPT.json           run a script of module commands\n"
                  "  planner-cli run MODULE --flag value   run a module's own headless job (e.g. fat-grafting)\n"
+                 "  planner-cli run MODULE --help         the module's flags with units, ranges and defaults\n"
                  "    run ... --timeout-s S                stop a run that takes longer (default 7200 s)\n"
                  "Flags: --name value or --name=value, each once.\n"
                  "Modules are searched in the modules folder beside this program and in $PLANNER_MODULE_PATH.\n"
-                 "Exit codes: 0 done, 1 refused input, 2 usage error, 3 not converged, 4 internal error.\n";
+                 "stdout carries only JSON (and --help, --version); messages go to stderr.\n"
+        << planner::cli::kExitCodesText;
 }
 
 // The one error boundary of a command: our errors are messages for the user; anything else
@@ -79,9 +84,17 @@ int containedRun(const planner::cli::Args& rest) {
 
 int main(int argc, char** argv) {
     const planner::cli::Args args(argv + 1, argv + argc);
-    if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
-        usage();
-        return args.empty() ? 2 : 0;
+    if (args.empty()) {
+        usage(std::cerr);
+        return planner::cli::kExitUsage;
+    }
+    if (args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
+        usage(std::cout);
+        return planner::cli::kExitOk;
+    }
+    if (args[0] == "--version" || args[0] == "version") {
+        std::cout << "planner-cli " PLANNER_VERSION "\n";
+        return planner::cli::kExitOk;
     }
     const planner::cli::Args rest(args.begin() + 1, args.end());
     using namespace planner::cli;
@@ -89,6 +102,6 @@ int main(int argc, char** argv) {
     if (args[0] == "probe") return guarded(args[0], [&] { return probeLibrary(rest); });
     if (args[0] == "run") return containedRun(rest);
     std::cerr << "planner-cli: unknown command '" << args[0] << "'\n";
-    usage();
+    usage(std::cerr);
     return kExitUsage;
 }

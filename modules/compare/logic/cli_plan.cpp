@@ -1,9 +1,9 @@
 #include "logic/cli_plan.h"
 
-#include <set>
 #include <stdexcept>
 #include <string>
 
+#include "logic/cli_flags.h"
 #include "logic/compare_job.h"
 #include "logic/parameters.h"
 #include "planner/parse_number.h"
@@ -12,9 +12,11 @@
 namespace planner::compare {
 namespace {
 
-const char* kFlagList =
-    "compare takes --a --b --mirror --units --scale --markers --markup --align --landmarks-a --landmarks-b --injected-cm3 "
-    "--keep-fraction --exclude-margin-mm --range-mm --max-iterations --out --force";
+std::string flagList() {
+    std::string list = "compare takes";
+    for (const auto& f : cliFlags()) list += " --" + f.name;
+    return list;
+}
 
 bool switchValue(const std::string& name, const std::string& v) {
     if (v == "true" || v == "on" || v == "yes") return true;
@@ -26,11 +28,9 @@ bool switchValue(const std::string& name, const std::string& v) {
 
 Json cliPlan(const Json& flags) {
     if (!flags.is_object()) throw std::invalid_argument("cli.plan needs {\"flags\": {...}}");
-    static const std::set<std::string> known = {"a", "b", "mirror", "units", "scale", "markers", "markup", "align", "landmarks-a",
-                                                "landmarks-b", "injected-cm3", "keep-fraction", "exclude-margin-mm",
-                                                "range-mm", "max-iterations", "out", "force"};
     for (auto it = flags.begin(); it != flags.end(); ++it)
-        if (!known.count(it.key())) throw std::invalid_argument("unknown flag --" + it.key() + " (" + kFlagList + ")");
+        if (!sdk::findCliFlag(cliFlags(), it.key()))
+            throw std::invalid_argument("unknown flag --" + it.key() + " (" + flagList() + ")");
     auto text = [&](const char* key) -> std::string {
         if (!flags.contains(key)) return {};
         const Json& v = flags[key];
@@ -54,12 +54,8 @@ Json cliPlan(const Json& flags) {
 
     // Every parameter is checked now, before any work, by the same code the panel's params.set uses.
     Json params = Json::object();
-    if (has("align")) params["align"] = text("align");
-    if (has("injected-cm3")) params["injected_cm3"] = text("injected-cm3");
-    if (has("keep-fraction")) params["keep_fraction"] = text("keep-fraction");
-    if (has("exclude-margin-mm")) params["exclude_margin_mm"] = text("exclude-margin-mm");
-    if (has("range-mm")) params["range_mm"] = text("range-mm");
-    if (has("max-iterations")) params["max_iterations"] = text("max-iterations");
+    for (const auto& f : cliFlags())
+        if (!f.param.empty() && f.kind != sdk::CliFlagKind::Switch && has(f.name.c_str())) params[f.param] = text(f.name.c_str());
     params["mirror"] = mirror;
     Parameters checked;
     try {

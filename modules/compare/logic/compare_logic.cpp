@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "logic/cli_flags.h"
 #include "logic/cli_plan.h"
 #include "logic/export_files.h"
 #include "planner/geometry/markups.h"
@@ -75,6 +76,7 @@ Json CompareLogic::commands() const {
         cmd("cli.plan", "the script planner-cli runs for `planner-cli run compare --flags`",
             {{"flags", "{a, b, mirror, units, scale, markers, align, landmarks-a, landmarks-b, injected-cm3, "
                        "keep-fraction, exclude-margin-mm, range-mm, max-iterations, out, force} as strings"}}),
+        cmd("cli.flags", "the flags of `planner-cli run compare` with units, ranges and defaults (for --help, --xml)"),
         cmd("models.list", "step 1: the models of the store [{id, name, vertex_count, triangle_count}]"),
         cmd("select", "step 1: the reference model A (pre-op) and the compared model B (post-op; omit it to mirror A)",
             {{"a", "model id"}, {"b", "model id, optional"}}),
@@ -105,6 +107,7 @@ Json CompareLogic::call(const std::string& method, const Json& argsIn) {
     try {
         if (method == "state") return stateJson();
         if (method == "cli.plan") return cliPlan(args.contains("flags") ? args["flags"] : Json::object());
+        if (method == "cli.flags") return cliFlagsDescription();
         if (method == "models.list") {
             Json out = Json::array();
             for (const auto& m : host_.listModels())

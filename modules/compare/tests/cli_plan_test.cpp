@@ -1,7 +1,10 @@
 // `planner-cli run compare --flags` -> the script: strict flags, checked before any work.
 #include <gtest/gtest.h>
 
+#include "cli_flag_table_check.h"
+#include "logic/cli_flags.h"
 #include "logic/cli_plan.h"
+#include "logic/parameters.h"
 
 namespace planner::compare {
 namespace {
@@ -54,6 +57,14 @@ TEST(CompareCliPlan, StrictFlags) {
     EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}}).find("--out"), std::string::npos);
     EXPECT_EQ(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"align", "landmarks+icp"}, {"landmarks-a", "l"},
                        {"landmarks-b", "m"}}), "");
+}
+
+// The one flag table (cli_flags.cpp) says what applyParameters and Parameters{} do.
+TEST(CompareCliFlags, TheTableAgreesWithTheParameters) {
+    test::expectFlagTableAgreesWithParameters(
+        cliFlags(), [](const Json& patch) { applyParameters(Parameters{}, patch); }, toJson(Parameters{}));
+    EXPECT_EQ(cliFlagsDescription()["flags"].size(), cliFlags().size());
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"colour", "red"}}).find("--range-mm"), std::string::npos);
 }
 
 }  // namespace

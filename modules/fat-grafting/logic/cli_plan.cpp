@@ -1,9 +1,10 @@
 #include "logic/cli_plan.h"
 
-#include <map>
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
+#include "logic/cli_flags.h"
 #include "logic/parameters.h"
 #include "planner/parse_number.h"
 #include "planner/units.h"
@@ -11,28 +12,12 @@
 namespace planner::fat_grafting {
 namespace {
 
-// flag -> params.set key
-const std::map<std::string, std::string>& paramFlags() {
-    static const std::map<std::string, std::string> flags = {
-        {"volume-cm3", "volume_cm3"},       {"closing", "closing"},
-        {"solver", "solver"},               {"gravity", "gravity"},
-        {"density", "density_kg_m3"},       {"stiffness", "stiffness_n_per_m"},
-        {"damping", "damping"},             {"tolerance", "tolerance"},
-        {"time-budget-s", "time_budget_s"}, {"max-iterations", "max_iterations"},
-        {"target-edge-mm", "target_edge_mm"},
-        {"snap-tolerance-mm", "snap_tolerance_mm"}, {"tissue-thickness-mm", "tissue_thickness_mm"},
-        {"preset", "preset"},               {"bending-stiffness-n-m", "bending_stiffness_n_m"},
-        {"clamped-rim", "clamped_rim"},     {"hydrostatic-load", "hydrostatic_load"},
-        {"deep-layer", "deep_layer"},       {"deep-layer-stiffness-n-m3", "deep_layer_stiffness_n_m3"},
-        {"outline", "outline"},             {"feather-mm", "feather_mm"}};
-    return flags;
+// "fat-grafting takes --model --units ...": the table's names, for an unknown flag's message.
+std::string flagList() {
+    std::string list = "fat-grafting takes";
+    for (const auto& f : cliFlags()) list += " --" + f.name;
+    return list;
 }
-
-const char* kFlagList =
-    "fat-grafting takes --model --units --scale --markers --markup --volume-cm3 --closing --solver --gravity --density "
-    "--stiffness --damping --tolerance --time-budget-s --max-iterations --target-edge-mm --snap-tolerance-mm "
-    "--tissue-thickness-mm --preset --bending-stiffness-n-m --clamped-rim --hydrostatic-load --deep-layer "
-    "--deep-layer-stiffness-n-m3 --outline --feather-mm --out --force";
 
 // The parameter's own message, with its key replaced by the flag the user typed.
 std::string asFlagMessage(const std::string& message, const std::string& key, const std::string& flag) {
@@ -52,19 +37,18 @@ Json cliPlan(const Json& flags) {
     Json params = Json::object();
     for (auto it = flags.begin(); it != flags.end(); ++it) {
         const std::string& key = it.key();
-        if (key == "model" || key == "units" || key == "scale" || key == "markers" || key == "markup" || key == "out" ||
-            key == "force")
-            continue;
-        auto p = paramFlags().find(key);
-        if (p == paramFlags().end()) throw std::invalid_argument("unknown flag --" + key + " (" + kFlagList + ")");
+        const sdk::CliFlag* flag = sdk::findCliFlag(cliFlags(), key);
+        if (!flag) throw std::invalid_argument("unknown flag --" + key + " (" + flagList() + ")");
+        if (flag->param.empty()) continue;  // read below
+        const std::string& param = flag->param;
         const Json value = it.value().is_string() ? it.value() : Json(it.value().dump());
         // Every value is checked now, before any work, each on its own (decimal, whole, in range).
         try {
-            applyParameters(Parameters{}, Json{{p->second, value}});
+            applyParameters(Parameters{}, Json{{param, value}});
         } catch (const ParameterError& e) {
-            throw std::invalid_argument(asFlagMessage(e.what(), p->second, key));
+            throw std::invalid_argument(asFlagMessage(e.what(), param, key));
         }
-        params[p->second] = value;
+        params[param] = value;
     }
     for (const char* required : {"model", "markers", "volume-cm3", "out"})
         if (text(required).empty() || text(required) == "true")
@@ -82,6 +66,14 @@ Json cliPlan(const Json& flags) {
     }
     const Json failOn = Json::array({"error"});
     const Json outArgs{{"out", text("out")}, {"force", force}};
+    Json exportArgs = outArgs;
+    if (flags.contains("out-format")) {
+        const std::string f = text("out-format");
+        const auto& choices = sdk::findCliFlag(cliFlags(), "out-format")->choices;
+        if (std::find(choices.begin(), choices.end(), f) == choices.end())
+            throw std::invalid_argument("--out-format must be ply, stl, obj, vtk or vtp, not \"" + f + "\"");
+        exportArgs["format"] = f;
+    }
     Json steps = Json::array();
     // The output folder first: a folder that export would refuse fails now, not after the run.
     steps.push_back({{"call", "export.check"}, {"args", outArgs}});
@@ -98,7 +90,7 @@ Json cliPlan(const Json& flags) {
     steps.push_back({{"wait_for", "region.ready"}, {"timeout_s", 120}, {"fail_on", failOn}});
     steps.push_back({{"call", "simulate.start"}, {"args", Json::object()}});
     steps.push_back({{"wait_for", "completed"}, {"timeout_s", 3700}, {"fail_on", failOn}});
-    steps.push_back({{"call", "export"}, {"args", outArgs}, {"print", true}});
+    steps.push_back({{"call", "export"}, {"args", exportArgs}, {"print", true}});
     return Json{{"module", "fat-grafting"}, {"steps", steps}};
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "logic/cli_flags.h"
 #include "logic/cli_plan.h"
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
@@ -106,8 +107,8 @@ Json FatGraftingLogic::commands() const {
         cmd("state", "everything the panel needs to redraw: {state, step, steps_enabled, model, markers, region, "
                      "parameters, progress, result, error}"),
         cmd("cli.plan", "the script planner-cli runs for `planner-cli run fat-grafting --flags`",
-            {{"flags", "{model, units, scale, markers, volume-cm3, closing, solver, gravity, density, stiffness, "
-                       "damping, tolerance, time-budget-s, target-edge-mm, out} as strings"}}),
+            {{"flags", "{model, units, ...} as strings: the names of cli.flags"}}),
+        cmd("cli.flags", "the flags of `planner-cli run fat-grafting` with units, ranges and defaults (for --help, --xml)"),
         cmd("models.list", "step 1: the models of the store [{id, name, vertex_count, triangle_count}]"),
         cmd("select_model", "step 1: choose the patient's model; a different model clears the markers",
             {{"model_id", "string"}}),
@@ -154,6 +155,7 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
     try {
         if (method == "state") return stateJson();
         if (method == "cli.plan") return cliPlan(args.contains("flags") ? args["flags"] : Json::object());
+        if (method == "cli.flags") return cliFlagsDescription();
         if (method == "models.list") {
             Json out = Json::array();
             for (const auto& m : host_.listModels())

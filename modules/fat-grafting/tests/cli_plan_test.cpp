@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include "cli_flag_table_check.h"
+#include "logic/cli_flags.h"
 #include "logic/cli_plan.h"
+#include "logic/parameters.h"
 #include "planner/json.h"
 
 using planner::Json;
@@ -72,4 +75,25 @@ TEST(CliPlan, ForceReachesTheCheckAndTheExport) {
                                  {"force", "true"}});
     EXPECT_EQ(script["steps"][0]["args"]["force"], true);
     EXPECT_EQ(script["steps"].back()["args"]["force"], true);
+}
+
+// The one flag table (cli_flags.cpp) says what applyParameters and Parameters{} do.
+TEST(CliFlags, TheTableAgreesWithTheParametersAndNamesEveryFlagCliPlanReads) {
+    using namespace planner::fat_grafting;
+    planner::test::expectFlagTableAgreesWithParameters(
+        cliFlags(), [](const Json& patch) { applyParameters(Parameters{}, patch); }, toJson(Parameters{}));
+    const Json d = cliFlagsDescription();
+    EXPECT_EQ(d["flags"].size(), cliFlags().size());
+    for (const char* name : {"model", "markers", "volume-cm3", "out"}) {
+        const auto* f = planner::sdk::findCliFlag(cliFlags(), name);
+        ASSERT_NE(f, nullptr) << name;
+        EXPECT_TRUE(f->required) << name;
+    }
+    // A flag outside the table is refused, with the table's names in the message.
+    try {
+        cliPlan({{"model", "m.ply"}, {"markers", "m.mrk.json"}, {"volume-cm3", "5"}, {"out", "o"}, {"no-such", "1"}});
+        FAIL();
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("--feather-mm"), std::string::npos) << e.what();
+    }
 }
