@@ -2,7 +2,7 @@
 file(GLOB COMPARE_LOGIC_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/logic/*.cpp)
 add_library(compare_logic STATIC ${COMPARE_LOGIC_SOURCES})
 target_include_directories(compare_logic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(compare_logic PUBLIC planner_common Threads::Threads)
+target_link_libraries(compare_logic PUBLIC planner_common planner_io Threads::Threads)
 target_compile_options(compare_logic PRIVATE ${PLANNER_WARNINGS})
 set_target_properties(compare_logic PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "logic/cli_flags.h"
+#include "planner/io/provenance.h"
 #include "logic/cli_plan.h"
 #include "logic/export_files.h"
 #include "planner/geometry/markups.h"
@@ -252,6 +253,14 @@ Json CompareLogic::pointsCommand(const std::string& method, const Json& args) {
         return out;
     };
     const auto warn = [this](const std::string& note) { host_.logWarning(note); };
+    // Which file the points came from (the report's inputs), until they are set another way.
+    const std::string fileKey = method.rfind("markers.", 0) == 0 ? "markers" : "landmarks_" + args.value("model", std::string());
+    inputFiles_.erase(fileKey);
+    if (method.size() > 5 && method.compare(method.size() - 5, 5, ".load") == 0) {
+        Json file = io::describeInputFile(stringArg(args, "path"));
+        if (args.contains("markup")) file["markup"] = args["markup"];
+        inputFiles_[fileKey] = file;
+    }
     if (method == "markers.add") outline_.push_back(positionOf(args.value("position", Json())));
     else if (method == "markers.set") outline_ = positions();
     else if (method == "markers.load") outline_ = readPointsMm(stringArg(args, "path"), args.value("markup", std::string()), warn);
@@ -434,10 +443,12 @@ Json CompareLogic::loadSession(const Json& args) {
 Json CompareLogic::exportResult(const Json& args) {
     requireIdle("export");
     if (!result_) throw UserError("there is no result to export: run the comparison first");
+    Json inputs = inputFiles_;
+    if (a_) inputs["a"] = io::describeInputModel(a_->metadata.value("source", Json()));
+    if (b_) inputs["b"] = io::describeInputModel(b_->metadata.value("source", Json()));
     ExportData data{result_->bAlignedDm, result_->distanceMm, result_->covered, result_->inside, result_->report,
-                    a_ ? a_->metadata.value("source", Json()) : Json()};
+                    a_ ? a_->metadata.value("source", Json()) : Json(), inputs};
     Json written = writeExport(stringArg(args, "out"), data, forceArg(args));
-    written["report"] = result_->report;
     if (!result_->converged) {
         written["exit_code"] = kExitNotConverged;
         written["exit_reason"] = "the alignment did not converge within its iterations (the export is written; report.json says \"converged\": false)";

@@ -74,6 +74,7 @@ private:
     std::shared_ptr<int> alive_ = std::make_shared<int>(0);  // guards tasks queued for the main thread
     int step_ = 1;
     std::optional<Picked> a_, b_;
+    Json inputFiles_ = Json::object();  // {markers, landmarks_a, landmarks_b: {path, sha256}} of loaded points
     std::vector<Vec3> outline_;                 // dm, on A
     std::vector<Vec3> landmarksA_, landmarksB_; // dm
     Parameters params_;

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <set>
 
+#include "planner/io/provenance.h"
 #include "planner/units.h"
 
 namespace planner::compare {
@@ -137,6 +138,7 @@ Json writeExport(const std::string& text, const ExportData& data, bool force) {
     std::string pattern = dir.string() + ".tmp-XXXXXX";
     if (!mkdtemp(pattern.data())) throw ExportError("cannot create a temporary folder beside " + dir.string());
     const fs::path tmp(pattern);
+    Json report;
     try {
         writePlyWithQuality((tmp / "compared.ply").string(), V, data.meshDm.F, data.distanceMm, unitName(unit));
         {
@@ -152,10 +154,21 @@ Json writeExport(const std::string& text, const ExportData& data, bool force) {
             csv.close();
             if (!csv) throw ExportError("cannot write distances.csv");
         }
-        Json report = data.report;
+        report = data.report;
         report["module"] = "compare";
+        report["schema_version"] = io::kReportSchemaVersion;
+        report["tool"] = {{"name", "surgery-planner"}, {"module", "compare"}, {"version", io::plannerVersion()}};
+        report["inputs"] = data.inputs;
         report["file_unit"] = unitName(unit);
         report["file_scale"] = scale;
+        // What each volume is (docs/REPORT.md); B is aligned onto A first.
+        report["volumes_explained"] = {
+            {"volume_between_cm3", "the solid between A and the aligned B inside the outline, over A's normals: "
+                                   "positive where B lies outside A (swelling, a retained graft), negative inside"},
+            {"volume_between_everywhere_cm3", "the same over the whole of A (two closed models: their volume difference)"},
+            {"deficit_cm3", "--mirror only: volume_between_cm3 against A's mirror image: what the healthy side has more"},
+            {"follow_up.retained_cm3", "volume_between_cm3 as the part of the injected volume that is still there"},
+            {"follow_up.retention_percent", "retained_cm3 / injected_cm3 x 100"}};
         writeText(tmp / "report.json", report.dump(2) + "\n");
         const std::vector<std::string> files = {"compared.ply", "distances.csv", "report.json"};
         writeText(tmp / kManifest, Json{{"module", "compare"}, {"files", files}}.dump(2) + "\n");
@@ -173,7 +186,7 @@ Json writeExport(const std::string& text, const ExportData& data, bool force) {
         Json written = Json::array();
         for (const auto& f : files) written.push_back((dir / f).string());
         written.push_back((dir / kManifest).string());
-        return Json{{"out", dir.string()}, {"files", written}};
+        return Json{{"out", dir.string()}, {"files", written}, {"report", report}};
     } catch (const fs::filesystem_error& e) {
         std::error_code ec;
         fs::remove_all(tmp, ec);

@@ -27,11 +27,12 @@ struct ExportData {
     std::vector<char> covered, inside;  // #V
     Json report;
     Json inputSource;                 // A's metadata "source" ({unit, scale}): the unit of the files
+    Json inputs = Json::object();     // report.json's "inputs": {a, b, markers, landmarks_a, landmarks_b}
 };
 
 // What export would refuse, checked before any work. Throws ExportError; returns {out, exists, own[], foreign[]}.
 Json checkExportTarget(const std::string& dir, bool force);
-// Writes the export; returns {out, files[]}. Throws ExportError.
+// Writes the export; returns {out, files[], report} (the report as written, docs/REPORT.md). Throws ExportError.
 Json writeExport(const std::string& dir, const ExportData& data, bool force);
 
 // A binary little-endian PLY: double x y z, float quality per vertex; int triangles.

@@ -8,6 +8,7 @@
 #include "logic/unit_conversion.h"
 #include "planner/geometry/markups.h"
 #include "planner/io/mesh_io.h"
+#include "planner/io/provenance.h"
 #include "planner/units.h"
 
 namespace planner::fat_grafting {
@@ -54,8 +55,32 @@ TriMesh metresToDm(const TriMesh& m) {
 
 }  // namespace
 
+Json reportForExport(const Json& resultReport, LengthUnit unit, double scale, const Json& inputs) {
+    Json report = resultReport;
+    report["schema_version"] = io::kReportSchemaVersion;
+    report["tool"] = {{"name", "surgery-planner"}, {"module", "fat-grafting"}, {"version", io::plannerVersion()}};
+    report["inputs"] = inputs.is_null() ? Json::object() : inputs;
+    report["result_unit"] = unitName(unit);
+    report["result_scale"] = scale;
+    // The volumes are of a closed model: the region's skin closed by `closing` (a fan of
+    // triangles over its rim), not of tissue. What each one is (docs/REPORT.md):
+    report["volumes_explained"] = {
+        {"requested_cm3", "the volume asked for (negative: liposuction)"},
+        {"injected_cm3", "the volume the result adds to the scan as loaded: volume_after_cm3 - volume_before_cm3 "
+                         "+ refinement_volume_cm3; equals requested_cm3 when the run converged"},
+        {"removed_cm3", "liposuction only: -injected_cm3"},
+        {"volume_before_cm3", "the closed region (skin inside the outline and the feathering band, closed by "
+                              "`closing`) before the run; depends on the closing, not a tissue volume"},
+        {"volume_after_cm3", "the same closed region after the run"},
+        {"target_volume_cm3", "what the solver aimed for: volume_before_cm3 + requested_cm3 - refinement_volume_cm3"},
+        {"refinement_volume_cm3", "the volume the region's refinement to target_edge_mm itself added to the model"},
+        {"region.volume_fan_cm3", "the region inside the outline closed by the fan, before the run"},
+        {"region.volume_double_layer_cm3", "the same closed by a double layer (0 by construction)"}};
+    return report;
+}
+
 Json writeExport(const std::string& dirText, const SimulationResult& result, const std::vector<Marker>& markers,
-                 const Json& inputSource, bool force) {
+                 const Json& inputSource, bool force, const ExportExtras& extras) {
     if (dirText.empty()) throw ExportError("export needs an output folder (\"out\")");
     if (!result.ok || result.meshDm.empty()) throw ExportError("there is no result to export");
     const fs::path dir = outputFolder(dirText);
@@ -68,6 +93,7 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
 
     const fs::path tmp = export_folder::makeTemporary(dir);
     std::vector<std::string> files;
+    Json report;
     try {
         LengthUnit unit;
         double scale;
@@ -90,9 +116,7 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
         if (r.contains("injected_cm3") && r["injected_cm3"].is_number())
             markups.measurements.push_back({"injected volume", r["injected_cm3"].get<double>(), "cm3"});
         writeText(tmp / "markers.mrk.json", geometry::markupsToJson(markups));
-        Json report = result.report;
-        report["result_unit"] = unitName(unit);
-        report["result_scale"] = scale;
+        report = reportForExport(result.report, unit, scale, extras.inputs);
         writeText(tmp / "report.json", report.dump(2) + "\n");
         // In the order they reach DIR: the report and then the manifest last.
         files = {"result.ply", "region-before.ply", "region-after.ply", "region.json", "markers.mrk.json", "report.json"};
@@ -108,7 +132,7 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
     Json filesJson = Json::array();
     for (const auto& f : files) filesJson.push_back((dir / f).string());
     filesJson.push_back((dir / export_folder::kManifestName).string());
-    return Json{{"out", dir.string()}, {"files", filesJson}, {"report", result.report}};
+    return Json{{"out", dir.string()}, {"files", filesJson}, {"report", report}};
 }
 
 Json checkExportTarget(const std::string& dirText, bool force) {

@@ -12,6 +12,7 @@
 #include "logic/marker_editor.h"
 #include "logic/result_builder.h"
 #include "planner/json.h"
+#include "planner/units.h"
 
 namespace planner::fat_grafting {
 
@@ -20,11 +21,22 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// What the export adds that the result does not hold.
+struct ExportExtras {
+    Json inputs = nullptr;  // report.json's "inputs": {model: {path, sha256, unit, ...}, markers: {...}}
+    std::string format;     // result.*'s format: "ply", "stl", "obj", "vtk", "vtp"; "" = the input's (else ply)
+};
+
 // `inputSource` is the input model's metadata "source" ({path, unit, scale, to_dm}); without
 // it result.ply is written in decimetres. `force`: write into a folder that holds other files
-// too (only this module's own file names are replaced). Returns {out, files[], report}.
+// too (only this module's own file names are replaced). Returns {out, files[], report} (the
+// report as written, docs/REPORT.md).
 Json writeExport(const std::string& dir, const SimulationResult& result, const std::vector<Marker>& markers,
-                 const Json& inputSource, bool force = false);
+                 const Json& inputSource, bool force = false, const ExportExtras& extras = {});
+
+// report.json: the result's report with schema_version, tool, inputs, the result's unit and
+// what each volume means.
+Json reportForExport(const Json& report, LengthUnit unit, double scale, const Json& inputs);
 
 // Everything writeExport would refuse, checked before any work (and stale temporaries swept).
 // Throws ExportError; returns {out, exists, own[], foreign[]}.

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "logic/cli_flags.h"
+#include "planner/io/provenance.h"
 #include "logic/cli_plan.h"
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
@@ -312,6 +313,7 @@ Json FatGraftingLogic::selectModel(const Json& args) {
     if (id != modelId_) {
         dropData();
         markers_.reset();
+        markersFile_ = nullptr;
     }
     modelId_ = id;
     modelName_ = name;
@@ -337,6 +339,8 @@ Json FatGraftingLogic::markersCommand(const std::string& method, const Json& arg
     requireIdle("edit markers");
     requireModel();
     try {
+        // The markers of a file (for the report's inputs) until they are edited.
+        if (method != "markers.load" && method != "markers.save") markersFile_ = nullptr;
         if (method == "markers.add") {
             if (args.contains("model_id") && args["model_id"].is_string() && args["model_id"].get<std::string>() != modelId_)
                 throw UserError("the marker is on another model than the chosen one");
@@ -358,6 +362,8 @@ Json FatGraftingLogic::markersCommand(const std::string& method, const Json& arg
                 loaded.push_back(Marker{p.label.empty() ? "M" + std::to_string(loaded.size() + 1) : p.label,
                                         Vec3(p.positionMm * units::kDmPerMm)});
             markers_.replaceAll(std::move(loaded));
+            markersFile_ = io::describeInputFile(stringArg(args, "path"));
+            if (!markups.name.empty()) markersFile_["markup"] = markups.name;
             for (const auto& note : markups.notes) host_.logWarning(stringArg(args, "path") + ": " + note);
             markersChanged();
             return Json{{"markers", markersJson(markers_.markers())}, {"can_undo", markers_.canUndo()},
@@ -432,6 +438,7 @@ Json FatGraftingLogic::loadSession(const Json& args) {
     if (modelId.is_string()) selectModel(Json{{"model_id", modelId}});
     params_ = params;
     markers_.replaceAll(std::move(markers));
+    markersFile_ = nullptr;
     markersChanged();
     const Json resultId = args.value("result_model_id", Json());
     const bool restoring = modelId.is_string() && resultId.is_string() && markers_.size() >= 3;
@@ -726,8 +733,13 @@ Json FatGraftingLogic::exportResult(const Json& args) {
         if (prepared_ && m.id == prepared_->modelId && m.metadata.is_object() && m.metadata.contains("source"))
             source = m.metadata["source"];
     if (source.is_null() && modelMetadata_.contains("source")) source = modelMetadata_["source"];
-    Json written =
-        writeExport(out, *result_, prepared_ ? prepared_->markers : markers_.markers(), source, forceArg(args));
+    ExportExtras extras;
+    extras.inputs = Json::object();
+    if (Json model = io::describeInputModel(source); !model.is_null()) extras.inputs["model"] = model;
+    if (!markersFile_.is_null()) extras.inputs["markers"] = markersFile_;
+    if (args.contains("format") && args["format"].is_string()) extras.format = args["format"].get<std::string>();
+    Json written = writeExport(out, *result_, prepared_ ? prepared_->markers : markers_.markers(), source,
+                               forceArg(args), extras);
     written["result_model_id"] = resultModelId_;
     if (!result_->report.value("converged", true)) {
         // Written, as the surgeon may want to look at it, but the run did not converge.

@@ -94,6 +94,7 @@ private:
     std::string modelId_, modelName_;
     Json modelMetadata_ = Json::object();
     MarkerEditor markers_;
+    Json markersFile_ = nullptr;  // {path, sha256, markup} of the loaded markers, null once edited
     Parameters params_;
     std::shared_ptr<const PreparedRegion> prepared_;
     std::shared_ptr<const SimulationResult> result_;

@@ -12,6 +12,8 @@
 #include <regex>
 #include <string>
 
+#include "planner/json.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -72,4 +74,61 @@ TEST(CliConventions, AModulesHelpListsItsFlagsWithUnitsRangesDefaultsAndTheExitC
     EXPECT_NE(cmp.out.find("0.3..1, default 0.9"), std::string::npos) << cmp.out;
     // --help wins over the other flags, even wrong ones: it is what the user asked for.
     EXPECT_EQ(cli("run compare --no-such 1 --help").code, 0);
+}
+
+namespace {
+
+std::string sha256sum(const std::string& path) {
+    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(("sha256sum '" + path + "'").c_str(), "r"), pclose);
+    char hex[65] = {};
+    if (fread(hex, 1, 64, pipe.get()) != 64) return "";
+    return hex;
+}
+
+planner::Json readJson(const fs::path& path) {
+    std::ifstream in(path);
+    return planner::Json::parse(in, nullptr, false);
+}
+
+}  // namespace
+
+// report.json says which tool made it from which files (issue 15 item 6, docs/REPORT.md); the
+// hashes are checked against sha256sum, another implementation.
+TEST(CliConventions, TheReportNamesItsSchemaToolAndInputsWithTheirHashes) {
+    const std::string src = PLANNER_SOURCE_DIR;
+    const std::string model = src + "/resources/models/phantom-head.ply";
+    const std::string markers = src + "/resources/models/phantom-left-cheek.mrk.json";
+    const fs::path out = fs::temp_directory_path() / ("planner-report-" + std::to_string(::getpid()));
+    fs::remove_all(out);
+    const Ran fat = cli("run fat-grafting --model " + model + " --units mm --markers " + markers +
+                        " --volume-cm3 10 --out " + (out / "fg").string());
+    ASSERT_EQ(fat.code, 0) << fat.err;
+    EXPECT_TRUE(planner::Json::accept(fat.out)) << "stdout holds only JSON:\n" << fat.out;
+    const planner::Json r = readJson(out / "fg" / "report.json");
+    const std::string version = cli("--version").out;
+    EXPECT_EQ(r.value("schema_version", 0), 1);
+    EXPECT_EQ("planner-cli " + r["tool"].value("version", std::string()) + "\n", version);
+    EXPECT_EQ(r["inputs"]["model"]["sha256"], sha256sum(model));
+    EXPECT_EQ(r["inputs"]["model"]["unit"], "mm");
+    EXPECT_EQ(r["inputs"]["model"]["scale"], 1.0);
+    EXPECT_EQ(r["inputs"]["markers"]["sha256"], sha256sum(markers));
+    EXPECT_EQ(r["inputs"]["model"]["path"], fs::canonical(model).string());
+    for (const char* key : {"requested_cm3", "injected_cm3", "volume_before_cm3", "volume_after_cm3"}) {
+        EXPECT_TRUE(r["volumes_explained"].contains(key)) << key;
+        EXPECT_TRUE(r.contains(key)) << key;
+    }
+
+    const std::string result = (out / "fg" / "result.ply").string();
+    const Ran cmp = cli("run compare --a " + model + " --b " + result + " --units mm --markers " + markers +
+                        " --out " + (out / "cmp").string());
+    ASSERT_EQ(cmp.code, 0) << cmp.err;
+    EXPECT_TRUE(planner::Json::accept(cmp.out)) << cmp.out;
+    const planner::Json c = readJson(out / "cmp" / "report.json");
+    EXPECT_EQ(c.value("schema_version", 0), 1);
+    EXPECT_EQ(c["tool"]["module"], "compare");
+    EXPECT_EQ(c["inputs"]["a"]["sha256"], sha256sum(model));
+    EXPECT_EQ(c["inputs"]["b"]["sha256"], sha256sum(result));
+    EXPECT_EQ(c["inputs"]["markers"]["sha256"], sha256sum(markers));
+    EXPECT_TRUE(c["volumes_explained"].contains("volume_between_cm3"));
+    fs::remove_all(out);
 }
