@@ -28,6 +28,15 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/fem_oracle/run_oracle.py --quick)
   set_tests_properties(fem_oracle_quick PROPERTIES TIMEOUT 600)  # ~20 s with CHOLMOD, ~4 min with SuperLU only
 endif()
+# Every format planner-cli writes, read by trimesh or parsed from its specification (Python:
+# numpy, trimesh), and a model in RAS against LPS markups (issue 15). ~9 s: six phantom runs.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Formats.OutputsAreReadElsewhere
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/wrappers/outputs_read_elsewhere.py
+                   $<TARGET_FILE:planner-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/formats-read-elsewhere)
+  set_tests_properties(Formats.OutputsAreReadElsewhere PROPERTIES TIMEOUT 120)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/formats-read-elsewhere)
+endif()
 if(PLANNER_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()

@@ -1,6 +1,9 @@
-# The only tier that includes assimp (mesh files) and the adapters to VTK and Qt types.
+# The only tier that includes assimp and VTK (mesh files) and the adapters to VTK and Qt types.
 # Modules reach third-party code only through here and through common/.
 find_package(assimp REQUIRED)
+# VTK's own readers and writers for .vtk and .vtp (3D Slicer's model formats); only its IO and
+# data model, so the headless build needs no rendering.
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOLegacy IOXML)
 
 file(GLOB PLANNER_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
 add_library(planner_io SHARED ${PLANNER_IO_SOURCES})
@@ -8,7 +11,8 @@ add_library(Planner::io ALIAS planner_io)
 target_include_directories(planner_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(planner_io PUBLIC planner_common PRIVATE assimp::assimp)
+target_link_libraries(planner_io PUBLIC planner_common PRIVATE assimp::assimp
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOLegacy VTK::IOXML)
 target_compile_options(planner_io PRIVATE ${PLANNER_WARNINGS})
 # planner::io::plannerVersion(): the version a report states (provenance.h).
 target_compile_definitions(planner_io PRIVATE PLANNER_VERSION="${PROJECT_VERSION}")

@@ -40,6 +40,7 @@ std::string loadModelFile(ModelStore& store, const std::string& path, const std:
                               {"scale", scale}, {"to_dm", imported.toDecimetres}}}};
     for (const auto& w : imported.warnings) std::cerr << "[warning] " << w << "\n";
     if (!imported.warnings.empty()) metadata["source"]["warnings"] = imported.warnings;
+    if (!imported.frame.empty()) metadata["source"]["frame"] = imported.frame;  // the file's SPACE= (RAS was turned into LPS)
     return store.add(std::filesystem::path(path).stem().string(), std::move(imported.mesh), std::move(metadata));
 }
 

@@ -134,7 +134,8 @@ std::string joinNames(const std::vector<std::string>& names) {
 }  // namespace
 
 const std::vector<std::string>& knownFiles() {
-    static const std::vector<std::string> names = {"result.ply",  "region-before.ply", "region-after.ply",
+    static const std::vector<std::string> names = {"result.ply",  "result.stl", "result.obj", "result.vtk", "result.vtp",
+                                                   "region-before.ply", "region-after.ply",
                                                    "region.json", "markers.mrk.json",  "report.json",
                                                    kManifestName};
     return names;

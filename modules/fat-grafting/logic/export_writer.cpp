@@ -53,6 +53,17 @@ TriMesh metresToDm(const TriMesh& m) {
     return dm;
 }
 
+// The format asked for, else the input model's when we write it, else PLY.
+io::MeshFormat resultFormat(const std::string& asked, const Json& inputSource) {
+    if (!asked.empty()) {
+        if (auto f = io::formatFromName(asked)) return *f;
+        throw ExportError("the result's format must be ply, stl, obj, vtk or vtp, not \"" + asked + "\"");
+    }
+    const std::string input = inputSource.is_object() ? inputSource.value("format", std::string()) : std::string();
+    if (auto f = io::formatFromName(input)) return *f;
+    return io::MeshFormat::Ply;
+}
+
 }  // namespace
 
 Json reportForExport(const Json& resultReport, LengthUnit unit, double scale, const Json& inputs) {
@@ -98,7 +109,20 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
         LengthUnit unit;
         double scale;
         sourceUnit(inputSource, unit, scale);
-        io::writeMesh((tmp / "result.ply").string(), result.meshDm, io::MeshFormat::Ply, unit, scale);
+        // result.* in the input's format (or the one asked for), unit and frame, with the signed
+        // displacement (mm, + outward) per vertex where the format has room for it, and normals.
+        const io::MeshFormat format = resultFormat(extras.format, inputSource);
+        const std::string resultName = std::string("result.") + io::formatName(format);
+        io::WriteOptions options;
+        options.unit = unit;
+        options.scale = scale;
+        options.frame = inputSource.is_object() ? inputSource.value("frame", std::string()) : std::string();
+        options.normals = true;
+        if (result.signedDisplacementMm.size() == static_cast<std::size_t>(result.meshDm.V.rows())) {
+            options.vertexScalar = result.signedDisplacementMm;
+            options.scalarName = "displacement_mm";
+        }
+        io::writeMesh((tmp / resultName).string(), result.meshDm, format, options);
         io::writeMesh((tmp / "region-before.ply").string(), metresToDm(result.closedBeforeM), io::MeshFormat::Ply,
                       LengthUnit::Metre);
         io::writeMesh((tmp / "region-after.ply").string(), metresToDm(result.closedAfterM), io::MeshFormat::Ply,
@@ -119,7 +143,7 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
         report = reportForExport(result.report, unit, scale, extras.inputs);
         writeText(tmp / "report.json", report.dump(2) + "\n");
         // In the order they reach DIR: the report and then the manifest last.
-        files = {"result.ply", "region-before.ply", "region-after.ply", "region.json", "markers.mrk.json", "report.json"};
+        files = {resultName, "region-before.ply", "region-after.ply", "region.json", "markers.mrk.json", "report.json"};
 
         export_folder::commit(tmp, dir, files, force);
     } catch (const std::exception& e) {

@@ -141,10 +141,12 @@ Json FatGraftingLogic::commands() const {
         cmd("session.load", "continue a saved session (the output of session.save); with a result, the region is "
                             "built again (worker) and the result restored on it (event session.restored)", {{"version", "1"}, {"model_id", "string"}, {"markers", "[{label, position dm}]"},
                             {"parameters", "object"}}),
-        cmd("export", "step 4: write result.ply (input's unit), report.json, region-before.ply, region-after.ply "
+        cmd("export", "step 4: write result.EXT (the input's format, unit and frame, or \"format\"; the signed "
+                      "displacement in mm per vertex in PLY (quality), VTK and VTP; normals), report.json, region-before.ply, region-after.ply "
                       "(m), region.json (the energy), markers.mrk.json and export-manifest.json (the files written)",
             {{"out", "folder (absent, empty, or a previous export; never a file it did not write is deleted)"},
-             {"force", "optional boolean: write into a folder holding other files too, replacing only the export's own"}}),
+             {"force", "optional boolean: write into a folder holding other files too, replacing only the export's own"},
+             {"format", "optional: ply | stl | obj | vtk | vtp"}}),
         cmd("export.check", "what export would refuse, checked before any work: the folder is not a file, can be "
                             "written, and holds no files but an earlier export's (unless force)",
             {{"out", "folder"}, {"force", "optional boolean"}}),

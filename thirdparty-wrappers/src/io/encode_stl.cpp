@@ -9,9 +9,10 @@
 
 namespace planner::io::detail {
 
-std::string encodeStl(const std::string& name, const TriMesh& m, LengthUnit unit, double scale) {
-    std::string header = std::string("binary STL by surgery-planner; unit: ") + unitName(unit);
-    if (scale != 1.0) header += " x " + formatExact(scale);
+std::string encodeStl(const std::string& name, const TriMesh& m, const WriteOptions& o) {
+    std::string header = std::string("binary STL by surgery-planner; unit: ") + unitName(o.unit);
+    if (o.scale != 1.0) header += " x " + formatExact(o.scale);
+    if (!o.frame.empty()) header += "; SPACE=" + o.frame;  // 3D Slicer's (and Mimics') header tag
     header.resize(80, ' ');
     std::string out = header;
     appendLittleEndian(out, static_cast<std::uint32_t>(m.F.rows()));

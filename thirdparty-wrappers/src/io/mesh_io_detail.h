@@ -15,7 +15,18 @@ struct ParsedMesh {
     std::string format;
     std::optional<LengthUnit> statedUnit;
     std::vector<std::string> warnings;
+    std::string frame;  // "RAS" | "LPS" | "" as the file states it (ImportedMesh::frame)
 };
+
+// .vtk (legacy polydata) and .vtp through VTK's readers; the frame from a VTP's field data.
+ParsedMesh readVtk(const std::string& name, const std::string& bytes, bool xml);
+std::string encodeVtk(const std::string& name, const TriMesh& fileCoordinates, const WriteOptions& options,
+                      const Eigen::MatrixXd& normals, bool xml);
+
+// "RAS" | "LPS" | "": the SPACE= a PLY/OBJ comment, an STL or legacy VTK header states.
+std::string statedFrame(const std::string& bytes, const std::string& format);
+// #V x 3 area-weighted unit vertex normals (zero for an unused vertex).
+Eigen::MatrixXd vertexNormalsOf(const TriMesh& mesh);
 
 // `bytes` is the whole file; `name` is what error messages call it.
 ParsedMesh readPly(const std::string& name, const std::string& bytes);
@@ -46,10 +57,10 @@ void orientOutward(const std::string& name, TriMesh& mesh, std::vector<std::stri
 // `warnings`; the mesh is read as it is.
 void warnOfTriangleDefects(const std::string& name, const TriMesh& mesh, std::vector<std::string>& warnings);
 
-std::string encodePly(const TriMesh& fileCoordinates, LengthUnit unit, double scale);
-std::string encodeStl(const std::string& name, const TriMesh& fileCoordinates, LengthUnit unit,
-                      double scale);
-std::string encodeObj(const TriMesh& fileCoordinates, LengthUnit unit, double scale);
+// `normals`: #V x 3 or empty (none written).
+std::string encodePly(const TriMesh& fileCoordinates, const WriteOptions& options, const Eigen::MatrixXd& normals);
+std::string encodeStl(const std::string& name, const TriMesh& fileCoordinates, const WriteOptions& options);
+std::string encodeObj(const TriMesh& fileCoordinates, const WriteOptions& options, const Eigen::MatrixXd& normals);
 
 // Writes PATH.tmp-XXXXXX beside `path`, fsyncs it, renames it over `path`, fsyncs the folder.
 void writeFileAtomically(const std::string& path, const std::string& bytes);

@@ -63,11 +63,20 @@ ImportedMesh readMesh(const std::string& path, const ImportOptions& options) {
         throw MeshFileError(path + ": not a PLY file (it does not start with 'ply')");
     } else if (extension == "obj") {
         parsed = detail::readObj(path, bytes);
+    } else if (extension == "vtk" || extension == "vtp") {
+        parsed = detail::readVtk(path, bytes, extension == "vtp");
     } else {
         if (extension == "stl") checkBinaryStlSize(path, bytes);
         if (extension == "off") detail::checkOffHeader(path, bytes);
         parsed = detail::readWithAssimp(path, extension, bytes);
         if (parsed.format == "stl") parsed.statedUnit = stlHeaderUnit(bytes);
+    }
+    if (parsed.frame.empty()) parsed.frame = detail::statedFrame(bytes, parsed.format);
+    if (parsed.frame == "RAS") {
+        // Into LPS, the frame markups are read in: x and y change sign, a rotation by 180 degrees
+        // about z, so the triangles keep their facing.
+        parsed.mesh.V.col(0) *= -1.0;
+        parsed.mesh.V.col(1) *= -1.0;
     }
     detail::validateMesh(path, parsed.mesh);
     detail::orientOutward(path, parsed.mesh, parsed.warnings);
@@ -76,6 +85,7 @@ ImportedMesh readMesh(const std::string& path, const ImportOptions& options) {
     ImportedMesh imported;
     imported.format = parsed.format;
     imported.statedUnit = parsed.statedUnit;
+    imported.frame = parsed.frame;
     imported.warnings = parsed.warnings;
     const LengthUnit unit = options.useStatedUnit && parsed.statedUnit ? *parsed.statedUnit : options.unit;
     imported.toDecimetres = lengthFactor(unit, LengthUnit::Decimetre) * options.scale;

@@ -32,11 +32,31 @@ struct ImportedMesh {
     double toDecimetres{};  // file coordinates x toDecimetres = stored decimetres
     std::optional<LengthUnit> statedUnit;  // the unit the file itself names, if it names one
     std::vector<std::string> warnings;     // what was changed on reading (a scan turned outward)
+    // The frame the file states, as 3D Slicer writes it: "SPACE=RAS" or "SPACE=LPS" in a PLY or
+    // OBJ comment, the STL or legacy VTK header, a VTP's field data "SPACE". "" = not stated.
+    // A RAS file is turned into LPS on reading (x and y negated), the frame markups are read in
+    // (geometry/markups.h), so a model and its markups agree; write it back with the same frame.
+    std::string frame;
 };
 
-enum class MeshFormat { Ply, Stl, Obj };
+enum class MeshFormat { Ply, Stl, Obj, Vtk, Vtp };
 
-// Reads any triangle mesh assimp reads (OBJ, STL, PLY, glTF/GLB, ...). Merges duplicate
+struct WriteOptions {
+    LengthUnit unit = LengthUnit::Decimetre;  // the file's 1 is one `unit` x `scale`
+    double scale = 1.0;
+    // "RAS": the file is in RAS (x and y negated on the way out) and says SPACE=RAS; "LPS": says
+    // SPACE=LPS; "": says nothing. The mesh given is in LPS either way.
+    std::string frame;
+    // A per-vertex scalar (#V values, or none): PLY `property float quality` (MeshLab and
+    // CloudCompare read it as quality), VTK/VTP point data named `scalarName` (active scalars).
+    // STL and OBJ have no field for it.
+    std::vector<double> vertexScalar;
+    std::string scalarName = "quality";
+    bool normals = false;  // area-weighted vertex normals: PLY nx ny nz, OBJ vn, VTK/VTP point normals
+};
+
+// Reads any triangle mesh assimp reads (OBJ, STL, PLY, glTF/GLB, ...) and VTK's polygonal
+// .vtk (legacy) and .vtp (XML) through VTK's own readers (polygons triangulated). Merges duplicate
 // vertices only where the file itself shares them; never reorders the file's vertices.
 // Throws MeshFileError.
 // PLY and OBJ are parsed here, not by assimp: coordinates keep every bit of the file (assimp
@@ -53,7 +73,12 @@ PLANNER_API ImportedMesh readMesh(const std::string& path, const ImportOptions& 
 PLANNER_API void writeMesh(const std::string& path, const TriMesh& mesh, MeshFormat format,
                            LengthUnit unit = LengthUnit::Decimetre, double scale = 1.0);
 
-// "ply" | "stl" | "obj" from a file name's extension; throws MeshFileError otherwise.
+PLANNER_API void writeMesh(const std::string& path, const TriMesh& mesh, MeshFormat format, const WriteOptions& options);
+
+// "ply" | "stl" | "obj" | "vtk" | "vtp" from a file name's extension; throws MeshFileError otherwise.
 PLANNER_API MeshFormat formatFromPath(const std::string& path);
+// The format named "ply", "stl", "obj", "vtk" or "vtp"; nullopt for any other name.
+PLANNER_API std::optional<MeshFormat> formatFromName(const std::string& name);
+PLANNER_API const char* formatName(MeshFormat format);
 
 }  // namespace planner::io
