@@ -40,3 +40,12 @@ endif()
 if(PLANNER_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+# 3D Slicer's part played by a script: planner-cli's --xml read as Slicer reads it, fat grafting
+# and compare launched with the command line Slicer builds, <filter-progress> and the return
+# parameters read back (issue 15, the Slicer CLI module). ~10 s.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Slicer.PlannerCliRunsAsASlicerCliModule
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/host/slicer/play_slicer.py
+                   $<TARGET_FILE:planner-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slicer-player)
+  set_tests_properties(Slicer.PlannerCliRunsAsASlicerCliModule PROPERTIES TIMEOUT 120)
+endif()

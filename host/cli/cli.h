@@ -28,11 +28,17 @@ class ChildChannel;
 // is at most 1 h), so that only a module that never returns meets it.
 constexpr double kDefaultRunTimeoutSeconds = 7200;
 
+// planner-cli's own flags of `run`, taken out of the module's (main.cpp).
+struct RunOptions {
+    std::string progress = "text";     // --progress text (stderr) | slicer (<filter-progress> on stdout) | none
+    std::string returnParameterFile;   // --returnparameterfile FILE: Slicer's "name = value" results
+};
+
 std::string executableDir();
 int listModules(const Args& args);
 int probeLibrary(const Args& args);
 // The work of `planner-cli run` (in the child of runContained): its printed values and the
 // module's id go to `out`.
-int run(const Args& args, const ChildChannel& out);
+int run(const Args& args, const ChildChannel& out, const RunOptions& options = {});
 
 }  // namespace planner::cli

@@ -21,7 +21,11 @@ void usage(std::ostream& out) {
                  "  planner-cli run SCRIPT.json           run a script of module commands\n"
                  "  planner-cli run MODULE --flag value   run a module's own headless job (e.g. fat-grafting)\n"
                  "  planner-cli run MODULE --help         the module's flags with units, ranges and defaults\n"
+                 "  planner-cli run MODULE --xml          its 3D Slicer Execution Model description (a Slicer CLI module)\n"
                  "    run ... --timeout-s S                stop a run that takes longer (default 7200 s)\n"
+                 "    run ... --progress text|slicer|none  progress on stderr (default), as Slicer's <filter-progress>\n"
+                 "                                         lines on stdout, or none\n"
+                 "    run ... --returnparameterfile FILE   the module's results as \"name = value\" lines (Slicer)\n"
                  "Flags: --name value or --name=value, each once.\n"
                  "Modules are searched in the modules folder beside this program and in $PLANNER_MODULE_PATH.\n"
                  "stdout carries only JSON (and --help, --version); messages go to stderr.\n"
@@ -62,6 +66,7 @@ int guarded(const std::string& command, const std::function<int()>& body) {
 int containedRun(const planner::cli::Args& rest) {
     using namespace planner::cli;
     double timeout = kDefaultRunTimeoutSeconds;
+    RunOptions options;
     Args runArgs;
     const int usage = guarded("run", [&] {
         HostFlag flag = takeHostFlag(rest, "timeout-s");
@@ -71,12 +76,22 @@ int containedRun(const planner::cli::Args& rest) {
         } catch (const planner::NumberError& e) {
             throw UsageError(e.what());
         }
-        runArgs = std::move(flag.rest);
+        HostFlag progress = takeHostFlag(flag.rest, "progress");
+        if (!progress.ok) throw UsageError(progress.error);
+        if (!progress.value.empty()) options.progress = progress.value;
+        if (options.progress != "text" && options.progress != "slicer" && options.progress != "none")
+            throw UsageError("--progress must be text, slicer or none, not \"" + options.progress + "\"");
+        HostFlag returns = takeHostFlag(progress.rest, "returnparameterfile");
+        if (!returns.ok) throw UsageError(returns.error);
+        options.returnParameterFile = returns.value;
+        runArgs = std::move(returns.rest);
         return kExitOk;
     });
     if (usage != kExitOk) return usage;
     return guarded("run", [&] {
-        return runContained(timeout, [&](const ChildChannel& out) { return guarded("run", [&] { return run(runArgs, out); }); });
+        return runContained(timeout, [&](const ChildChannel& out) {
+            return guarded("run", [&] { return run(runArgs, out, options); });
+        });
     });
 }
 

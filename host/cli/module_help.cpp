@@ -70,7 +70,8 @@ std::string moduleHelpText(const Json& d) {
         out << "\n";
     }
     out << "\nplanner-cli's own flags: --timeout-s S (stop a run that takes longer, default 7200 s), --help, --xml\n"
-           "(Slicer's Execution Model description), --returnparameterfile FILE (Slicer's return values).\n"
+           "(3D Slicer's Execution Model description), --progress text|slicer|none (default text, on stderr;\n"
+           "slicer: <filter-progress> lines on stdout), --returnparameterfile FILE (the results as name = value).\n"
            "stdout: only JSON (the export's {out, files, report}); messages and progress go to stderr.\n"
         << kExitCodesText;
     return out.str();

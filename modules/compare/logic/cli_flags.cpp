@@ -41,7 +41,12 @@ Json cliFlagsDescription() {
     return sdk::cliFlagsJson("compare", "Compare",
                              "Aligns a second scan (after) onto a first (before), or a face onto its mirror image, and "
                              "measures the distance map and the volume between them in the outlined region.",
-                             cliFlags());
+                             cliFlags(),
+                             {{"volume_between_cm3", "volume_between_cm3", "cm3", "between A and B inside the outline"},
+                              {"volume_between_everywhere_cm3", "volume_between_everywhere_cm3", "cm3",
+                               "between A and B over the whole of A"},
+                              {"retention_percent", "follow_up.retention_percent", "%",
+                               "the share of the injected volume still there (with --injected-cm3)"}});
 }
 
 }  // namespace planner::compare

@@ -55,8 +55,8 @@ const std::vector<CliFlag>& cliFlags() {
          "band of skin outside the outline that moves with the graft", ""},
         {"out", "", K::OutputDir, "", 0, 0, {}, "", true,
          "the output folder (absent, empty or an earlier export)", ""},
-        {"out-format", "", K::Choice, "", 0, 0, {"ply", "stl", "obj", "vtk", "vtp"}, "", false,
-         "the format of result.* (default: the model's own; other inputs give ply)", ""},
+        {"out-format", "", K::Choice, "", 0, 0, {"input", "ply", "stl", "obj", "vtk", "vtp"}, "input", false,
+         "the format of result.*: input = the model's own (ply for formats we do not write)", ""},
         {"force", "", K::Switch, "", 0, 0, {}, "", false,
          "write into a folder holding other files too (only the export's own names are replaced)", ""},
     };
@@ -67,7 +67,12 @@ Json cliFlagsDescription() {
     return sdk::cliFlagsJson("fat-grafting", "Fat grafting",
                              "Simulates a fat graft (or liposuction) of a given volume in a region outlined by markers "
                              "on a surface scan, and writes the result, its report and the region before and after.",
-                             cliFlags());
+                             cliFlags(),
+                             {{"injected_cm3", "injected_cm3", "cm3", "the volume the result adds to the scan"},
+                              {"area_cm2", "area_cm2", "cm2", "the area inside the outline"},
+                              {"max_displacement_mm", "max_displacement_mm", "mm", "the largest displacement of the skin"},
+                              {"volume_before_cm3", "volume_before_cm3", "cm3", "the closed region before (docs/REPORT.md)"},
+                              {"volume_after_cm3", "volume_after_cm3", "cm3", "the closed region after"}});
 }
 
 }  // namespace planner::fat_grafting

@@ -71,8 +71,8 @@ Json cliPlan(const Json& flags) {
         const std::string f = text("out-format");
         const auto& choices = sdk::findCliFlag(cliFlags(), "out-format")->choices;
         if (std::find(choices.begin(), choices.end(), f) == choices.end())
-            throw std::invalid_argument("--out-format must be ply, stl, obj, vtk or vtp, not \"" + f + "\"");
-        exportArgs["format"] = f;
+            throw std::invalid_argument("--out-format must be input, ply, stl, obj, vtk or vtp, not \"" + f + "\"");
+        if (f != "input") exportArgs["format"] = f;
     }
     Json steps = Json::array();
     // The output folder first: a folder that export would refuse fails now, not after the run.

@@ -132,3 +132,16 @@ TEST(CliConventions, TheReportNamesItsSchemaToolAndInputsWithTheirHashes) {
     EXPECT_TRUE(c["volumes_explained"].contains("volume_between_cm3"));
     fs::remove_all(out);
 }
+
+// planner-cli's own flags of `run` are checked like the module's: a wrong one is a usage error.
+TEST(CliConventions, ProgressAndReturnParameterFlagsAreCheckedAndXmlIsADescription) {
+    const Ran bad = cli("run fat-grafting --progress loud --help");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("--progress must be text, slicer or none"), std::string::npos) << bad.err;
+    EXPECT_EQ(cli("run fat-grafting --returnparameterfile").code, 2);
+    const Ran xml = cli("run compare --xml");
+    EXPECT_EQ(xml.code, 0) << xml.err;
+    EXPECT_EQ(xml.out.rfind("<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<executable>", 0), 0u) << xml.out;
+    EXPECT_NE(xml.out.find("<longflag>keep-fraction</longflag>"), std::string::npos);
+    EXPECT_NE(xml.out.find("<channel>output</channel>"), std::string::npos);
+}

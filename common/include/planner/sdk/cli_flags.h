@@ -26,6 +26,15 @@ struct CliFlag {
     std::string fileTypes;     // InputFile: extensions, e.g. "ply,stl,obj"
 };
 
+// A value the run returns (Slicer's return parameters, `--returnparameterfile`): taken from the
+// export's report, `reportKey` with dots for nesting ("follow_up.retention_percent").
+struct CliReturn {
+    std::string name;
+    std::string reportKey;
+    std::string unit;
+    std::string help;
+};
+
 inline const char* cliFlagKindName(CliFlagKind k) {
     switch (k) {
     case CliFlagKind::InputFile: return "input-file";
@@ -39,10 +48,10 @@ inline const char* cliFlagKindName(CliFlagKind k) {
     return "text";
 }
 
-// {module, title, description, usage, flags: [{name, kind, unit, min, max, choices, default,
-// required, help, file_types}]} — what `cli.flags` returns.
+// {module, title, description, flags: [{name, kind, unit, min, max, choices, default, required,
+// help, file_types}], returns: [{name, report_key, unit, help}]} — what `cli.flags` returns.
 inline Json cliFlagsJson(const std::string& module, const std::string& title, const std::string& description,
-                         const std::vector<CliFlag>& flags) {
+                         const std::vector<CliFlag>& flags, const std::vector<CliReturn>& returns = {}) {
     Json list = Json::array();
     for (const auto& f : flags) {
         Json j{{"name", f.name}, {"kind", cliFlagKindName(f.kind)}, {"required", f.required}, {"help", f.help}};
@@ -56,7 +65,10 @@ inline Json cliFlagsJson(const std::string& module, const std::string& title, co
         if (!f.fileTypes.empty()) j["file_types"] = f.fileTypes;
         list.push_back(std::move(j));
     }
-    return Json{{"module", module}, {"title", title}, {"description", description}, {"flags", list}};
+    Json values = Json::array();
+    for (const auto& r : returns)
+        values.push_back({{"name", r.name}, {"report_key", r.reportKey}, {"unit", r.unit}, {"help", r.help}});
+    return Json{{"module", module}, {"title", title}, {"description", description}, {"flags", list}, {"returns", values}};
 }
 
 // The flag of `flags` named `name`, or nullptr.
