@@ -10,3 +10,11 @@ target_compile_definitions(planner-cli PRIVATE PLANNER_VERSION="${PROJECT_VERSIO
 target_link_libraries(planner-cli PRIVATE planner_host_core planner_cli_args)
 target_compile_options(planner-cli PRIVATE ${PLANNER_WARNINGS})
 install(TARGETS planner-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# 3D Slicer finds a CLI module as an executable answering `--xml`: one wrapper per module in
+# bin/slicer-modules/ (add that folder to Slicer's additional module paths).
+foreach(_slicer_module fat-grafting compare)
+  file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/bin/slicer-modules/${_slicer_module}
+       CONTENT "#!/bin/sh\n# 3D Slicer CLI module: planner-cli run ${_slicer_module}\nexec \"$(dirname \"$(readlink -f \"$0\")\")/../planner-cli\" run ${_slicer_module} \"$@\"\n"
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+endforeach()

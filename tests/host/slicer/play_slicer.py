@@ -7,6 +7,8 @@ markups as .mrk.json), launches planner-cli with the command line Slicer builds 
 --returnparameterfile), follows the <filter-progress> lines, and reads the return-parameter file.
 Runs fat grafting and then compare on its result.
 
+Slicer runs the module's own executable: bin/slicer-modules/MODULE beside planner-cli.
+
 usage: play_slicer.py PLANNER_CLI SOURCE_DIR WORK_DIR
 """
 import re
@@ -19,6 +21,7 @@ import numpy as np
 import trimesh
 
 cli, src, work = sys.argv[1], Path(sys.argv[2]), Path(sys.argv[3])
+modules = Path(cli).parent / "slicer-modules"
 work.mkdir(parents=True, exist_ok=True)
 failures, checks = [], 0
 
@@ -39,7 +42,7 @@ KNOWN = SCALARS | ENUMS | FILES | {"directory", "point", "region"}
 
 
 def read_description(module):
-    done = subprocess.run([cli, "run", module, "--xml"], capture_output=True, text=True)
+    done = subprocess.run([str(modules / module), "--xml"], capture_output=True, text=True)
     check(done.returncode == 0, f"{module} --xml exits 0")
     root = ET.fromstring(done.stdout)
     check(root.tag == "executable", f"{module}: root is <executable>")
@@ -76,7 +79,7 @@ def read_description(module):
 
 def command_line(module, params, values, returns_file):
     """The arguments Slicer passes: each input parameter with a value, in the XML's order."""
-    args = [cli, "run", module]
+    args = [str(modules / module)]
     for p in params:
         if p.findtext("channel") == "output" and p.tag not in FILES:
             continue  # a returned value
