@@ -161,5 +161,14 @@ err = np.abs(corners * [-1, -1, 1] - results["obj"]).max()
 check(err < 1e-9, f"the RAS model's result, back in LPS, is the LPS model's result ({err:.1e} mm)")
 check(report["inputs"]["model"].get("frame") == "RAS", "report.json inputs.model.frame = RAS")
 
+# compare on the RAS pair: compared.ply is in A's frame (RAS) too, and says so.
+done = subprocess.run([cli, "run", "compare", "--a", str(ras_path), "--b", str(work / "out-ras" / "result.obj"), "--units", "mm",
+                       "--markers", str(markers), "--out", str(work / "out-ras-compare"), "--force"], capture_output=True, text=True)
+check(done.returncode == 0, f"compare runs on the RAS pair {done.stderr[-200:]}")
+compared = trimesh.load(work / "out-ras-compare" / "compared.ply", process=False, force="mesh")
+check(b"comment SPACE=RAS" in (work / "out-ras-compare" / "compared.ply").read_bytes()[:400], "compared.ply says SPACE=RAS")
+err = np.abs(np.asarray(compared.vertices)[np.asarray(compared.faces)] - corners).max()
+check(err < 1e-3, f"compared.ply is B in A's RAS frame ({err:.1e} mm from the RAS result)")
+
 print(f"{checks - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)

@@ -1,7 +1,7 @@
 #pragma once
-// The compare module's export: DIR/compared.ply (the compared surface in A's frame, in A's file
-// unit, the signed distance in mm as the per-vertex scalar "quality": MeshLab and CloudCompare
-// read it as such), DIR/distances.csv (vertex, x, y, z in that unit, distance_mm, covered,
+// The compare module's export: DIR/compared.ply (the compared surface in A's file frame, as its
+// SPACE= says, and unit, the signed distance in mm as the per-vertex scalar "quality": MeshLab
+// and CloudCompare read it as such; vertex normals), DIR/distances.csv (vertex, x, y, z in that unit, distance_mm, covered,
 // inside_outline), DIR/report.json (units in the keys) and DIR/export-manifest.json (the files
 // written). The files are written into DIR.tmp-XXXXXX beside DIR and then renamed into DIR. An
 // export never deletes or replaces a file it did not write: DIR must be absent, empty or an
@@ -34,9 +34,5 @@ struct ExportData {
 Json checkExportTarget(const std::string& dir, bool force);
 // Writes the export; returns {out, files[], report} (the report as written, docs/REPORT.md). Throws ExportError.
 Json writeExport(const std::string& dir, const ExportData& data, bool force);
-
-// A binary little-endian PLY: double x y z, float quality per vertex; int triangles.
-void writePlyWithQuality(const std::string& path, const Vertices& V, const Triangles& F, const std::vector<double>& quality,
-                         const std::string& unitComment);
 
 }  // namespace planner::compare
