@@ -7,6 +7,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "PLANNER_FUZZ=ON needs clang (CC=clang CXX=clang++; scripts/fuzz.sh sets them)")
 endif()
 find_package(assimp REQUIRED)
+# planner_io's .vtk/.vtp reader (vtk_io.cpp) is VTK's own: linked as it is, not instrumented.
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOLegacy IOXML)
 
 set(PLANNER_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
   -fno-omit-frame-pointer -g -O1)
@@ -25,7 +27,8 @@ target_include_directories(planner_fuzz_inputs PUBLIC
   ${PROJECT_SOURCE_DIR}/common/include ${PROJECT_SOURCE_DIR}/thirdparty-wrappers/include
   ${PROJECT_SOURCE_DIR}/host/core/include ${PROJECT_SOURCE_DIR}/host/app/session)
 target_link_libraries(planner_fuzz_inputs PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE assimp::assimp)
+  PRIVATE assimp::assimp VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOLegacy VTK::IOXML)
+target_compile_definitions(planner_fuzz_inputs PRIVATE PLANNER_VERSION="${PROJECT_VERSION}")
 target_compile_options(planner_fuzz_inputs PUBLIC ${PLANNER_FUZZ_FLAGS})
 target_compile_definitions(planner_fuzz_inputs PUBLIC FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 
