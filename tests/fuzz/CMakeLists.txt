@@ -32,7 +32,11 @@ target_compile_definitions(planner_fuzz_inputs PRIVATE PLANNER_VERSION="${PROJEC
 target_compile_options(planner_fuzz_inputs PUBLIC ${PLANNER_FUZZ_FLAGS})
 target_compile_definitions(planner_fuzz_inputs PUBLIC FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 
-foreach(name ply obj stl markups session script)
+# vtk and vtp: VTK's own readers behind readMesh. Not in scripts/fuzz.sh's default list (run them
+# with `scripts/fuzz.sh 30 vtk vtp`): VTK 9.1's legacy reader crashes within seconds (SIGSEGV in
+# vtkDataReader::ReadString on a POLYGONS line with a control character) and its XML reader leaks
+# on malformed input; planner-cli contains the crash (exit 4), the desktop would not.
+foreach(name ply obj stl vtk vtp markups session script)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE planner_fuzz_inputs)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
