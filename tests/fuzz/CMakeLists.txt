@@ -7,6 +7,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "PLANNER_FUZZ=ON needs clang (CC=clang CXX=clang++; scripts/fuzz.sh sets them)")
 endif()
 find_package(assimp REQUIRED)
+# planner_io's .vtk/.vtp reader (vtk_io.cpp) is VTK's own: linked as it is, not instrumented.
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOLegacy IOXML)
 
 set(PLANNER_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
   -fno-omit-frame-pointer -g -O1)
@@ -26,11 +28,16 @@ target_include_directories(planner_fuzz_inputs PUBLIC
   ${PROJECT_SOURCE_DIR}/common/include ${PROJECT_SOURCE_DIR}/thirdparty-wrappers/include
   ${PROJECT_SOURCE_DIR}/host/core/include ${PROJECT_SOURCE_DIR}/host/app/session)
 target_link_libraries(planner_fuzz_inputs PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE assimp::assimp)
+  PRIVATE assimp::assimp VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOLegacy VTK::IOXML)
+target_compile_definitions(planner_fuzz_inputs PRIVATE PLANNER_VERSION="${PROJECT_VERSION}")
 target_compile_options(planner_fuzz_inputs PUBLIC ${PLANNER_FUZZ_FLAGS})
 target_compile_definitions(planner_fuzz_inputs PUBLIC FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 
-foreach(name ply obj stl markups session script)
+# vtk and vtp: VTK's own readers behind readMesh. Not in scripts/fuzz.sh's default list (run them
+# with `scripts/fuzz.sh 30 vtk vtp`): VTK 9.1's legacy reader crashes within seconds (SIGSEGV in
+# vtkDataReader::ReadString on a POLYGONS line with a control character) and its XML reader leaks
+# on malformed input; planner-cli contains the crash (exit 4), the desktop would not.
+foreach(name ply obj stl vtk vtp markups session script)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE planner_fuzz_inputs)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)

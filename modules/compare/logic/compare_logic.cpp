@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <functional>
 
+#include "logic/cli_flags.h"
+#include "planner/io/provenance.h"
 #include "logic/cli_plan.h"
 #include "logic/export_files.h"
 #include "planner/geometry/markups.h"
@@ -75,6 +77,7 @@ Json CompareLogic::commands() const {
         cmd("cli.plan", "the script planner-cli runs for `planner-cli run compare --flags`",
             {{"flags", "{a, b, mirror, units, scale, markers, align, landmarks-a, landmarks-b, injected-cm3, "
                        "keep-fraction, exclude-margin-mm, range-mm, max-iterations, out, force} as strings"}}),
+        cmd("cli.flags", "the flags of `planner-cli run compare` with units, ranges and defaults (for --help, --xml)"),
         cmd("models.list", "step 1: the models of the store [{id, name, vertex_count, triangle_count}]"),
         cmd("select", "step 1: the reference model A (pre-op) and the compared model B (post-op; omit it to mirror A)",
             {{"a", "model id"}, {"b", "model id, optional"}}),
@@ -105,6 +108,7 @@ Json CompareLogic::call(const std::string& method, const Json& argsIn) {
     try {
         if (method == "state") return stateJson();
         if (method == "cli.plan") return cliPlan(args.contains("flags") ? args["flags"] : Json::object());
+        if (method == "cli.flags") return cliFlagsDescription();
         if (method == "models.list") {
             Json out = Json::array();
             for (const auto& m : host_.listModels())
@@ -249,6 +253,14 @@ Json CompareLogic::pointsCommand(const std::string& method, const Json& args) {
         return out;
     };
     const auto warn = [this](const std::string& note) { host_.logWarning(note); };
+    // Which file the points came from (the report's inputs), until they are set another way.
+    const std::string fileKey = method.rfind("markers.", 0) == 0 ? "markers" : "landmarks_" + args.value("model", std::string());
+    inputFiles_.erase(fileKey);
+    if (method.size() > 5 && method.compare(method.size() - 5, 5, ".load") == 0) {
+        Json file = io::describeInputFile(stringArg(args, "path"));
+        if (args.contains("markup")) file["markup"] = args["markup"];
+        inputFiles_[fileKey] = file;
+    }
     if (method == "markers.add") outline_.push_back(positionOf(args.value("position", Json())));
     else if (method == "markers.set") outline_ = positions();
     else if (method == "markers.load") outline_ = readPointsMm(stringArg(args, "path"), args.value("markup", std::string()), warn);
@@ -435,10 +447,12 @@ Json CompareLogic::loadSession(const Json& args) {
 Json CompareLogic::exportResult(const Json& args) {
     requireIdle("export");
     if (!result_) throw UserError("there is no result to export: run the comparison first");
+    Json inputs = inputFiles_;
+    if (a_) inputs["a"] = io::describeInputModel(a_->metadata.value("source", Json()));
+    if (b_) inputs["b"] = io::describeInputModel(b_->metadata.value("source", Json()));
     ExportData data{result_->bAlignedDm, result_->distanceMm, result_->covered, result_->inside, result_->report,
-                    a_ ? a_->metadata.value("source", Json()) : Json()};
+                    a_ ? a_->metadata.value("source", Json()) : Json(), inputs};
     Json written = writeExport(stringArg(args, "out"), data, forceArg(args));
-    written["report"] = result_->report;
     if (!result_->converged) {
         written["exit_code"] = kExitNotConverged;
         written["exit_reason"] = "the alignment did not converge within its iterations (the export is written; report.json says \"converged\": false)";

@@ -1,7 +1,7 @@
 #pragma once
-// The compare module's export: DIR/compared.ply (the compared surface in A's frame, in A's file
-// unit, the signed distance in mm as the per-vertex scalar "quality": MeshLab and CloudCompare
-// read it as such), DIR/distances.csv (vertex, x, y, z in that unit, distance_mm, covered,
+// The compare module's export: DIR/compared.ply (the compared surface in A's file frame, as its
+// SPACE= says, and unit, the signed distance in mm as the per-vertex scalar "quality": MeshLab
+// and CloudCompare read it as such; vertex normals), DIR/distances.csv (vertex, x, y, z in that unit, distance_mm, covered,
 // inside_outline), DIR/report.json (units in the keys) and DIR/export-manifest.json (the files
 // written). The folder is replaced as planner/files/export_folder.h says: written beside DIR,
 // then renamed or exchanged into place, stale temporaries of a killed run swept. An export never
@@ -28,15 +28,12 @@ struct ExportData {
     std::vector<char> covered, inside;  // #V
     Json report;
     Json inputSource;                 // A's metadata "source" ({unit, scale}): the unit of the files
+    Json inputs = Json::object();     // report.json's "inputs": {a, b, markers, landmarks_a, landmarks_b}
 };
 
 // What export would refuse, checked before any work. Throws ExportError; returns {out, exists, own[], foreign[]}.
 Json checkExportTarget(const std::string& dir, bool force);
-// Writes the export; returns {out, files[]}. Throws ExportError.
+// Writes the export; returns {out, files[], report} (the report as written, docs/REPORT.md). Throws ExportError.
 Json writeExport(const std::string& dir, const ExportData& data, bool force);
-
-// A binary little-endian PLY: double x y z, float quality per vertex; int triangles. Atomic.
-void writePlyWithQuality(const std::string& path, const Vertices& V, const Triangles& F, const std::vector<double>& quality,
-                         const std::string& unitComment);
 
 }  // namespace planner::compare

@@ -7,6 +7,7 @@
 #include "planner/files/write_file_atomically.h"
 #include "planner/geometry/markups.h"
 #include "planner/io/mesh_io.h"
+#include "planner/io/provenance.h"
 #include "planner/units.h"
 
 namespace planner::fat_grafting {
@@ -39,23 +40,74 @@ TriMesh metresToDm(const TriMesh& m) {
     return dm;
 }
 
+// The format asked for, else the input model's when we write it, else PLY.
+io::MeshFormat resultFormat(const std::string& asked, const Json& inputSource) {
+    if (!asked.empty()) {
+        if (auto f = io::formatFromName(asked)) return *f;
+        throw ExportError("the result's format must be ply, stl, obj, vtk or vtp, not \"" + asked + "\"");
+    }
+    const std::string input = inputSource.is_object() ? inputSource.value("format", std::string()) : std::string();
+    if (auto f = io::formatFromName(input)) return *f;
+    return io::MeshFormat::Ply;
+}
+
 }  // namespace
 
 const files::ExportKind& exportKind() {
     static const files::ExportKind kind{
-        "fat-grafting", {"result.ply", "region-before.ply", "region-after.ply", "region.json", "markers.mrk.json", "report.json"}};
+        "fat-grafting",
+        {"result.ply", "result.stl", "result.obj", "result.vtk", "result.vtp", "region-before.ply", "region-after.ply",
+         "region.json", "markers.mrk.json", "report.json"}};
     return kind;
 }
 
+Json reportForExport(const Json& resultReport, LengthUnit unit, double scale, const Json& inputs) {
+    Json report = resultReport;
+    report["schema_version"] = io::kReportSchemaVersion;
+    report["tool"] = {{"name", "surgery-planner"}, {"module", "fat-grafting"}, {"version", io::plannerVersion()}};
+    report["inputs"] = inputs.is_null() ? Json::object() : inputs;
+    report["result_unit"] = unitName(unit);
+    report["result_scale"] = scale;
+    // The volumes are of a closed model: the region's skin closed by `closing` (a fan of
+    // triangles over its rim), not of tissue. What each one is (docs/REPORT.md):
+    report["volumes_explained"] = {
+        {"requested_cm3", "the volume asked for (negative: liposuction)"},
+        {"injected_cm3", "the volume the result adds to the scan as loaded: volume_after_cm3 - volume_before_cm3 "
+                         "+ refinement_volume_cm3; equals requested_cm3 when the run converged"},
+        {"removed_cm3", "liposuction only: -injected_cm3"},
+        {"volume_before_cm3", "the closed region (skin inside the outline and the feathering band, closed by "
+                              "`closing`) before the run; depends on the closing, not a tissue volume"},
+        {"volume_after_cm3", "the same closed region after the run"},
+        {"target_volume_cm3", "what the solver aimed for: volume_before_cm3 + requested_cm3 - refinement_volume_cm3"},
+        {"refinement_volume_cm3", "the volume the region's refinement to target_edge_mm itself added to the model"},
+        {"region.volume_fan_cm3", "the region inside the outline closed by the fan, before the run"},
+        {"region.volume_double_layer_cm3", "the same closed by a double layer (0 by construction)"}};
+    return report;
+}
+
 Json writeExport(const std::string& dirText, const SimulationResult& result, const std::vector<Marker>& markers,
-                 const Json& inputSource, bool force) {
+                 const Json& inputSource, bool force, const ExportExtras& extras) {
     const fs::path dir = files::exportFolderPath(dirText);
     if (!result.ok || result.meshDm.empty()) throw ExportError("there is no result to export");
+    Json report;
     const auto written = files::writeExportFolder(dir, exportKind(), force, [&](const fs::path& tmp) {
         LengthUnit unit;
         double scale;
         sourceUnit(inputSource, unit, scale);
-        io::writeMesh((tmp / "result.ply").string(), result.meshDm, io::MeshFormat::Ply, unit, scale);
+        // result.* in the input's format (or the one asked for), unit and frame, with the signed
+        // displacement (mm, + outward) per vertex where the format has room for it, and normals.
+        const io::MeshFormat format = resultFormat(extras.format, inputSource);
+        const std::string resultName = std::string("result.") + io::formatName(format);
+        io::WriteOptions options;
+        options.unit = unit;
+        options.scale = scale;
+        options.frame = inputSource.is_object() ? inputSource.value("frame", std::string()) : std::string();
+        options.normals = true;
+        if (result.signedDisplacementMm.size() == static_cast<std::size_t>(result.meshDm.V.rows())) {
+            options.vertexScalar = result.signedDisplacementMm;
+            options.scalarName = "displacement_mm";
+        }
+        io::writeMesh((tmp / resultName).string(), result.meshDm, format, options);
         io::writeMesh((tmp / "region-before.ply").string(), metresToDm(result.closedBeforeM), io::MeshFormat::Ply,
                       LengthUnit::Metre);
         io::writeMesh((tmp / "region-after.ply").string(), metresToDm(result.closedAfterM), io::MeshFormat::Ply,
@@ -73,17 +125,15 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
         if (r.contains("injected_cm3") && r["injected_cm3"].is_number())
             markups.measurements.push_back({"injected volume", r["injected_cm3"].get<double>(), "cm3"});
         writeText(tmp / "markers.mrk.json", geometry::markupsToJson(markups));
-        Json report = result.report;
-        report["result_unit"] = unitName(unit);
-        report["result_scale"] = scale;
+        report = reportForExport(result.report, unit, scale, extras.inputs);
         writeText(tmp / "report.json", report.dump(2) + "\n");
         // In the order they reach DIR: the report and then the manifest last.
-        return std::vector<std::string>{"result.ply",       "region-before.ply", "region-after.ply",
-                                        "region.json",      "markers.mrk.json",  "report.json"};
+        return std::vector<std::string>{resultName,    "region-before.ply", "region-after.ply",
+                                        "region.json", "markers.mrk.json",  "report.json"};
     });
     Json filesJson = Json::array();
     for (const auto& f : written) filesJson.push_back(f.string());
-    return Json{{"out", dir.string()}, {"files", filesJson}, {"report", result.report}};
+    return Json{{"out", dir.string()}, {"files", filesJson}, {"report", report}};
 }
 
 Json checkExportTarget(const std::string& dirText, bool force) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "logic/cli_flags.h"
+#include "planner/io/provenance.h"
 #include "logic/cli_plan.h"
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
@@ -108,8 +110,8 @@ Json FatGraftingLogic::commands() const {
         cmd("state", "everything the panel needs to redraw: {state, step, steps_enabled, model, markers, region, "
                      "parameters, progress, result, error}"),
         cmd("cli.plan", "the script planner-cli runs for `planner-cli run fat-grafting --flags`",
-            {{"flags", "{model, units, scale, markers, volume-cm3, closing, solver, gravity, density, stiffness, "
-                       "damping, tolerance, time-budget-s, target-edge-mm, out} as strings"}}),
+            {{"flags", "{model, units, ...} as strings: the names of cli.flags"}}),
+        cmd("cli.flags", "the flags of `planner-cli run fat-grafting` with units, ranges and defaults (for --help, --xml)"),
         cmd("models.list", "step 1: the models of the store [{id, name, vertex_count, triangle_count}]"),
         cmd("select_model", "step 1: choose the patient's model; a different model clears the markers",
             {{"model_id", "string"}}),
@@ -141,10 +143,12 @@ Json FatGraftingLogic::commands() const {
         cmd("session.load", "continue a saved session (the output of session.save); with a result, the region is "
                             "built again (worker) and the result restored on it (event session.restored)", {{"version", "1"}, {"model_id", "string"}, {"markers", "[{label, position dm}]"},
                             {"parameters", "object"}}),
-        cmd("export", "step 4: write result.ply (input's unit), report.json, region-before.ply, region-after.ply "
+        cmd("export", "step 4: write result.EXT (the input's format, unit and frame, or \"format\"; the signed "
+                      "displacement in mm per vertex in PLY (quality), VTK and VTP; normals), report.json, region-before.ply, region-after.ply "
                       "(m), region.json (the energy), markers.mrk.json and export-manifest.json (the files written)",
             {{"out", "folder (absent, empty, or a previous export; never a file it did not write is deleted)"},
-             {"force", "optional boolean: write into a folder holding other files too, replacing only the export's own"}}),
+             {"force", "optional boolean: write into a folder holding other files too, replacing only the export's own"},
+             {"format", "optional: ply | stl | obj | vtk | vtp"}}),
         cmd("host.event", "the host hands over an event another module addressed to this one: "
                           "volume.suggested (compare's mirror deficit) becomes the state's suggested_volume",
             {{"event", "object: {type, for_module, from_module, ...}"}}),
@@ -160,6 +164,7 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
     try {
         if (method == "state") return stateJson();
         if (method == "cli.plan") return cliPlan(args.contains("flags") ? args["flags"] : Json::object());
+        if (method == "cli.flags") return cliFlagsDescription();
         if (method == "models.list") {
             Json out = Json::array();
             for (const auto& m : host_.listModels())
@@ -329,6 +334,7 @@ Json FatGraftingLogic::selectModel(const Json& args) {
     if (id != modelId_) {
         dropData();
         markers_.reset();
+        markersFile_ = nullptr;
     }
     modelId_ = id;
     modelName_ = name;
@@ -354,6 +360,8 @@ Json FatGraftingLogic::markersCommand(const std::string& method, const Json& arg
     requireIdle("edit markers");
     requireModel();
     try {
+        // The markers of a file (for the report's inputs) until they are edited.
+        if (method != "markers.load" && method != "markers.save") markersFile_ = nullptr;
         if (method == "markers.add") {
             if (args.contains("model_id") && args["model_id"].is_string() && args["model_id"].get<std::string>() != modelId_)
                 throw UserError("the marker is on another model than the chosen one");
@@ -375,6 +383,8 @@ Json FatGraftingLogic::markersCommand(const std::string& method, const Json& arg
                 loaded.push_back(Marker{p.label.empty() ? "M" + std::to_string(loaded.size() + 1) : p.label,
                                         Vec3(p.positionMm * units::kDmPerMm)});
             markers_.replaceAll(std::move(loaded));
+            markersFile_ = io::describeInputFile(stringArg(args, "path"));
+            if (!markups.name.empty()) markersFile_["markup"] = markups.name;
             for (const auto& note : markups.notes) host_.logWarning(stringArg(args, "path") + ": " + note);
             markersChanged();
             return Json{{"markers", markersJson(markers_.markers())}, {"can_undo", markers_.canUndo()},
@@ -449,6 +459,7 @@ Json FatGraftingLogic::loadSession(const Json& args) {
     if (modelId.is_string()) selectModel(Json{{"model_id", modelId}});
     params_ = params;
     markers_.replaceAll(std::move(markers));
+    markersFile_ = nullptr;
     markersChanged();
     const Json resultId = args.value("result_model_id", Json());
     const bool restoring = modelId.is_string() && resultId.is_string() && markers_.size() >= 3;
@@ -792,8 +803,13 @@ Json FatGraftingLogic::exportResult(const Json& args) {
         if (prepared_ && m.id == prepared_->modelId && m.metadata.is_object() && m.metadata.contains("source"))
             source = m.metadata["source"];
     if (source.is_null() && modelMetadata_.contains("source")) source = modelMetadata_["source"];
-    Json written =
-        writeExport(out, *result_, prepared_ ? prepared_->markers : markers_.markers(), source, forceArg(args));
+    ExportExtras extras;
+    extras.inputs = Json::object();
+    if (Json model = io::describeInputModel(source); !model.is_null()) extras.inputs["model"] = model;
+    if (!markersFile_.is_null()) extras.inputs["markers"] = markersFile_;
+    if (args.contains("format") && args["format"].is_string()) extras.format = args["format"].get<std::string>();
+    Json written = writeExport(out, *result_, prepared_ ? prepared_->markers : markers_.markers(), source,
+                               forceArg(args), extras);
     written["result_model_id"] = resultModelId_;
     if (!result_->report.value("converged", true)) {
         // Written, as the surgeon may want to look at it, but the run did not converge.
