@@ -66,6 +66,14 @@ endif()
 # The module SDK's CMake helpers; installed with the SDK for out-of-tree modules.
 include(common/cmake/PlannerModule.cmake)
 
+# VTK once for the whole build, before any folder asks for it: its imported targets are made by
+# the first find_package and live in that folder's scope, so the dependencies of every component
+# any folder links (X11, GLEW, Qt's OpenGL for the desktop and the benchmark plots) must be
+# found with them. The headless build needs only IO and the data model.
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOLegacy IOXML
+  OPTIONAL_COMPONENTS FiltersSources FiltersModeling RenderingCore RenderingOpenGL2 InteractionStyle
+  RenderingAnnotation RenderingFreeType GUISupportQt IOImage ChartsCore ViewsContext2D RenderingContextOpenGL2)
+
 add_subdirectory(common)
 add_subdirectory(thirdparty-wrappers)
 add_subdirectory(host)

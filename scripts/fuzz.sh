@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (tests/fuzz, clang, ASan + UBSan) into build-fuzz/ and runs each
 # for SECONDS (default 300) on a working corpus seeded from tests/fuzz/corpus/<name>.
-#   scripts/fuzz.sh [SECONDS] [NAME...]     NAME: ply obj stl markups session script args (default all)
+#   scripts/fuzz.sh [SECONDS] [NAME...]     NAME: ply obj stl vtk vtp markups session script args (default all but vtp)
 # A crash stops that harness and leaves its input in build-fuzz/artifacts/<name>/crash-*; it
 # reproduces with one command:   build-fuzz/bin/fuzz_<name> build-fuzz/artifacts/<name>/crash-...
 # Exits non-zero when any harness found something. CI (scripts/test.sh) runs it with 15 s each.
@@ -10,7 +10,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-300}"
 shift || true
 names=("$@")
-[ ${#names[@]} -eq 0 ] && names=(ply obj stl markups session script args)
+[ ${#names[@]} -eq 0 ] && names=(ply obj stl vtk markups session script args)
 build="${PLANNER_FUZZ_BUILD_DIR:-$here/build-fuzz}"
 
 if ! command -v clang++ >/dev/null 2>&1; then

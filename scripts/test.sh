@@ -33,7 +33,7 @@ if [ "${PLANNER_SKIP_SANITIZERS:-0}" != 1 ]; then
     done
   done
 fi
-# Every fuzz harness for a short fixed time (7 x 15 s; building the harnesses takes a few
+# Every fuzz harness but vtp for a short fixed time (8 x 15 s; building the harnesses takes a few
 # minutes on a fresh machine, seconds with ccache). scripts/fuzz.sh SECONDS for a longer run.
 if [ "${PLANNER_SKIP_FUZZ:-0}" != 1 ]; then
   echo "== fuzz harnesses, 15 s each"

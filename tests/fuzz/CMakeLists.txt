@@ -33,10 +33,10 @@ target_compile_definitions(planner_fuzz_inputs PRIVATE PLANNER_VERSION="${PROJEC
 target_compile_options(planner_fuzz_inputs PUBLIC ${PLANNER_FUZZ_FLAGS})
 target_compile_definitions(planner_fuzz_inputs PUBLIC FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 
-# vtk and vtp: VTK's own readers behind readMesh. Not in scripts/fuzz.sh's default list (run them
-# with `scripts/fuzz.sh 30 vtk vtp`): VTK 9.1's legacy reader crashes within seconds (SIGSEGV in
-# vtkDataReader::ReadString on a POLYGONS line with a control character) and its XML reader leaks
-# on malformed input; planner-cli contains the crash (exit 4), the desktop would not.
+# vtk and vtp: VTK's own readers behind readMesh. VTK 9.1's legacy reader crashed within seconds
+# (SIGSEGV in vtkDataReader::ReadString: a NUL in a number, words after a POLYGONS header): the
+# geometry is checked before it reads now (vtk_legacy_check.cpp) and fuzz_vtk is in the default
+# list. vtp is not (`scripts/fuzz.sh 30 vtp`): VTK's XML reader leaks on malformed input.
 foreach(name ply obj stl vtk vtp markups session script)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE planner_fuzz_inputs)

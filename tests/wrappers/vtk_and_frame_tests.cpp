@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "io_test_helpers.h"
 #include "planner/io/mesh_io.h"
@@ -87,6 +89,46 @@ TEST(VtkFormats, AFileThatIsNoPolygonalModelIsRefusedWithItsName) {
     }
     const std::string garbage = dir.write("garbage.vtp", "<not vtk/>");
     EXPECT_THROW(io::readMesh(garbage), io::MeshFileError);
+}
+
+// VTK 9.1's legacy reader trusts a file's counts (one corrupted byte on a POLYGONS line crashed it
+// under fuzz_vtk): the geometry is checked first, and every kind of broken section is refused with
+// the file's name and what is wrong; VTK's own 5.1 binary output and a file with attribute
+// sections after the geometry still read.
+TEST(VtkFormats, ABrokenLegacyFileIsRefusedBeforeVtkReadsIt) {
+    TempFolder dir;
+    const TriMesh m = test::awkwardMesh();
+    const std::string good = asciiLegacyVtk(m, "ok");
+    auto replaced = [&](const std::string& from, const std::string& to) {
+        std::string s = good;
+        const auto at = s.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        return s.replace(at, from.size(), to);
+    };
+    const std::string polygons = "POLYGONS " + std::to_string(m.F.rows()) + " " + std::to_string(4 * m.F.rows());
+    const std::vector<std::pair<std::string, std::string>> broken = {
+        {"size", replaced(polygons, "POLYGONS " + std::to_string(m.F.rows()) + " 7")},
+        {"count", replaced(polygons, "POLYGONS 99999999 " + std::to_string(4 * m.F.rows()))},
+        {"control", replaced(polygons, "POLYGONS\x01 " + std::to_string(m.F.rows()))},
+        {"id", replaced("3 " + std::to_string(m.F(0, 0)) + " ", "3 1000000 ")},
+        {"points", replaced("POINTS " + std::to_string(m.V.rows()), "POINTS 4000000000")},
+        {"word", replaced("POINTS", "POINTS" + std::string(300, 'x'))},
+        {"truncated", good.substr(0, good.size() / 2)},
+    };
+    for (const auto& [what, bytes] : broken) {
+        const std::string path = dir.write("broken-" + what + ".vtk", bytes);
+        try {
+            io::readMesh(path);
+            ADD_FAILURE() << what << " was read";
+        } catch (const io::MeshFileError& e) {
+            EXPECT_NE(std::string(e.what()).find("broken-" + what + ".vtk"), std::string::npos) << e.what();
+        }
+    }
+    const std::string withAttributes =
+        dir.write("attributes.vtk", good + "POINT_DATA " + std::to_string(m.V.rows()) + "\nSCALARS q float 1\nLOOKUP_TABLE default\n");
+    EXPECT_TRUE(io::readMesh(withAttributes).mesh.F == m.F);
+    io::writeMesh(dir.file("vtk-own.vtk"), m, io::MeshFormat::Vtk, LengthUnit::Decimetre);  // VTK's writer: 5.1 binary
+    EXPECT_TRUE(io::readMesh(dir.file("vtk-own.vtk")).mesh.V == m.V);
 }
 
 // The headers 3D Slicer writes (vtkMRMLModelStorageNode: "3D Slicer output. SPACE=RAS" in the STL

@@ -20,6 +20,9 @@ struct ParsedMesh {
 
 // .vtk (legacy polydata) and .vtp through VTK's readers; the frame from a VTP's field data.
 ParsedMesh readVtk(const std::string& name, const std::string& bytes, bool xml);
+// A legacy .vtk file's points and cell sections checked (counts, sizes, ids; throws MeshFileError
+// naming what is wrong); returns where its geometry ends (the attribute sections start).
+size_t checkLegacyVtkGeometry(const std::string& name, const std::string& bytes);
 std::string encodeVtk(const std::string& name, const TriMesh& fileCoordinates, const WriteOptions& options,
                       const Eigen::MatrixXd& normals, bool xml);
 

@@ -49,7 +49,8 @@ ParsedMesh readVtk(const std::string& name, const std::string& bytes, bool xml) 
     } else {
         vtkNew<vtkPolyDataReader> reader;
         reader->ReadFromInputStringOn();
-        reader->SetInputString(bytes);
+        // Only the geometry, checked first (vtk_legacy_check.cpp: VTK's reader trusts the counts).
+        reader->SetInputString(bytes.substr(0, checkLegacyVtkGeometry(name, bytes)));
         if (!reader->IsFilePolyData())
             throw MeshFileError(name + ": not a VTK polygonal data file (only POLYDATA .vtk files are models)");
         reader->Update();
