@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "planner/physics/injection.h"
+#include "planner/physics/membrane_spring_weights.h"
+#include "planner/physics/mesh_edges.h"
 #include "planner/physics/particle_system.h"
 #include "planner/physics/scenarios.h"
 #include "planner/physics/test_shapes.h"
@@ -73,6 +75,36 @@ void BM_Equilibrium(benchmark::State& state) {
     state.counters["converged"] = r.status == SolveStatus::Converged;
 }
 BENCHMARK(BM_Equilibrium)->ArgsProduct({{28, 53}, {0, 1}})->ArgNames({"rings", "supernodal"})->Unit(benchmark::kMillisecond);
+
+// The membrane's spring weights (membrane_spring_weights.h): their cost once per run, and the
+// weighted disc's equilibrium against the uniform one's (BM_Equilibrium/supernodal:1) at the same
+// accuracy target.
+void BM_MembraneSpringWeights(benchmark::State& state) {
+    const InjectionProblem p = disc(int(state.range(0)));
+    const auto edges = uniqueEdges(p.closed.F);
+    for (auto _ : state) benchmark::DoNotOptimize(membraneSpringWeights(p.closed.V, p.closed.F, edges));
+    state.counters["vertices"] = double(p.closed.V.rows());
+}
+BENCHMARK(BM_MembraneSpringWeights)->Arg(28)->Arg(53)->Unit(benchmark::kMillisecond);
+
+void BM_EquilibriumWeighted(benchmark::State& state) {
+    InjectionProblem p = disc(int(state.range(0)));
+    p.springWeights = membraneSpringWeights(p.closed.V, p.closed.F, uniqueEdges(p.closed.F));
+    SolveOptions ref;
+    ref.tolerance = 1e-12;
+    const SolveResult reference = solveInjection(p, SolverKind::Equilibrium, ref);
+    SolveOptions o;
+    o.tolerance = 1e-4;
+    o.volumeTolerance = 1e-3;
+    SolveResult r;
+    for (auto _ : state) r = solveInjection(p, SolverKind::Equilibrium, o);
+    const double maxDisp = (reference.x - p.closed.V).rowwise().norm().maxCoeff();
+    state.counters["vertices"] = double(p.closed.V.rows());
+    state.counters["newton_iterations"] = r.iterations;
+    state.counters["rms_error_rel"] = std::sqrt((r.x - reference.x).rowwise().squaredNorm().mean()) / maxDisp;
+    state.counters["converged"] = r.status == SolveStatus::Converged;
+}
+BENCHMARK(BM_EquilibriumWeighted)->Arg(28)->Arg(53)->Unit(benchmark::kMillisecond);
 
 void BM_XpbdToTolerance(benchmark::State& state) {
     const InjectionProblem p = disc(int(state.range(0)));
