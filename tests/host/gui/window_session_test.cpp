@@ -69,11 +69,17 @@ TEST_F(WindowSession, DeletingAModelAsksFirst) {
     const std::string window = test::waitForWindow("^Surgery Planner");
     ASSERT_FALSE(window.empty());
     test::focus(window);
-    // The model list's first row (the window is 1280 x 800 at the origin: no window manager).
+    // The model list's first row (the window is 1280 x 800 at the origin: no window manager). On a
+    // busy machine the window shows before the model is in the list: a click on the empty list
+    // selects nothing and Delete does nothing, so it is tried again.
     auto pressDelete = [&] {
-        test::xdo("mousemove 90 104 click 1");
-        test::xdo("key --delay 50 Delete");
-        return test::waitForWindow("^Delete model$", 10);
+        for (int attempt = 0; attempt < 6; ++attempt) {
+            test::xdo("mousemove 90 104 click 1");
+            test::xdo("key --delay 50 Delete");
+            const std::string dialog = test::waitForWindow("^Delete model$", 3);
+            if (!dialog.empty()) return dialog;
+        }
+        return std::string();
     };
     std::string ask = pressDelete();
     ASSERT_FALSE(ask.empty()) << "Delete removed the model without asking (or did nothing)";
@@ -116,14 +122,24 @@ TEST_F(WindowSession, SwitchingModulesKeepsTheMarkers) {
     const size_t markers = session::loadSession(before).moduleState.value("markers", Json::array()).size();
     ASSERT_GT(markers, 2u);
 
-    // Modules > the other module, then Modules > Fat grafting (keyboard: the menu opens on its first
-    // item; the modules are listed by library name: fat-grafting, then view-demo).
+    // Modules > View demo, then Modules > Fat grafting (keyboard: the menu opens on its first item;
+    // the modules folder's libraries come by name, then the fixture's view-demo, last).
+    int ahead = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(PLANNER_BIN_DIR "/modules")) {
+        const std::string name = entry.path().filename().string();
+        ahead += entry.path().extension() == ".so" && name < "libfat-grafting.so";
+    }
     test::focus(window);
-    test::xdo("key --delay 150 alt+m Down Return");
+    test::xdo("key --delay 150 alt+m End Return");
     std::this_thread::sleep_for(std::chrono::milliseconds(800));
     test::screenshot((outDir() / "switched-away.png").string());
+    const auto away = (outDir() / "away.planner").string();
+    ASSERT_TRUE(test::saveSessionByKeys(window, away));
+    ASSERT_NE("fat-grafting", session::loadSession(away).activeModule) << "did not switch away; see switched-away.png";
     test::focus(window);
-    test::xdo("key --delay 150 alt+m Return");
+    std::string back = "key --delay 150 alt+m";
+    for (int i = 0; i < ahead; ++i) back += " Down";
+    test::xdo(back + " Return");
     std::this_thread::sleep_for(std::chrono::milliseconds(800));
     test::screenshot((outDir() / "switched-back.png").string());
     const auto after = (outDir() / "after-switch.planner").string();
