@@ -7,7 +7,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/install-deps.sh"
 "$here/scripts/build.sh"
 out="${1:-$here/out/phantom-left-cheek}"
-rm -rf "$out"
+# No rm: an earlier export in $out is replaced by the export itself, and a folder holding anything
+# else is refused (the program never deletes a file it did not write).
 "$here/build/bin/planner-cli" run fat-grafting \
   --model "$here/resources/models/phantom-head.ply" --units mm \
   --markers "$here/resources/models/phantom-left-cheek.mrk.json" \

@@ -194,7 +194,7 @@ double displacementGapMm(const Outcome& a, const Outcome& b) {
 // the two heads' cheeks are triangulated differently. The skin's motion still matches within
 // 0.1 mm: measured 0.091 mm (left) and 0.029 mm (right), after the spring weights (the same
 // membrane on any triangulation) and the band's edge as a straight distance to the outline (a path
-// along edges depends on the triangulation); 0.13 and 0.13 mm before. The surfaces themselves
+// along edges depends on the triangulation); 0.134 mm (left) before. The surfaces themselves
 // differ by up to 0.27 mm where the two triangulations of one curved, crumpled scan differ at
 // rest (in the graft 0.23 mm at a patch where the scan's normals spread by 30-46 degrees).
 constexpr double kSameSurfaceToleranceMm = 1e-6;
