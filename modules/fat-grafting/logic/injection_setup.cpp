@@ -128,9 +128,10 @@ InjectionSetup makeInjection(const PreparedRegion& prepared, const Parameters& p
         p.restLengths[static_cast<Eigen::Index>(e)] =
             (p.closed.V.row(p.edges[e][0]) - p.closed.V.row(p.edges[e][1])).norm();
     p.stiffness = params.stiffnessNPerM;
-    // The same skin on any triangulation: without the weights a remeshed patch of the same cheek
-    // (another scan's holes nearby, another triangle order) came out up to 0.6 mm apart.
-    p.springWeights = physics::membraneSpringWeights(p.closed.V, p.closed.F, p.edges);
+    // The same skin on any triangulation (membrane_spring_weights.h); pbd-thesis solves the source
+    // system's uniform springs, so its region.json states none.
+    if (params.solver != physics::SolverKind::PbdThesis)
+        p.springWeights = physics::membraneSpringWeights(p.closed.V, p.closed.F, p.edges);
     p.gravity = params.gravity ? Vec3(9.81 * params.gravityDirection.normalized()) : Vec3::Zero();
     p.density = params.gravity ? params.densityKgM3 : 0.0;  // no weight, no hydrostatic load
     s.v0M3 = geometry::signedVolume(p.closed);
@@ -160,7 +161,7 @@ Json energyJson(const InjectionSetup& setup, const Parameters& params) {
     for (Eigen::Index i = 0; i < p.deepLayerNormals.rows(); ++i) deepCount += p.deepLayerNormals.row(i).squaredNorm() > 0;
     return Json{{"description",
                  "E(x) = sum_edges k w_ij/2 (|x_i - x_j| - L_ij)^2 (w: spring_weights, Van Gelder 1998: "
-                 "(2/sqrt 3) sum of the edge's triangles' rest areas / L_ij^2) - sum_i m_i g.x_i + hydrostatic load (potential: rho |g| "
+                 "(2/sqrt 3) sum of the edge's triangles' rest areas / L_ij^2; none = 1) - sum_i m_i g.x_i + hydrostatic load (potential: rho |g| "
                  "int_V height dV; column: -rho g h A per vertex along g, lagged) + D/2 sum_hinges w_e |sum_j K_ej "
                  "(x_j - X_j)|^2 over bending_triangles (Bergou 2006 quadratic bending, w_e = 1/(A0+A1)) + deep "
                  "layer sum_i kappa A_i phi(-n_i.(x_i - X_i) - allowance), subject to V(x) = target_volume_m3 and "
