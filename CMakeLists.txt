@@ -32,7 +32,10 @@ if(PLANNER_SANITIZE)
   # -O1 -g1 (after the build type's flags, so they win): compiles in half the time of -O2 -g
   # (measured on markups.cpp under ASan: 15 s against 35 s), and line tables are all a
   # sanitizer's report needs.
-  add_compile_options(-fsanitize=${PLANNER_SANITIZE} -fno-omit-frame-pointer -O1 -g1)
+  # gcc 12 at -O1 under ASan warns "may be used uninitialized" inside libstdc++'s std::regex
+  # (std::function moved in regex_automaton.h, script_runner.cpp): a known false positive in the
+  # library's code, not ours; the release build keeps the warning.
+  add_compile_options(-fsanitize=${PLANNER_SANITIZE} -fno-omit-frame-pointer -O1 -g1 -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=${PLANNER_SANITIZE})
 endif()
 

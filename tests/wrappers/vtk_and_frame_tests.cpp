@@ -92,9 +92,10 @@ TEST(VtkFormats, AFileThatIsNoPolygonalModelIsRefusedWithItsName) {
 }
 
 // VTK 9.1's legacy reader trusts a file's counts (one corrupted byte on a POLYGONS line crashed it
-// under fuzz_vtk): the geometry is checked first, and every kind of broken section is refused with
-// the file's name and what is wrong; VTK's own 5.1 binary output and a file with attribute
-// sections after the geometry still read.
+// under fuzz_vtk): the geometry is checked first, and every kind of broken section is refused by
+// that check, with the file's name; VTK's own binary output (version 4.2, as Slicer writes), a
+// version 5.1 file (OFFSETS and CONNECTIVITY) and a file with attribute sections after the
+// geometry still read.
 TEST(VtkFormats, ABrokenLegacyFileIsRefusedBeforeVtkReadsIt) {
     TempFolder dir;
     const TriMesh m = test::awkwardMesh();
@@ -114,6 +115,8 @@ TEST(VtkFormats, ABrokenLegacyFileIsRefusedBeforeVtkReadsIt) {
         {"points", replaced("POINTS " + std::to_string(m.V.rows()), "POINTS 4000000000")},
         {"word", replaced("POINTS", "POINTS" + std::string(300, 'x'))},
         {"truncated", good.substr(0, good.size() / 2)},
+        // The 5.1 cell layout under a 4.2 header: VTK would read OFFSETS' letters as counts.
+        {"layout", replaced(polygons + "\n", "POLYGONS 2 3\nOFFSETS vtktypeint64\n0 3\nCONNECTIVITY vtktypeint64\n0 1 2\n") },
     };
     for (const auto& [what, bytes] : broken) {
         const std::string path = dir.write("broken-" + what + ".vtk", bytes);
@@ -122,13 +125,28 @@ TEST(VtkFormats, ABrokenLegacyFileIsRefusedBeforeVtkReadsIt) {
             ADD_FAILURE() << what << " was read";
         } catch (const io::MeshFileError& e) {
             EXPECT_NE(std::string(e.what()).find("broken-" + what + ".vtk"), std::string::npos) << e.what();
+            const bool checked = std::string(e.what()).find("not a readable VTK polygonal data file") != std::string::npos;
+            // A control character ends the geometry: VTK then finds no triangles in what is left.
+            EXPECT_TRUE(checked || what == "control") << what << ": " << e.what();
         }
     }
     const std::string withAttributes =
         dir.write("attributes.vtk", good + "POINT_DATA " + std::to_string(m.V.rows()) + "\nSCALARS q float 1\nLOOKUP_TABLE default\n");
     EXPECT_TRUE(io::readMesh(withAttributes).mesh.F == m.F);
-    io::writeMesh(dir.file("vtk-own.vtk"), m, io::MeshFormat::Vtk, LengthUnit::Decimetre);  // VTK's writer: 5.1 binary
+    io::writeMesh(dir.file("vtk-own.vtk"), m, io::MeshFormat::Vtk, LengthUnit::Decimetre);  // VTK's writer: 4.2 binary
     EXPECT_TRUE(io::readMesh(dir.file("vtk-own.vtk")).mesh.V == m.V);
+    std::string v51 = "# vtk DataFile Version 5.1\nv51\nASCII\nDATASET POLYDATA\nPOINTS " + std::to_string(m.V.rows()) + " double\n";
+    for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+        v51 += std::to_string(m.V(v, 0)) + " " + std::to_string(m.V(v, 1)) + " " + std::to_string(m.V(v, 2)) + "\n";
+    v51 += "POLYGONS " + std::to_string(m.F.rows() + 1) + " " + std::to_string(3 * m.F.rows()) + "\nOFFSETS vtktypeint64\n";
+    for (Eigen::Index t = 0; t <= m.F.rows(); ++t) v51 += std::to_string(3 * t) + "\n";
+    v51 += "CONNECTIVITY vtktypeint64\n";
+    for (Eigen::Index t = 0; t < m.F.rows(); ++t)
+        v51 += std::to_string(m.F(t, 0)) + " " + std::to_string(m.F(t, 1)) + " " + std::to_string(m.F(t, 2)) + "\n";
+    EXPECT_TRUE(io::readMesh(dir.write("v51.vtk", v51)).mesh.F == m.F);
+    std::string badOffsets = v51;
+    badOffsets.replace(badOffsets.find("OFFSETS vtktypeint64\n0\n"), 23, "OFFSETS vtktypeint64\n1\n");
+    EXPECT_THROW(io::readMesh(dir.write("v51-bad.vtk", badOffsets)), io::MeshFileError);
 }
 
 // The headers 3D Slicer writes (vtkMRMLModelStorageNode: "3D Slicer output. SPACE=RAS" in the STL

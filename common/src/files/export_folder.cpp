@@ -22,6 +22,13 @@ namespace planner::files {
 namespace fs = std::filesystem;
 namespace {
 
+// The earlier export could not be put back after an exchange: it is in the temporary folder,
+// which must then be left as it is.
+struct ExportHeldAside : ExportFolderError {
+    using ExportFolderError::ExportFolderError;
+};
+
+
 // A temporary without a readable marker is only swept once it is this old: the writer creates
 // the folder a moment before its marker, and another export may be in that moment right now.
 constexpr auto kUnmarkedTemporaryAge = std::chrono::minutes(10);
@@ -257,10 +264,8 @@ fs::path makeExportTemporary(const fs::path& dir, const ExportKind& kind) {
         throw ExportFolderError("cannot create a folder beside " + dir.string() + ": " + describeWriteError(errno));
     const fs::path tmp(pattern);
     // mkdtemp makes it private (0700); the export is an ordinary folder.
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
     std::error_code ec;
-    fs::permissions(tmp, static_cast<fs::perms>(0777 & ~mask), ec);
+    fs::permissions(tmp, static_cast<fs::perms>(0777u & ~processUmask()), ec);
     const Json marker{{"module", kind.module}, {"pid", static_cast<long long>(::getpid())},
                       {"start", processStartTime(::getpid())}};
     try {
@@ -309,7 +314,7 @@ void commitExport(const fs::path& tmp, const fs::path& dir, const ExportKind& ki
             removeOwnAndFolder(tmp, kind);
             return;
         }
-        if (!exchangeFolders(tmp, dir)) throw ExportFolderError("cannot put back " + dir.string() + " (it is at " + tmp.string() + ")");
+        if (!exchangeFolders(tmp, dir)) throw ExportHeldAside("cannot put back " + dir.string() + " (it is at " + tmp.string() + ")");
         if (!force) throw ExportFolderError(dir.string() + " changed during the export (\"" + old.foreign.front() + "\" appeared): not touching it");
     }
     // The old manifest goes first and the new one comes last: a folder whose replacement stopped
@@ -337,6 +342,8 @@ std::vector<fs::path> writeExportFolder(const fs::path& dir, const ExportKind& k
     try {
         files = write(tmp);
         commitExport(tmp, dir, kind, files, force);
+    } catch (const ExportHeldAside&) {
+        throw;  // `tmp` holds the earlier export now: nothing of it may go
     } catch (const std::exception& e) {
         discardExportTemporary(tmp, kind);  // only what this export put there
         throw ExportFolderError("export to " + dir.string() + " failed: " + e.what());

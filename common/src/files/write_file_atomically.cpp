@@ -7,6 +7,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <string>
 #include <vector>
 
 namespace planner::files {
@@ -49,6 +51,20 @@ void syncFolder(const std::string& folder) {
     ::close(fd);
 }
 
+unsigned processUmask() {
+    // Linux states it in /proc/self/status ("Umask:\t0022"); elsewhere (or an old kernel) it is read
+    // once, the only way there is, by setting it and back.
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+        if (line.rfind("Umask:", 0) == 0) return static_cast<unsigned>(std::stoul(line.substr(6), nullptr, 8));
+    static const unsigned once = [] {
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        return static_cast<unsigned>(mask);
+    }();
+    return once;
+}
+
 void writeFileAtomically(const std::string& path, std::string_view bytes, const AtomicWriteOptions& options) {
     std::vector<char> name(path.begin(), path.end());
     const std::string suffix = ".tmp-XXXXXX";
@@ -67,9 +83,7 @@ void writeFileAtomically(const std::string& path, std::string_view bytes, const 
         ::unlink(temporary.c_str());
         throw FileWriteError(path + ": " + step + ": " + describeWriteError(saved) + "; the previous file is untouched", saved);
     };
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    if (::fchmod(fd, static_cast<mode_t>(options.mode) & ~mask) != 0) fail("cannot set permissions");
+    if (::fchmod(fd, static_cast<mode_t>(options.mode & ~processUmask())) != 0) fail("cannot set permissions");
     std::size_t done = 0;
     while (done < bytes.size()) {
         const std::size_t chunk = std::min<std::size_t>(bytes.size() - done, std::size_t(1) << 20);

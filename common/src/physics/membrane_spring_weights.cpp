@@ -1,5 +1,6 @@
 #include "planner/physics/membrane_spring_weights.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <unordered_map>
@@ -32,7 +33,7 @@ Eigen::VectorXd membraneSpringWeights(const Vertices& V, const Triangles& F, con
     for (size_t e = 0; e < edges.size(); ++e) {
         const double L2 = (V.row(edges[e][0]) - V.row(edges[e][1])).squaredNorm();
         const double A = area(static_cast<Eigen::Index>(e));
-        if (A > 0.0 && L2 > 0.0) w(static_cast<Eigen::Index>(e)) = c * A / L2;
+        if (A > 0.0 && L2 > 0.0) w(static_cast<Eigen::Index>(e)) = std::clamp(c * A / L2, 1e-2, 1e2);
     }
     return w;
 }

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <thread>
+#include <vector>
 
 #include "planner/physics/injection.h"
 #include "planner/physics/membrane_spring_weights.h"
@@ -272,7 +273,8 @@ TEST(Solvers, SpringWeightsScaleEachSpring) {
     EXPECT_EQ(xp.status, SolveStatus::Converged) << xp.message;
     EXPECT_LT(std::sqrt((xp.x - eq.x).rowwise().squaredNorm().mean()), 5e-3 * maxDisplacement(membrane, eq.x));
 
-    for (const Eigen::VectorXd& bad : {Eigen::VectorXd::Ones(3), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(edges.size()))}) {
+    const std::vector<Eigen::VectorXd> malformed = {Eigen::VectorXd::Ones(3), Eigen::VectorXd::Zero(static_cast<Eigen::Index>(edges.size()))};
+    for (const Eigen::VectorXd& bad : malformed) {
         InjectionProblem p = makeDiscProblem(d);
         p.springWeights = bad;
         EXPECT_EQ(solveInjection(p, SolverKind::Equilibrium, {}).status, SolveStatus::InvalidInput);

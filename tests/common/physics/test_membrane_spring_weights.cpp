@@ -1,7 +1,7 @@
-// membraneSpringWeights (Van Gelder's springs): a membrane whose stiffness does not depend on the
-// triangulation. Checked against the continuum: under an equibiaxial stretch by e a linear
-// isotropic membrane (2D modulus 2k / sqrt 3, Poisson's ratio 1/3, the equilateral spring network's)
-// stores sqrt(3) k e^2 per unit area, whatever the triangles.
+// membraneSpringWeights (Van Gelder's springs): the property that defines them, against the
+// continuum: under an equibiaxial stretch by e a linear isotropic membrane (2D modulus 2k / sqrt 3,
+// Poisson's ratio 1/3, the equilateral spring network's) stores sqrt(3) k e^2 per unit area,
+// whatever the triangles, and the weighted springs store exactly that (uniform ones do not).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -68,7 +68,7 @@ TEST(MembraneSpringWeights, EquilateralTrianglesWeighOne) {
     EXPECT_LT((membraneSpringWeights(V * 1e-3, F, edges) - w).cwiseAbs().maxCoeff(), 1e-12);
 }
 
-TEST(MembraneSpringWeights, TheStretchedMembraneStoresTheContinuumEnergyOnAnyTriangulation) {
+TEST(MembraneSpringWeights, AnEquibiaxialStretchStoresTheContinuumEnergyOnAnyTriangulation) {
     const double k = 50.0, e = 0.01;
     const double continuum = std::sqrt(3.0) * k * e * e * 1.0;  // per unit area, the square's area 1
     double uniformMin = 1e300, uniformMax = 0;
@@ -97,4 +97,10 @@ TEST(MembraneSpringWeights, AnEdgeOutsideTheTrianglesIsASpringOfItsOwn) {
     EXPECT_EQ(w(1), 1.0);
     EXPECT_EQ(w(2), 1.0);  // zero length
     EXPECT_THROW(membraneSpringWeights(V, F, {{0, 4}}), std::invalid_argument);
+    // A sliver: its short edge's weight is clamped, not 1e9.
+    Vertices S(4, 3);
+    S << 0, 0, 0, 1e-6, 0, 0, 0.5, 1, 0, 0.5, -1, 0;
+    Triangles T(2, 3);
+    T << 0, 1, 2, 1, 0, 3;
+    EXPECT_EQ(membraneSpringWeights(S, T, {{0, 1}})(0), 1e2);
 }

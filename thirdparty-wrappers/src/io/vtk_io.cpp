@@ -1,6 +1,8 @@
 // .vtk (legacy) and .vtp (XML) polygonal models, 3D Slicer's own formats, through VTK's readers
 // and writers; the one file of planner_io that includes VTK. Both read from and write to memory,
 // so a write still goes through writeFileAtomically.
+#include <string>
+
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -34,6 +36,21 @@ void addFieldString(vtkPolyData* data, const char* name, const std::string& valu
     data->GetFieldData()->AddArray(array);
 }
 
+// Every polygon's and strip's point ids in range, before the triangle filter reads the points
+// they name (VTK's XML reader does not check them).
+void checkCellIds(const std::string& name, vtkPolyData* data) {
+    const vtkIdType n = data->GetNumberOfPoints();
+    vtkNew<vtkIdList> cell;
+    for (vtkCellArray* cells : {data->GetPolys(), data->GetStrips()}) {
+        if (!cells) continue;
+        for (cells->InitTraversal(); cells->GetNextCell(cell);)
+            for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+                if (cell->GetId(k) < 0 || cell->GetId(k) >= n)
+                    throw MeshFileError(name + ": a polygon names point " + std::to_string(cell->GetId(k)) + " of " +
+                                        std::to_string(n));
+    }
+}
+
 }  // namespace
 
 ParsedMesh readVtk(const std::string& name, const std::string& bytes, bool xml) {
@@ -57,6 +74,7 @@ ParsedMesh readVtk(const std::string& name, const std::string& bytes, bool xml) 
         data = reader->GetOutput();
         if (!data) throw MeshFileError(name + ": VTK cannot read it");
     }
+    checkCellIds(name, data);
     // Polygons and strips into triangles; points stay as they are, in their order.
     vtkNew<vtkTriangleFilter> triangles;
     triangles->SetInputData(data);

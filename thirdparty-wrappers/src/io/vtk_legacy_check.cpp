@@ -118,11 +118,16 @@ size_t typeSize(const std::string& type) {
     return 0;
 }
 
-bool integerType(const std::string& type) { return type != "float" && type != "double"; }
+// Cell offsets and point ids: the signed types VTK writes them in (a short or char would be
+// read by VTK as negative ids past 32767 / 127).
+bool idType(const std::string& type) {
+    return type == "int" || type == "long" || type == "vtkIdType" || type == "vtktypeint32" || type == "vtktypeint64";
+}
 
 struct Reader {
     Cursor& c;
     bool binary;
+    bool offsetsLayout;  // 5.x files: OFFSETS and CONNECTIVITY; 4.x: counts and ids (VTK decides by the version)
     long long points = -1;
 
     long long value(size_t size) { return binary ? c.binaryInteger(size) : c.integer(); }
@@ -148,11 +153,14 @@ struct Reader {
         if (points < 0) c.fail("cells before the points");
         c.count(a, "number of cells");
         c.count(b, "cell size");
-        if (c.nextIs("OFFSETS")) {
+        if (c.nextIs("OFFSETS") != offsetsLayout)
+            c.fail(offsetsLayout ? "a version 5 cell section without OFFSETS" : "OFFSETS in a file of version 4 or older");
+        if (offsetsLayout) {
             c.token();
+            if (a < 1 || (a == 1 && b != 0)) c.fail("a cell section without its leading offset");
             const std::string type = c.token();
             const size_t size = typeSize(type);
-            if (size == 0 || !integerType(type)) c.fail("offsets of an unknown type");
+            if (!idType(type)) c.fail("offsets of a type VTK does not write them in");
             c.endOfLine();
             long long previous = 0;
             for (long long i = 0; i < a; ++i) {
@@ -162,9 +170,9 @@ struct Reader {
             }
             if (a > 0 && previous != b) c.fail("the last cell offset is not the connectivity's size");
             if (c.token() != "CONNECTIVITY") c.fail("OFFSETS without CONNECTIVITY");
-            const std::string idType = c.token();
-            const size_t idSize = typeSize(idType);
-            if (idSize == 0 || !integerType(idType)) c.fail("connectivity of an unknown type");
+            const std::string connectivityType = c.token();
+            const size_t idSize = typeSize(connectivityType);
+            if (!idType(connectivityType)) c.fail("connectivity of a type VTK does not write it in");
             c.endOfLine();
             for (long long i = 0; i < b; ++i) checkId(value(idSize));
             return;
@@ -185,13 +193,17 @@ struct Reader {
 
 size_t checkLegacyVtkGeometry(const std::string& name, const std::string& bytes) {
     Cursor c(name, bytes);
-    if (c.line().rfind("# vtk DataFile Version", 0) != 0) c.fail("no \"# vtk DataFile Version\" first line");
+    const std::string first = c.line();
+    const std::string prefix = "# vtk DataFile Version ";
+    if (first.rfind(prefix, 0) != 0 || first.size() <= prefix.size() || !std::isdigit(static_cast<unsigned char>(first[prefix.size()])))
+        c.fail("no \"# vtk DataFile Version N.M\" first line");
+    const bool offsetsLayout = std::atoi(first.c_str() + prefix.size()) >= 5;
     c.line();  // the title
     const std::string encoding = c.token();
     if (encoding != "ASCII" && encoding != "BINARY") c.fail("neither ASCII nor BINARY");
     if (c.token() != "DATASET" || c.token() != "POLYDATA") c.fail("not DATASET POLYDATA");
     c.endOfLine();
-    Reader r{c, encoding == "BINARY"};
+    Reader r{c, encoding == "BINARY", offsetsLayout};
     while (true) {
         c.skipBlank();
         const size_t start = c.at();

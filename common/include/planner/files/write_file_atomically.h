@@ -34,8 +34,12 @@ struct AtomicWriteOptions {
     std::function<long(int fd, const char* data, std::size_t size)> write;
 };
 
-// Throws FileWriteError; PATH is then as it was before the call.
+// Throws FileWriteError; PATH is then as it was before the call, unless only the last step, the
+// flush of its folder, failed (the new file is then in place, its rename perhaps not yet on disk).
 PLANNER_API void writeFileAtomically(const std::string& path, std::string_view bytes, const AtomicWriteOptions& options = {});
+
+// The process's umask, read without changing it (umask(2) would, for every thread at once).
+PLANNER_API unsigned processUmask();
 
 // fsync of a file and of a folder (after a rename into it). Throw FileWriteError.
 PLANNER_API void syncFile(const std::string& path);
