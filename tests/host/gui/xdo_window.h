@@ -37,7 +37,9 @@ inline std::string shellOutput(const std::string& command) {
 inline int xdo(const std::string& args) { return std::system(("xdotool " + args + " > /dev/null 2>&1").c_str()); }
 
 // The newest visible window whose title matches `name` (a regex), waited for up to `seconds`.
-inline std::string waitForWindow(const std::string& name, int seconds = 30) {
+// 90 s by default: in a full run (ctest -j2, the first window test beside the panel test's
+// Chromium) the desktop's window once took longer than 30 s to show; it returns as soon as it does.
+inline std::string waitForWindow(const std::string& name, int seconds = 90) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
     while (std::chrono::steady_clock::now() < end) {
         const std::string ids = shellOutput("xdotool search --onlyvisible --name '" + name + "' 2>/dev/null");
