@@ -56,15 +56,17 @@ BENCHMARK(BM_XpbdIteration)->Arg(28)->Arg(53)->Unit(benchmark::kMillisecond);
 
 // Equilibrium to the accuracy (RMS error <= 1e-3 of the max displacement, volume error
 // <= 1e-3 of dV) against a reference solved to round-off; counters report the achieved errors.
-void BM_Equilibrium(benchmark::State& state) {
-    const InjectionProblem p = disc(int(state.range(0)));
+// `weighted`: the springs carry the membrane's weights (membrane_spring_weights.h).
+void equilibriumToAccuracy(benchmark::State& state, bool supernodal, bool weighted) {
+    InjectionProblem p = disc(int(state.range(0)));
+    if (weighted) p.springWeights = membraneSpringWeights(p.closed.V, p.closed.F, uniqueEdges(p.closed.F));
     SolveOptions ref;
     ref.tolerance = 1e-12;
     const SolveResult reference = solveInjection(p, SolverKind::Equilibrium, ref);
     SolveOptions o;
     o.tolerance = 1e-4;  // measured: gives RMS error ~3e-4 (2437) / ~5e-4 (8587) of the max displacement
     o.volumeTolerance = 1e-3;
-    o.supernodal = state.range(1) != 0;
+    o.supernodal = supernodal;
     SolveResult r;
     for (auto _ : state) r = solveInjection(p, SolverKind::Equilibrium, o);
     const double maxDisp = (reference.x - p.closed.V).rowwise().norm().maxCoeff();
@@ -74,11 +76,12 @@ void BM_Equilibrium(benchmark::State& state) {
     state.counters["volume_error_rel"] = std::abs(r.volume - p.targetVolume) / 2e-6;
     state.counters["converged"] = r.status == SolveStatus::Converged;
 }
+
+void BM_Equilibrium(benchmark::State& state) { equilibriumToAccuracy(state, state.range(1) != 0, false); }
 BENCHMARK(BM_Equilibrium)->ArgsProduct({{28, 53}, {0, 1}})->ArgNames({"rings", "supernodal"})->Unit(benchmark::kMillisecond);
 
-// The membrane's spring weights (membrane_spring_weights.h): their cost once per run, and the
-// weighted disc's equilibrium against the uniform one's (BM_Equilibrium/supernodal:1) at the same
-// accuracy target.
+// The membrane's spring weights: their cost once per run, and the weighted disc's equilibrium
+// against the uniform one's (BM_Equilibrium/supernodal:1) at the same accuracy target.
 void BM_MembraneSpringWeights(benchmark::State& state) {
     const InjectionProblem p = disc(int(state.range(0)));
     const auto edges = uniqueEdges(p.closed.F);
@@ -87,23 +90,7 @@ void BM_MembraneSpringWeights(benchmark::State& state) {
 }
 BENCHMARK(BM_MembraneSpringWeights)->Arg(28)->Arg(53)->Unit(benchmark::kMillisecond);
 
-void BM_EquilibriumWeighted(benchmark::State& state) {
-    InjectionProblem p = disc(int(state.range(0)));
-    p.springWeights = membraneSpringWeights(p.closed.V, p.closed.F, uniqueEdges(p.closed.F));
-    SolveOptions ref;
-    ref.tolerance = 1e-12;
-    const SolveResult reference = solveInjection(p, SolverKind::Equilibrium, ref);
-    SolveOptions o;
-    o.tolerance = 1e-4;
-    o.volumeTolerance = 1e-3;
-    SolveResult r;
-    for (auto _ : state) r = solveInjection(p, SolverKind::Equilibrium, o);
-    const double maxDisp = (reference.x - p.closed.V).rowwise().norm().maxCoeff();
-    state.counters["vertices"] = double(p.closed.V.rows());
-    state.counters["newton_iterations"] = r.iterations;
-    state.counters["rms_error_rel"] = std::sqrt((r.x - reference.x).rowwise().squaredNorm().mean()) / maxDisp;
-    state.counters["converged"] = r.status == SolveStatus::Converged;
-}
+void BM_EquilibriumWeighted(benchmark::State& state) { equilibriumToAccuracy(state, true, true); }
 BENCHMARK(BM_EquilibriumWeighted)->Arg(28)->Arg(53)->Unit(benchmark::kMillisecond);
 
 void BM_XpbdToTolerance(benchmark::State& state) {
