@@ -26,11 +26,22 @@ if [ "${PLANNER_SKIP_SANITIZERS:-0}" != 1 ]; then
     # ~2 of its ~3.5 min, no thread there that the other tests do not run); AddressSanitizer runs all.
     filter="*"
     [ "$s" = thread ] && filter="-OpenScan.*:HeadScan.*"
+    # The two test programs side by side, one a core: each is mostly one thread.
+    pids=()
     for t in fat_grafting_tests host_core_tests; do
       TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1" ASAN_OPTIONS="detect_leaks=1" \
         UBSAN_OPTIONS="halt_on_error=1 print_stacktrace=1" \
-        "$here/build-${s//,/-}/bin/$t" --gtest_brief=1 --gtest_filter="$filter"
+        "$here/build-${s//,/-}/bin/$t" --gtest_brief=1 --gtest_filter="$filter" \
+        >"$here/build-${s//,/-}/$t.log" 2>&1 &
+      pids+=($!)
     done
+    status=0
+    for i in 0 1; do wait "${pids[$i]}" || status=1; done
+    for t in fat_grafting_tests host_core_tests; do
+      echo "-- $t"
+      cat "$here/build-${s//,/-}/$t.log"
+    done
+    [ "$status" -eq 0 ] || { echo "== $s: a test program failed (its output is above)"; exit 1; }
   done
 fi
 # Every fuzz harness but vtp for a short fixed time (8 x 15 s; building the harnesses takes a few

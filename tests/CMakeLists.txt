@@ -1,4 +1,6 @@
 # One GoogleTest executable per tier and area; each globs its folder.
+# The long script tests carry a COST (their seconds): ctest -j starts the costliest first, and a
+# fresh CI clone has no timings of its own yet, so without it they would start last and run alone.
 function(planner_add_test_dir name dir)
   file(GLOB _srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
   if(NOT _srcs)
@@ -26,7 +28,7 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME fem_oracle_quick
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/fem_oracle/run_oracle.py --quick)
-  set_tests_properties(fem_oracle_quick PROPERTIES TIMEOUT 600)  # ~20 s with CHOLMOD, ~4 min with SuperLU only
+  set_tests_properties(fem_oracle_quick PROPERTIES TIMEOUT 600 COST 30)  # ~20 s with CHOLMOD, ~4 min with SuperLU only
 endif()
 # Every format planner-cli writes, read by trimesh or parsed from its specification (Python:
 # numpy, trimesh), and a model in RAS against LPS markups (issue 15). ~9 s: six phantom runs.
@@ -34,7 +36,7 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME Formats.OutputsAreReadElsewhere
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/wrappers/outputs_read_elsewhere.py
                    $<TARGET_FILE:planner-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/formats-read-elsewhere)
-  set_tests_properties(Formats.OutputsAreReadElsewhere PROPERTIES TIMEOUT 120)
+  set_tests_properties(Formats.OutputsAreReadElsewhere PROPERTIES TIMEOUT 120 COST 10)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/formats-read-elsewhere)
 endif()
 if(PLANNER_BUILD_BENCHMARKS)

@@ -27,6 +27,6 @@ foreach(level regions issue10)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/broad_sets.py --quick --check ${level}
                    --cli $<TARGET_FILE:planner-cli> --work ${CMAKE_BINARY_DIR}/broad-quick-${level} --jobs 1)
   # eight cases, up to ~30 s each on a busy machine (one runs into the solver's time budget)
-  set_tests_properties(${_name} PROPERTIES TIMEOUT 900 LABELS broad)
+  set_tests_properties(${_name} PROPERTIES TIMEOUT 900 LABELS broad COST 45)
 endforeach()
 set_tests_properties(broad_sets_quick_issue10 PROPERTIES DISABLED TRUE)

@@ -26,6 +26,6 @@ if(TARGET planner-cli)
                      --cli $<TARGET_FILE:planner-cli> --source ${PROJECT_SOURCE_DIR}
                      --work ${CMAKE_CURRENT_BINARY_DIR}/independent-check)
     # ~11 s on the 2-core machine shared by three sessions (8 planner-cli runs of ~1 s, trimesh)
-    set_tests_properties(compare_cli_independent_check PROPERTIES TIMEOUT 300)
+    set_tests_properties(compare_cli_independent_check PROPERTIES TIMEOUT 300 COST 8)
   endif()
 endif()

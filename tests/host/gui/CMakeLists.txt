@@ -41,7 +41,7 @@ gtest_discover_tests(host_screenshot_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEO
 find_program(PLANNER_NODE_EXECUTABLE node)
 if(PLANNER_NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
   add_test(NAME Panel.HeadlessChromium COMMAND ${PROJECT_SOURCE_DIR}/tests/host/panel/run.sh ${CMAKE_BINARY_DIR})
-  set_tests_properties(Panel.HeadlessChromium PROPERTIES TIMEOUT 600)
+  set_tests_properties(Panel.HeadlessChromium PROPERTIES TIMEOUT 600 COST 45)
 elseif(PLANNER_REQUIRE_ALL_TESTS)
   message(FATAL_ERROR "the panel tests need node and /usr/bin/chromium (scripts/install-deps.sh installs them)")
 endif()
