@@ -83,3 +83,6 @@ add_subdirectory(host)
 add_subdirectory(modules)
 add_subdirectory(resources)
 add_subdirectory(tests)
+
+# After every install() rule: CPack collects them (the Debian package).
+include(cmake/Packaging.cmake)

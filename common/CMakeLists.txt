@@ -31,7 +31,10 @@ endif()
 set_target_properties(planner_common PROPERTIES OUTPUT_NAME planner-common EXPORT_NAME common
   VERSION ${PROJECT_VERSION} SOVERSION 1)
 
-install(TARGETS planner_common EXPORT PlannerSDK LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk)
+# The library itself runs the installed host (runtime, in the package); its .so link is for
+# building against it (sdk).
+install(TARGETS planner_common EXPORT PlannerSDK LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  COMPONENT runtime NAMELINK_COMPONENT sdk)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT sdk)
 
 # The SDK for modules built outside this tree: headers, libraries, a CMake package.

@@ -16,4 +16,4 @@ if(PLANNER_BUILD_GUI)
   add_subdirectory(app)
 endif()
 
-install(TARGETS planner-module-probe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS planner-module-probe RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

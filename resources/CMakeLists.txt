@@ -11,7 +11,7 @@ add_custom_target(phantom-models
   VERBATIM)
 
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/surgery-planner/models
-        FILES_MATCHING PATTERN "*.ply" PATTERN "*.mrk.json" PATTERN "README.md")
+        COMPONENT runtime FILES_MATCHING PATTERN "*.ply" PATTERN "*.mrk.json" PATTERN "README.md")
 
 if(PLANNER_BUILD_TESTS)
   add_test(NAME phantom_models_up_to_date

@@ -11,6 +11,7 @@ packages=(cmake ninja-build g++ ccache pkg-config
   xvfb xauth libgl1-mesa-dri xdotool imagemagick
   chromium
   clang  # scripts/fuzz.sh: libFuzzer harnesses (tests/fuzz)
+  dpkg-dev  # scripts/package.sh, tests/install: dpkg-shlibdeps computes the package's Depends
   python3-numpy)  # scripts/graft-shape-metrics.py
 
 sudo_cmd=""

@@ -19,6 +19,7 @@ planner_add_test_dir(common_geometry_tests ${CMAKE_CURRENT_SOURCE_DIR}/common/ge
 planner_add_test_dir(common_physics_tests ${CMAKE_CURRENT_SOURCE_DIR}/common/physics planner_common planner_test_support)
 planner_add_test_dir(wrappers_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/wrappers planner_io planner_test_support)
 add_subdirectory(host)
+add_subdirectory(install)
 add_subdirectory(broad)
 # The accuracy oracle's own check (Python: numpy, scipy; scripts/install-deps.sh installs them): a
 # flat layer with a circular pocket at two refinements, the volume held and the max height converged.

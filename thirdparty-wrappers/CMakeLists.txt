@@ -17,7 +17,8 @@ target_compile_options(planner_io PRIVATE ${PLANNER_WARNINGS})
 # planner::io::plannerVersion(): the version a report states (provenance.h).
 target_compile_definitions(planner_io PRIVATE PLANNER_VERSION="${PROJECT_VERSION}")
 set_target_properties(planner_io PROPERTIES OUTPUT_NAME planner-io EXPORT_NAME io VERSION ${PROJECT_VERSION} SOVERSION 1)
-install(TARGETS planner_io EXPORT PlannerSDK LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk)
+install(TARGETS planner_io EXPORT PlannerSDK LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  COMPONENT runtime NAMELINK_COMPONENT sdk)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT sdk)
 
 install(EXPORT PlannerSDK NAMESPACE Planner:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/PlannerSDK COMPONENT sdk)

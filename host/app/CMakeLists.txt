@@ -49,4 +49,4 @@ vtk_module_autoinit(TARGETS planner MODULES VTK::RenderingOpenGL2 VTK::Interacti
 if(TARGET planner-module-probe)
   add_dependencies(planner planner-module-probe)
 endif()
-install(TARGETS planner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS planner RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -72,9 +72,5 @@ add_test(NAME SDK.OutOfTreeModuleBuildsAndLoads
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree/run.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(SDK.OutOfTreeModuleBuildsAndLoads PROPERTIES TIMEOUT 300)
 
-add_test(NAME Install.TheInstalledTreeFindsItsModulesAndRuns
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_tree_test.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(Install.TheInstalledTreeFindsItsModulesAndRuns PROPERTIES TIMEOUT 300)
-
 add_test(NAME Tiers.ModulesIncludeNoThirdPartyHeaders
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_module_includes.sh ${PROJECT_SOURCE_DIR}/modules)

@@ -4,6 +4,8 @@
 set -euo pipefail
 build="$1"; src="$(cd "$(dirname "$0")" && pwd)"
 work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
+# The SDK needs the libraries, which are in the runtime component (the package carries them).
+cmake --install "$build" --prefix "$work/sdk" --component runtime >/dev/null
 cmake --install "$build" --prefix "$work/sdk" --component sdk >/dev/null
 cmake -S "$src" -B "$work/build" -G Ninja -DCMAKE_PREFIX_PATH="$work/sdk" >/dev/null
 cmake --build "$work/build" >/dev/null
