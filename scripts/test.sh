@@ -11,8 +11,15 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export QT_QPA_PLATFORM="${QT_QPA_PLATFORM:-xcb}"
 
 echo "== ctest"
+log="$here/build/ctest-last.log"
 xvfb-run -a -s "-screen 0 1280x800x24" \
-  ctest --test-dir "$here/build" --output-on-failure -j 2 --timeout 900
+  ctest --test-dir "$here/build" --output-on-failure -j 2 --timeout 900 | tee "$log"
+# Skipped: only where the README calls a feature optional (the shared head scan); a missing tool
+# fails the configure (PLANNER_REQUIRE_ALL_TESTS). The GUI and panel stages must have run.
+echo "== ctest: $(grep -c '(Skipped)$' "$log") skipped, $(grep -c '(Disabled)$' "$log") disabled (listed above)"
+for t in 'Panel\.HeadlessChromium' 'Screenshot\.' 'Window\.' 'Pick\.'; do
+  grep -qE "Test +#[0-9]+: $t.* Passed" "$log" || { echo "== no $t test passed: the GUI or panel stage did not run" >&2; exit 1; }
+done
 
 if [ "${PLANNER_SKIP_SANITIZERS:-0}" != 1 ]; then
   # PLANNER_SANITIZERS="address,undefined thread" adds UBSan to the ASan build (the fuzz
@@ -39,4 +46,4 @@ if [ "${PLANNER_SKIP_FUZZ:-0}" != 1 ]; then
   echo "== fuzz harnesses, 15 s each"
   "$here/scripts/fuzz.sh" 15
 fi
-echo "== all tests passed"
+echo "== all tests passed${PLANNER_SKIP_SANITIZERS:+ (sanitizer stage skipped: PLANNER_SKIP_SANITIZERS)}${PLANNER_SKIP_FUZZ:+ (fuzz stage skipped: PLANNER_SKIP_FUZZ)}"

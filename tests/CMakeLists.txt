@@ -1,3 +1,5 @@
+include(${CMAKE_CURRENT_SOURCE_DIR}/unavailable_test.cmake)
+
 # One GoogleTest executable per tier and area; each globs its folder.
 function(planner_add_test_dir name dir)
   file(GLOB _srcs CONFIGURE_DEPENDS ${dir}/*.cpp)
@@ -28,6 +30,8 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME fem_oracle_quick
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/fem_oracle/run_oracle.py --quick)
   set_tests_properties(fem_oracle_quick PROPERTIES TIMEOUT 600)  # ~20 s with CHOLMOD, ~4 min with SuperLU only
+else()
+  planner_test_unavailable(fem_oracle_quick "no python3 (scripts/install-deps.sh)")
 endif()
 # Every format planner-cli writes, read by trimesh or parsed from its specification (Python:
 # numpy, trimesh), and a model in RAS against LPS markups (issue 15). ~9 s: six phantom runs.
@@ -37,6 +41,8 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:planner-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/formats-read-elsewhere)
   set_tests_properties(Formats.OutputsAreReadElsewhere PROPERTIES TIMEOUT 120)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/formats-read-elsewhere)
+else()
+  planner_test_unavailable(Formats.OutputsAreReadElsewhere "no python3 (scripts/install-deps.sh)")
 endif()
 if(PLANNER_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
@@ -49,4 +55,6 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/host/slicer/play_slicer.py
                    $<TARGET_FILE:planner-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slicer-player)
   set_tests_properties(Slicer.PlannerCliRunsAsASlicerCliModule PROPERTIES TIMEOUT 120)
+else()
+  planner_test_unavailable(Slicer.PlannerCliRunsAsASlicerCliModule "no python3 (scripts/install-deps.sh)")
 endif()

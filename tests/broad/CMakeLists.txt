@@ -1,5 +1,5 @@
 # The broad sets' cheap subset (tests/broad/broad_sets.py --quick): real planner-cli runs measured
-# by Python (numpy, scipy, trimesh: scripts/install-deps.sh). Registered only where those import.
+# by Python (numpy, scipy, trimesh: scripts/install-deps.sh). Disabled where those do not import.
 #   broad_sets_quick          --check regions: no crash, hang, refusal without a message, leak, or
 #                             volume > 0.1 % off (open heads too); the sets' success rates.
 #   broad_sets_quick_issue10  --check issue10: all of issue 10's "done when" (also min angle >= 20°/10°
@@ -8,14 +8,13 @@
 #                             until it passes.
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
-  message(STATUS "broad sets: no python3, broad_sets_quick not registered")
+  planner_test_unavailable(broad_sets_quick "no python3 (scripts/install-deps.sh)")
   return()
 endif()
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, scipy, trimesh, rtree, matplotlib"
                 RESULT_VARIABLE _broad_py OUTPUT_QUIET ERROR_QUIET)
 if(NOT _broad_py EQUAL 0)
-  message(STATUS "broad sets: python3 lacks numpy/scipy/trimesh/rtree/matplotlib (scripts/install-deps.sh), "
-                 "broad_sets_quick not registered")
+  planner_test_unavailable(broad_sets_quick "python3 lacks numpy/scipy/trimesh/rtree/matplotlib (scripts/install-deps.sh)")
   return()
 endif()
 foreach(level regions issue10)

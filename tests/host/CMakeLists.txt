@@ -65,6 +65,8 @@ target_compile_definitions(host_core_tests PRIVATE
 
 if(PLANNER_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)
+else()
+  planner_test_unavailable(Desktop.GuiTests "the desktop is not built (-DPLANNER_BUILD_GUI=OFF): no window, panel or picking test")
 endif()
 
 # A module built against the installed SDK, outside this tree, loads into this host.

@@ -4,10 +4,7 @@
 # Python (stdlib only) compares the reports.
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
-  if(PLANNER_REQUIRE_ALL_TESTS)
-    message(FATAL_ERROR "install tests: python3 not found (scripts/install-deps.sh installs it)")
-  endif()
-  message(STATUS "install tests: python3 not found, the install tests are not registered")
+  planner_test_unavailable(Install.TheInstalledTreeRunsAnywhereAsTheBuildTree "no python3 (scripts/install-deps.sh)")
   return()
 endif()
 
@@ -32,8 +29,6 @@ if(PLANNER_DPKG_DEB)
             ${_reference} ${PROJECT_VERSION})
   set_tests_properties(Install.TheDebianPackageRunsAsTheBuildTree PROPERTIES
     FIXTURES_REQUIRED install_reference TIMEOUT 300)
-elseif(PLANNER_REQUIRE_ALL_TESTS)
-  message(FATAL_ERROR "install tests: dpkg-deb not found (Debian: dpkg)")
 else()
-  message(STATUS "install tests: no dpkg-deb, the Debian package test is not registered")
+  planner_test_unavailable(Install.TheDebianPackageRunsAsTheBuildTree "no dpkg-deb (not a Debian system)")
 endif()

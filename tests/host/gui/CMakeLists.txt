@@ -1,5 +1,5 @@
 # Desktop-host tests: the session file, the panel bridge over a WebSocket, and batch screenshots
-# of the real `planner` (run under xvfb-run; they skip without a DISPLAY).
+# of the real `planner` (run under xvfb-run; without a DISPLAY they skip, or fail: required.h).
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Network WebSockets)
 
 # A module that drives the view through the generic view.* events, with a tiny panel.
@@ -42,8 +42,8 @@ find_program(PLANNER_NODE_EXECUTABLE node)
 if(PLANNER_NODE_EXECUTABLE AND EXISTS /usr/bin/chromium)
   add_test(NAME Panel.HeadlessChromium COMMAND ${PROJECT_SOURCE_DIR}/tests/host/panel/run.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(Panel.HeadlessChromium PROPERTIES TIMEOUT 600)
-elseif(PLANNER_REQUIRE_ALL_TESTS)
-  message(FATAL_ERROR "the panel tests need node and /usr/bin/chromium (scripts/install-deps.sh installs them)")
+else()
+  planner_test_unavailable(Panel.HeadlessChromium "the panel tests need node and /usr/bin/chromium (scripts/install-deps.sh installs them)")
 endif()
 
 # Picking in the real view: QTest clicks on the VTK widget reach the real fat-grafting module.
@@ -64,18 +64,11 @@ if(TARGET Qt5::Test AND TARGET module_fat_grafting AND TARGET VTK::GUISupportQt)
   vtk_module_autoinit(TARGETS host_pick_tests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
   add_dependencies(host_pick_tests module_fat_grafting planner-module-probe)
   gtest_discover_tests(host_pick_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_screen)
-elseif(PLANNER_REQUIRE_ALL_TESTS)
-  message(FATAL_ERROR "the picking tests need Qt5Test and VTK's GUISupportQt")
-endif()
-if(PLANNER_REQUIRE_ALL_TESTS)
-  foreach(_t host_screenshot_tests host_pick_tests)
-    if(TARGET ${_t})
-      target_compile_definitions(${_t} PRIVATE PLANNER_REQUIRE_ALL_TESTS=1)
-    endif()
-  endforeach()
+else()
+  planner_test_unavailable(Pick.InTheRealView "the picking tests need Qt5Test and VTK's GUISupportQt")
 endif()
 
-# The real window driven by xdotool (dialogs, clicks, drags); skips without a DISPLAY or xdotool.
+# The real window driven by xdotool (dialogs, clicks, drags); needs a DISPLAY and xdotool (required.h).
 add_executable(host_window_tests window_test.cpp window_session_test.cpp window_edit_test.cpp)
 target_link_libraries(host_window_tests PRIVATE planner_session planner_test_support Qt5::Gui GTest::gtest GTest::gtest_main)
 target_compile_options(host_window_tests PRIVATE ${PLANNER_WARNINGS})
@@ -85,3 +78,13 @@ target_compile_definitions(host_window_tests PRIVATE
   PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(host_window_tests planner planner-module-probe fixture_view_demo)
 gtest_discover_tests(host_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_screen)
+
+# required.h: with PLANNER_REQUIRE_ALL_TESTS a missing display, xdotool or module fails these tests
+# instead of skipping them.
+if(PLANNER_REQUIRE_ALL_TESTS)
+  foreach(_t host_screenshot_tests host_pick_tests host_window_tests)
+    if(TARGET ${_t})
+      target_compile_definitions(${_t} PRIVATE PLANNER_REQUIRE_ALL_TESTS=1)
+    endif()
+  endforeach()
+endif()

@@ -14,6 +14,7 @@
 
 #include "active_module.h"
 #include "model_view.h"
+#include "required.h"
 #include "planner/host/script_runner.h"
 #include "qt_main_thread_queue.h"
 #include "test_paths.h"
@@ -31,14 +32,8 @@ void pump(int ms) {
 class Pick : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!std::getenv("DISPLAY")) {
-#ifdef PLANNER_REQUIRE_ALL_TESTS
-            FAIL() << "no X display (run under xvfb-run); this build requires every test to run";
-#else
-            GTEST_SKIP() << "no X display (run under xvfb-run)";
-#endif
-        }
-        if (!std::filesystem::exists(kModule)) GTEST_SKIP() << "the fat-grafting module is not built";
+        PLANNER_TEST_NEEDS(std::getenv("DISPLAY"), "no X display (run under xvfb-run)");
+        PLANNER_TEST_NEEDS(std::filesystem::exists(kModule), "the fat-grafting module is not built");
     }
     const std::string kModule = PLANNER_BIN_DIR "/modules/libfat-grafting.so";
 };

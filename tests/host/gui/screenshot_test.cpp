@@ -14,6 +14,7 @@
 #include <QImage>
 #include <gtest/gtest.h>
 
+#include "required.h"
 #include "session_file.h"
 #include "test_paths.h"
 
@@ -49,13 +50,7 @@ bool skin(QColor c) { return c.red() > 120 && c.red() > c.blue() + 40; }  // the
 class Screenshot : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!std::getenv("DISPLAY")) {
-#ifdef PLANNER_REQUIRE_ALL_TESTS
-            FAIL() << "no X display (run under xvfb-run); this build requires every test to run";
-#else
-            GTEST_SKIP() << "no X display (run under xvfb-run)";
-#endif
-        }
+        PLANNER_TEST_NEEDS(std::getenv("DISPLAY"), "no X display (run under xvfb-run)");
     }
 };
 
@@ -205,14 +200,14 @@ static void checkFatGraftingScreenshot(const std::string& model, const std::stri
 static bool fatGraftingBuilt() { return std::filesystem::exists(std::string(PLANNER_BIN_DIR) + "/modules/libfat-grafting.so"); }
 
 TEST_F(Screenshot, FatGraftingOnThePhantom) {
-    if (!fatGraftingBuilt()) GTEST_SKIP() << "the fat-grafting module is not built";
+    PLANNER_TEST_NEEDS(fatGraftingBuilt(), "the fat-grafting module is not built");
     checkFatGraftingScreenshot(planner::test::phantomHead(), " --units mm",
                                std::string(PLANNER_SOURCE_DIR) + "/resources/models/phantom-left-cheek.mrk.json", "phantom");
 }
 
 // Liposuction: the skin sinks, and the map says so in blue (a rainbow map painted it red as a bump).
 TEST_F(Screenshot, FatGraftingLiposuctionOnThePhantomIsInward) {
-    if (!fatGraftingBuilt()) GTEST_SKIP() << "the fat-grafting module is not built";
+    PLANNER_TEST_NEEDS(fatGraftingBuilt(), "the fat-grafting module is not built");
     checkFatGraftingScreenshot(planner::test::phantomHead(), " --units mm",
                                std::string(PLANNER_SOURCE_DIR) + "/resources/models/phantom-left-cheek.mrk.json",
                                "phantom-liposuction", -2);
@@ -221,7 +216,7 @@ TEST_F(Screenshot, FatGraftingLiposuctionOnThePhantomIsInward) {
 TEST_F(Screenshot, FatGraftingOnTheHeadScan) {
     const auto scan = planner::test::sharedHeadScan();
     if (!scan) GTEST_SKIP() << "the shared head scan is absent (the phantom test covers the window)";
-    if (!fatGraftingBuilt()) GTEST_SKIP() << "the fat-grafting module is not built";
+    PLANNER_TEST_NEEDS(fatGraftingBuilt(), "the fat-grafting module is not built");
     checkFatGraftingScreenshot(*scan, " --units dm --scale 0.5",
                                std::string(PLANNER_SOURCE_DIR) + "/tests/fixtures/head-left-cheek.mrk.json", "head");
 }
@@ -231,7 +226,7 @@ TEST_F(Screenshot, FatGraftingOnTheHeadScan) {
 // panel is on step 4 with the report, and the view shows before and after side by side (not
 // every model on top of each other), the result coloured by displacement.
 TEST_F(Screenshot, ReopenedSessionHasItsResult) {
-    if (!fatGraftingBuilt()) GTEST_SKIP() << "the fat-grafting module is not built";
+    PLANNER_TEST_NEEDS(fatGraftingBuilt(), "the fat-grafting module is not built");
     const auto script = (outDir() / "run-for-session.json").string();
     std::ofstream(script) << R"({"module": "fat-grafting", "steps": [
         {"call": "select_model", "args": {"model_id": "m1"}},

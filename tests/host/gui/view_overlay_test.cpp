@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "model_view.h"
+#include "required.h"
 #include "planner/geometry/bvh.h"
 #include "planner/host/model_store.h"
 #include "planner/host/script_runner.h"
@@ -93,7 +94,7 @@ struct Scene {
 class View : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
+        PLANNER_TEST_NEEDS(std::getenv("DISPLAY"), "no X display (run under xvfb-run)");
         view.resize(640, 640);
         view.show();
         ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));

@@ -10,6 +10,7 @@
 #include <QImage>
 #include <gtest/gtest.h>
 
+#include "required.h"
 #include "session_file.h"
 #include "test_paths.h"
 #include "window_steps.h"
@@ -24,9 +25,9 @@ std::filesystem::path outDir() { return test::windowTestDir(); }
 class WindowEdit : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
-        if (!test::haveXdotool()) GTEST_SKIP() << "xdotool is not installed (scripts/install-deps.sh)";
-        if (!std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so")) GTEST_SKIP() << "no fat-grafting module";
+        PLANNER_TEST_NEEDS(std::getenv("DISPLAY"), "no X display (run under xvfb-run)");
+        PLANNER_TEST_NEEDS(test::haveXdotool(), "xdotool is not installed (scripts/install-deps.sh)");
+        PLANNER_TEST_NEEDS(std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so"), "no fat-grafting module");
     }
     const std::string planner = std::getenv("PLANNER_TEST_PLANNER") ? std::getenv("PLANNER_TEST_PLANNER")
                                                                    : PLANNER_BIN_DIR "/planner";

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "required.h"
 #include "session_file.h"
 #include "test_paths.h"
 #include "window_steps.h"
@@ -23,8 +24,8 @@ std::filesystem::path outDir() { return test::windowTestDir(); }
 class WindowSession : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
-        if (!test::haveXdotool()) GTEST_SKIP() << "xdotool is not installed (scripts/install-deps.sh)";
+        PLANNER_TEST_NEEDS(std::getenv("DISPLAY"), "no X display (run under xvfb-run)");
+        PLANNER_TEST_NEEDS(test::haveXdotool(), "xdotool is not installed (scripts/install-deps.sh)");
     }
     const std::string planner = std::getenv("PLANNER_TEST_PLANNER") ? std::getenv("PLANNER_TEST_PLANNER")
                                                                    : PLANNER_BIN_DIR "/planner";
@@ -102,7 +103,7 @@ TEST_F(WindowSession, DeletingAModelAsksFirst) {
 
 // The markers of fat grafting survive a visit to another module (the view-demo fixture).
 TEST_F(WindowSession, SwitchingModulesKeepsTheMarkers) {
-    if (!std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so")) GTEST_SKIP() << "no fat-grafting module";
+    PLANNER_TEST_NEEDS(std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so"), "no fat-grafting module");
     const auto script = (outDir() / "markers.json").string();
     std::ofstream(script) << R"({"module": "fat-grafting", "steps": [{"call": "select_model", "args": {"model_id": "m1"}},
         {"call": "markers.load", "args": {"path": ")" << PLANNER_SOURCE_DIR << R"(/resources/models/phantom-left-cheek.mrk.json"}, "print": true}]})";
@@ -152,7 +153,7 @@ TEST_F(WindowSession, SwitchingModulesKeepsTheMarkers) {
 // A reopened session with a result is not "unsaved" once the module has restored its result:
 // the title names the file without the star, and quitting does not ask.
 TEST_F(WindowSession, AReopenedSessionWithItsResultIsClean) {
-    if (!std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so")) GTEST_SKIP() << "no fat-grafting module";
+    PLANNER_TEST_NEEDS(std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so"), "no fat-grafting module");
     const auto script = (outDir() / "result-run.json").string();
     std::ofstream(script) << R"({"module": "fat-grafting", "steps": [{"call": "select_model", "args": {"model_id": "m1"}},
         {"call": "markers.load", "args": {"path": ")" << PLANNER_SOURCE_DIR << R"(/resources/models/phantom-left-cheek.mrk.json"}},

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "required.h"
 #include "session_file.h"
 #include "test_paths.h"
 #include "window_steps.h"
@@ -43,8 +44,8 @@ double largestSideDm(const session::Session& s) {
 class Window : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
-        if (!test::haveXdotool()) GTEST_SKIP() << "xdotool is not installed (scripts/install-deps.sh)";
+        PLANNER_TEST_NEEDS(std::getenv("DISPLAY"), "no X display (run under xvfb-run)");
+        PLANNER_TEST_NEEDS(test::haveXdotool(), "xdotool is not installed (scripts/install-deps.sh)");
     }
     // PLANNER_TEST_PLANNER: another build's planner (to see a test fail on an older main).
     const std::string planner = std::getenv("PLANNER_TEST_PLANNER") ? std::getenv("PLANNER_TEST_PLANNER")
@@ -102,7 +103,7 @@ size_t markersIn(const std::string& sessionPath) {
 // on): a left drag that starts on the face rotates and places no marker; a click places one;
 // View > "Single view, no overlays" keeps marker placement working (and says so).
 TEST_F(Window, DragRotatesClickPlacesAndSingleViewKeepsPicking) {
-    if (!std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so")) GTEST_SKIP() << "no fat-grafting module";
+    PLANNER_TEST_NEEDS(std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so"), "no fat-grafting module");
     const auto script = (outDir() / "select.json").string();
     std::ofstream(script) << R"({"module": "fat-grafting", "steps": [{"call": "select_model", "args": {"model_id": "m1"}, "print": true}]})";
     test::PlannerProcess p(planner, {"--model", test::phantomHead(), "--units", "mm", "--script", script}, outDir() / "config2",
