@@ -26,6 +26,10 @@ dpkg-deb -x "$deb" "$work/root"
 test "$(readlink "$work/root/usr/bin/planner-cli")" = /opt/surgery-planner/bin/planner-cli
 opt="$work/root/opt/surgery-planner"
 unset LD_LIBRARY_PATH
+if [ -e "$build/bin/planner" ]; then
+  test "$(readlink "$work/root/usr/bin/planner")" = /opt/surgery-planner/bin/planner
+  "$opt/bin/planner" --help >/dev/null   # the desktop's libraries resolve (no window)
+fi
 "$here/run_phantom.sh" "$opt/bin/planner-cli" "$opt/share/surgery-planner/models" "$work/out"
 "$python" "$here/compare_reports.py" "$reference/report.json" "$work/out/report.json"
 echo "the unpacked package runs the phantom job to the build tree's report"

@@ -28,6 +28,7 @@ done
 "$prefix/bin/slicer-modules/fat-grafting" --xml | grep -q '<executable>'
 if [ -e "$build/bin/planner" ]; then
   test -x "$prefix/bin/planner" || { echo "the desktop was built but not installed" >&2; exit 1; }
+  "$prefix/bin/planner" --help >/dev/null   # its libraries resolve from the moved tree (no window)
 fi
 if find "$prefix" -iname '*lee-perry*' | grep -q .; then echo "the shared head scan was installed" >&2; exit 1; fi
 "$here/run_phantom.sh" "$prefix/bin/planner-cli" "$prefix/share/surgery-planner/models" "$work/out"
