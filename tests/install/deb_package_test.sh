@@ -18,9 +18,9 @@ test "$(dpkg-deb -f "$deb" Package)" = surgery-planner
 test "$(dpkg-deb -f "$deb" Version)" = "$version"
 dpkg-deb -f "$deb" Maintainer | grep -q '@'
 dpkg-deb -c "$deb" >"$work/contents"
-if grep -qiE 'lee-perry|/include/|\.cmake$|libecho|libview-demo|libhello' "$work/contents"; then
+if grep -qiE 'lee-perry|/include/|\.cmake$|libfixture-|libview-demo|libhello' "$work/contents"; then
   echo "the package holds what it must not (head scan, SDK, test fixtures):" >&2
-  grep -iE 'lee-perry|/include/|\.cmake$|libecho|libview-demo|libhello' "$work/contents" >&2; exit 1
+  grep -iE 'lee-perry|/include/|\.cmake$|libfixture-|libview-demo|libhello' "$work/contents" >&2; exit 1
 fi
 dpkg-deb -x "$deb" "$work/root"
 test "$(readlink "$work/root/usr/bin/planner-cli")" = /opt/surgery-planner/bin/planner-cli

@@ -19,7 +19,9 @@ echo "$out"
 for id in fat-grafting compare physics-scenarios; do
   grep -q "^$id"$'\t'".*$prefix/bin/modules/" <<<"$out" || { echo "module $id not found in the installed tree" >&2; exit 1; }
 done
-if grep -qE $'^(echo|view-demo|hello)\t' <<<"$out"; then echo "a test fixture module was installed" >&2; exit 1; fi
+if grep -qE $'^(echo|view-demo|hello)\t' <<<"$out" || find "$prefix" -name 'libfixture-*' | grep -q .; then
+  echo "a test fixture module was installed" >&2; exit 1
+fi
 for f in bin/modules/fat-grafting/web/index.html bin/modules/compare/web/index.html bin/planner-module-probe \
          bin/slicer-modules/fat-grafting share/surgery-planner/models/README.md; do
   test -e "$prefix/$f" || { echo "not installed: $f" >&2; exit 1; }
