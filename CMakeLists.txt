@@ -87,3 +87,6 @@ if(PLANNER_BUILD_TESTS)
 elseif(PLANNER_BUILD_BENCHMARKS)
   add_subdirectory(tests/benchmarks)
 endif()
+
+# After every install() rule: CPack collects them (the Debian package).
+include(cmake/Packaging.cmake)

@@ -1,3 +1,5 @@
+include(${CMAKE_CURRENT_SOURCE_DIR}/unavailable_test.cmake)
+
 # One GoogleTest executable per tier and area; each globs its folder.
 # The long script tests carry a COST (their seconds): ctest -j starts the costliest first, and a
 # fresh CI clone has no timings of its own yet, so without it they would start last and run alone.
@@ -21,6 +23,7 @@ planner_add_test_dir(common_geometry_tests ${CMAKE_CURRENT_SOURCE_DIR}/common/ge
 planner_add_test_dir(common_physics_tests ${CMAKE_CURRENT_SOURCE_DIR}/common/physics planner_common planner_test_support)
 planner_add_test_dir(wrappers_io_tests ${CMAKE_CURRENT_SOURCE_DIR}/wrappers planner_io planner_test_support)
 add_subdirectory(host)
+add_subdirectory(install)
 add_subdirectory(broad)
 # The accuracy oracle's own check (Python: numpy, scipy; scripts/install-deps.sh installs them): a
 # flat layer with a circular pocket at two refinements, the volume held and the max height converged.
@@ -29,6 +32,8 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME fem_oracle_quick
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/fem_oracle/run_oracle.py --quick)
   set_tests_properties(fem_oracle_quick PROPERTIES TIMEOUT 600 COST 30)  # ~20 s with CHOLMOD, ~4 min with SuperLU only
+else()
+  planner_test_unavailable(fem_oracle_quick "no python3 (scripts/install-deps.sh)")
 endif()
 # Every format planner-cli writes, read by trimesh or parsed from its specification (Python:
 # numpy, trimesh), and a model in RAS against LPS markups (issue 15). ~9 s: six phantom runs.
@@ -38,6 +43,8 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:planner-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/formats-read-elsewhere)
   set_tests_properties(Formats.OutputsAreReadElsewhere PROPERTIES TIMEOUT 120 COST 10)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/formats-read-elsewhere)
+else()
+  planner_test_unavailable(Formats.OutputsAreReadElsewhere "no python3 (scripts/install-deps.sh)")
 endif()
 if(PLANNER_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
@@ -50,4 +57,6 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/host/slicer/play_slicer.py
                    $<TARGET_FILE:planner-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/slicer-player)
   set_tests_properties(Slicer.PlannerCliRunsAsASlicerCliModule PROPERTIES TIMEOUT 120)
+else()
+  planner_test_unavailable(Slicer.PlannerCliRunsAsASlicerCliModule "no python3 (scripts/install-deps.sh)")
 endif()

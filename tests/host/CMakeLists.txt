@@ -65,16 +65,14 @@ target_compile_definitions(host_core_tests PRIVATE
 
 if(PLANNER_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)
+else()
+  planner_test_unavailable(Desktop.GuiTests "the desktop is not built (-DPLANNER_BUILD_GUI=OFF): no window, panel or picking test")
 endif()
 
 # A module built against the installed SDK, outside this tree, loads into this host.
 add_test(NAME SDK.OutOfTreeModuleBuildsAndLoads
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree/run.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(SDK.OutOfTreeModuleBuildsAndLoads PROPERTIES TIMEOUT 300)
-
-add_test(NAME Install.TheInstalledTreeFindsItsModulesAndRuns
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_tree_test.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(Install.TheInstalledTreeFindsItsModulesAndRuns PROPERTIES TIMEOUT 300)
 
 add_test(NAME Tiers.ModulesIncludeNoThirdPartyHeaders
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_module_includes.sh ${PROJECT_SOURCE_DIR}/modules)
