@@ -39,7 +39,22 @@ if(PLANNER_SANITIZE)
   add_link_options(-fsanitize=${PLANNER_SANITIZE})
 endif()
 
+# Unity builds: each target's sources compiled in batches of eight, one translation unit a batch.
+# Eigen, nlohmann/json and gtest are then parsed and instantiated once a batch instead of once a
+# file: planner_common builds in 171 s of CPU instead of 319 s (measured, gcc 12, Release). The
+# price: a file-local helper (anonymous namespace, static) needs a name of its own within its
+# target. Turn it off while editing one file over and over (-DPLANNER_UNITY_BUILD=OFF): a change
+# then rebuilds that file alone, not its batch.
+option(PLANNER_UNITY_BUILD "Compile each target's sources in batches (faster clean builds)" ON)
+set(CMAKE_UNITY_BUILD ${PLANNER_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+
 set(PLANNER_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(PLANNER_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # gcc takes a .cpp included into a unity batch for a header, and warns that a test class
+  # derives from a fixture in an anonymous namespace "in a header": true of headers, not of these.
+  list(APPEND PLANNER_WARNINGS -Wno-subobject-linkage)
+endif()
 
 # Every binary into bin/, every module into bin/modules/: the host finds its modules
 # next to itself, in the build tree as in an install.

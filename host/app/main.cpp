@@ -26,9 +26,9 @@
 #include "planner/host/script_runner.h"
 #include "qt_main_thread_queue.h"
 
-using namespace planner;
-using namespace planner::app;
-
+// Inside the namespace, not `using namespace planner` (which would make VTK's `vtk` ambiguous
+// with planner::vtk in any file compiled after this one in a unity batch).
+namespace planner::app {
 namespace {
 
 // Runs the Qt event loop for `seconds` (queued module events and panel traffic included).
@@ -97,7 +97,8 @@ int runBatch(const AppOptions& o, MainWindow& window, ActiveModule& module, host
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// argc by reference: QApplication keeps a reference to it for its lifetime.
+int runDesktop(int& argc, char** argv) {
     AppOptions options;
     try {
         options = parseOptions(argc, argv);
@@ -139,3 +140,7 @@ int main(int argc, char** argv) {
     module.deactivate();
     return code;
 }
+
+}  // namespace planner::app
+
+int main(int argc, char** argv) { return planner::app::runDesktop(argc, argv); }

@@ -8,34 +8,11 @@
 #include <string>
 
 #include "planner/mesh.h"
+#include "planner/io/mesh_io.h"
+#include "file_bytes.h"
+#include "temp_folder.h"
 
 namespace planner::test {
-
-// A fresh folder under the system's temp dir, removed with everything in it at the end.
-class TempFolder {
-public:
-    TempFolder() {
-        std::string pattern = (std::filesystem::temp_directory_path() / "planner-io-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-        path_ = pattern;
-    }
-    ~TempFolder() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    TempFolder(const TempFolder&) = delete;
-    TempFolder& operator=(const TempFolder&) = delete;
-
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-    std::string write(const std::string& name, const std::string& bytes) const {
-        std::ofstream(file(name), std::ios::binary) << bytes;
-        return file(name);
-    }
-    const std::filesystem::path& path() const { return path_; }
-
-private:
-    std::filesystem::path path_;
-};
 
 // `m` as an ASCII PLY (six decimals: exact for the float-exact fixtures below).
 inline std::string asciiPly(const TriMesh& m) {
@@ -49,10 +26,33 @@ inline std::string asciiPly(const TriMesh& m) {
     return s;
 }
 
-inline std::string readBytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+// The message readMesh refuses `path` with, or "(it was read)".
+inline std::string meshReadError(const std::string& path) {
+    try {
+        io::readMesh(path);
+    } catch (const io::MeshFileError& e) {
+        return e.what();
+    }
+    return "(it was read)";
 }
+
+// Standard base64 with padding (glTF's embedded buffers).
+inline std::string base64(const std::string& bytes) {
+    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    std::uint32_t buffer = 0;
+    int bits = 0;
+    for (unsigned char c : bytes) {
+        buffer = (buffer << 8) | c;
+        bits += 8;
+        while (bits >= 6) out.push_back(digits[(buffer >> (bits -= 6)) & 63]);
+    }
+    if (bits > 0) out.push_back(digits[(buffer << (6 - bits)) & 63]);
+    while (out.size() % 4) out.push_back('=');
+    return out;
+}
+
+inline std::string readBytes(const std::string& path) { return fileBytes(path); }
 
 // Outward tetrahedron whose triangles first use the vertices in index order (0, 1, 2, 3), so a
 // format that stores triangle soups (STL) reads back in the same numbering. Coordinates are

@@ -16,31 +16,8 @@
 namespace planner::io {
 namespace {
 
+using planner::test::base64;
 using planner::test::TempFolder;
-
-std::string readError(const std::string& path) {
-    try {
-        readMesh(path);
-    } catch (const MeshFileError& e) {
-        return e.what();
-    }
-    return "(it was read)";
-}
-
-std::string base64(const std::string& bytes) {
-    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    std::uint32_t buffer = 0;
-    int bits = 0;
-    for (unsigned char c : bytes) {
-        buffer = (buffer << 8) | c;
-        bits += 8;
-        while (bits >= 6) out.push_back(digits[(buffer >> (bits -= 6)) & 63]);
-    }
-    if (bits > 0) out.push_back(digits[(buffer << (6 - bits)) & 63]);
-    while (out.size() % 4) out.push_back('=');
-    return out;
-}
 
 // A tetrahedron as glTF with an embedded buffer; `lastIndex` is the last corner of the last
 // triangle (3 is valid, 7 is past the 4 vertices).
@@ -69,7 +46,7 @@ TEST(MeshIoIntegrity, AnAsciiPlyCutInsideItsLastIndexIsRefused) {
     EXPECT_NO_THROW(readMesh(tmp.write("whole.ply", whole)));
     // Cut 2 bytes early, "3 9 10 11\n" becomes "3 9 10 1": index 1 is valid, only the cut shows.
     const std::string cut = tmp.write("cut.ply", whole.substr(0, whole.size() - 2));
-    EXPECT_NE(readError(cut).find("truncated"), std::string::npos) << readError(cut);
+    EXPECT_NE(test::meshReadError(cut).find("truncated"), std::string::npos) << test::meshReadError(cut);
     // The line break alone is still enough.
     EXPECT_NO_THROW(readMesh(tmp.write("crlf.ply", whole.substr(0, whole.size() - 1) + "\r\n")));
 }
@@ -81,7 +58,7 @@ TEST(MeshIoIntegrity, AnObjCutInsideItsLastFaceIsRefused) {
     whole += "f 1 2 3\nf 10 11 12\n";
     EXPECT_NO_THROW(readMesh(tmp.write("whole.obj", whole)));
     const std::string cut = tmp.write("cut.obj", whole.substr(0, whole.size() - 2));  // "f 10 11 1"
-    EXPECT_NE(readError(cut).find("truncated"), std::string::npos) << readError(cut);
+    EXPECT_NE(test::meshReadError(cut).find("truncated"), std::string::npos) << test::meshReadError(cut);
     // A last comment without a line break is harmless.
     EXPECT_NO_THROW(readMesh(tmp.write("comment.obj", whole + "# end")));
 }
@@ -91,7 +68,7 @@ TEST(MeshIoIntegrity, AGltfTriangleWithAnIndexOutOfRangeIsNotDroppedSilently) {
     const ImportedMesh good = readMesh(tmp.write("good.gltf", tetrahedronGltf(3)));
     EXPECT_EQ(good.mesh.F.rows(), 4);
     const std::string bad = tmp.write("bad.gltf", tetrahedronGltf(7));
-    const std::string message = readError(bad);
+    const std::string message = test::meshReadError(bad);
     EXPECT_NE(message.find("declares 4 triangles but only 3 could be read"), std::string::npos) << message;
 }
 
@@ -99,18 +76,18 @@ TEST(MeshIoIntegrity, OnlyRegularFilesAreRead) {
     TempFolder tmp;
     const std::string fifo = tmp.file("pipe.ply");
     ASSERT_EQ(0, ::mkfifo(fifo.c_str(), 0600));
-    EXPECT_NE(readError(fifo).find("named pipe"), std::string::npos) << readError(fifo);
-    EXPECT_NE(readError("/dev/zero").find("not a regular file"), std::string::npos) << readError("/dev/zero");
+    EXPECT_NE(test::meshReadError(fifo).find("named pipe"), std::string::npos) << test::meshReadError(fifo);
+    EXPECT_NE(test::meshReadError("/dev/zero").find("not a regular file"), std::string::npos) << test::meshReadError("/dev/zero");
     const std::string huge = tmp.write("huge.stl", "x");
     std::filesystem::resize_file(huge, kMaxMeshFileBytes + 1);  // sparse
-    EXPECT_NE(readError(huge).find("more than a mesh file may be"), std::string::npos) << readError(huge);
+    EXPECT_NE(test::meshReadError(huge).find("more than a mesh file may be"), std::string::npos) << test::meshReadError(huge);
     // A glTF whose buffer is a FIFO: assimp opens it itself, through the same check.
     const std::string fifoBuffer = tmp.file("buffer.bin");
     ASSERT_EQ(0, ::mkfifo(fifoBuffer.c_str(), 0600));
     std::string gltf = tetrahedronGltf(3);
     gltf.replace(gltf.find("data:application"), gltf.find("\"}]}") - gltf.find("data:application"), "buffer.bin");
     const std::string withFifo = tmp.write("fifo-buffer.gltf", gltf);
-    EXPECT_NE(readError(withFifo), "(it was read)");
+    EXPECT_NE(test::meshReadError(withFifo), "(it was read)");
 }
 
 }  // namespace planner::io

@@ -11,6 +11,7 @@
 namespace planner::io {
 namespace {
 
+using planner::test::base64;
 using planner::test::TempFolder;
 
 bool bitwiseEqual(const Vertices& a, const Vertices& b) {
@@ -206,25 +207,6 @@ TEST(MeshIoRead, AsciiStlThroughAssimp) {
     const ImportedMesh m = readMesh(tmp.write("a.stl", stl));
     EXPECT_EQ(m.mesh.vertexCount(), 4);
     EXPECT_EQ(m.mesh.triangleCount(), 2);
-}
-
-std::string base64(const std::string& bytes) {
-    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    std::size_t i = 0;
-    for (; i + 2 < bytes.size(); i += 3) {
-        const unsigned n = (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8 | (unsigned char)bytes[i + 2];
-        for (int s = 18; s >= 0; s -= 6) out.push_back(table[(n >> s) & 63]);
-    }
-    if (i < bytes.size()) {
-        unsigned n = (unsigned char)bytes[i] << 16;
-        if (i + 1 < bytes.size()) n |= (unsigned char)bytes[i + 1] << 8;
-        out.push_back(table[(n >> 18) & 63]);
-        out.push_back(table[(n >> 12) & 63]);
-        out.push_back(i + 1 < bytes.size() ? table[(n >> 6) & 63] : '=');
-        out.push_back('=');
-    }
-    return out;
 }
 
 // One triangle mesh used by two nodes: one moved by +10 in x, one mirrored in x. The join

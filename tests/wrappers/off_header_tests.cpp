@@ -8,24 +8,15 @@
 namespace planner::io {
 namespace {
 
-std::string readError(const std::string& path) {
-    try {
-        readMesh(path);
-    } catch (const MeshFileError& e) {
-        return e.what();
-    }
-    return "";
-}
-
 TEST(OffHeader, HugeCountsAreRefusedBeforeAllocation) {
     test::TempFolder tmp;
     const std::string huge = tmp.write("huge.off", "OFF\n4000000000 4000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-    const std::string message = readError(huge);
+    const std::string message = test::meshReadError(huge);
     EXPECT_NE(message.find("announces 4000000000 vertices and 4000000000 faces"), std::string::npos) << message;
     const std::string tooMany = tmp.write("short.off", "# a comment\nOFF\n1000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-    EXPECT_NE(readError(tooMany).find("more than a file of"), std::string::npos) << readError(tooMany);
+    EXPECT_NE(test::meshReadError(tooMany).find("more than a file of"), std::string::npos) << test::meshReadError(tooMany);
     const std::string garbage = tmp.write("bad.off", "OFF\n-3 x 0\n");
-    EXPECT_NE(readError(garbage).find("not whole numbers"), std::string::npos) << readError(garbage);
+    EXPECT_NE(test::meshReadError(garbage).find("not whole numbers"), std::string::npos) << test::meshReadError(garbage);
 }
 
 TEST(OffHeader, AnOrdinaryOffFileStillReads) {

@@ -9,11 +9,12 @@
 #include "logic/compare_job.h"
 #include "planner/geometry/mirror_plane.h"
 #include "planner/geometry/subdivide_midpoint.h"
+#include "numbers.h"
 
 namespace planner::compare {
 namespace {
 
-constexpr double kDmPerMm = 0.01;
+using planner::test::kDmPerMm;
 
 TriMesh toDm(const TriMesh& mm) { return TriMesh{mm.V * kDmPerMm, mm.F}; }
 std::vector<Vec3> toDm(const std::vector<Vec3>& mm) {

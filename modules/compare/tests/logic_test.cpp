@@ -10,11 +10,12 @@
 
 #include "bump_scene.h"
 #include "fake_host.h"
+#include "numbers.h"
 
 namespace planner::compare {
 namespace {
 
-constexpr double kDmPerMm = 0.01;
+using planner::test::kDmPerMm;
 
 Json pointsDm(const std::vector<Vec3>& mm) {
     Json out = Json::array();

@@ -51,7 +51,7 @@ struct ExportFolder : ::testing::Test {
     fs::path root;
     fs::path out;
     void SetUp() override {
-        root = fs::path(test::tempPath(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        root = fs::path(fat_grafting::test::tempPath(::testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(root);
         fs::create_directories(root);
         out = root / "out";

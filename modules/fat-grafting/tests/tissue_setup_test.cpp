@@ -16,10 +16,10 @@ namespace {
 
 PreparedRegion capRegion() {
     std::vector<Marker> markers;
-    for (const Vec3& p : test::capRing(25.0, 8)) markers.push_back({"", p});
+    for (const Vec3& p : fat_grafting::test::capRing(25.0, 8)) markers.push_back({"", p});
     Parameters params;
     params.targetEdgeMm = 1.5 * 3;  // edge 4.5 mm on a 1 dm sphere
-    return prepareRegion("sphere", test::sphereDm(4), markers, params);
+    return prepareRegion("sphere", fat_grafting::test::sphereDm(4), markers, params);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "planner/files/export_folder.h"
 #include "planner/files/write_file_atomically.h"
 #include "planner/json.h"
+#include "file_bytes.h"
 
 using namespace planner;
 namespace fs = std::filesystem;
@@ -24,12 +25,7 @@ namespace {
 const files::ExportKind kKind{"demo", {"result.ply", "report.json", "extra.csv"}};
 const files::ExportKind kOther{"other", {"result.ply", "report.json"}};
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using planner::test::fileBytes;
 
 void put(const fs::path& p, const std::string& text) {
     fs::create_directories(p.parent_path());
@@ -81,10 +77,10 @@ TEST_F(ExportFolderTier, AReexportReplacesTheWholeFolderAndDropsItsOwnStaleFiles
     exportText("one", false, /*extra=*/true);
     EXPECT_EQ(entries(out), (std::vector<std::string>{"export-manifest.json", "extra.csv", "report.json", "result.ply"}));
     exportText("two");
-    EXPECT_EQ(slurp(out / "result.ply"), "ply two");
+    EXPECT_EQ(fileBytes(out / "result.ply"), "ply two");
     // extra.csv was the earlier export's and this one did not write it: a stale result, gone.
     EXPECT_EQ(entries(out), (std::vector<std::string>{"export-manifest.json", "report.json", "result.ply"}));
-    const Json manifest = Json::parse(slurp(out / files::kExportManifestName));
+    const Json manifest = Json::parse(fileBytes(out / files::kExportManifestName));
     EXPECT_EQ(manifest["module"], "demo");
     EXPECT_EQ(manifest["files"], Json::array({"result.ply", "report.json"}));
     EXPECT_TRUE(temporaries().empty());
@@ -95,11 +91,11 @@ TEST_F(ExportFolderTier, AUsersExtraFileSurvivesAReexport) {
     put(out / "notes.txt", "keep me");
     put(out / "scans" / "ct.dcm", "DICM");
     EXPECT_THROW(exportText("two"), files::ExportFolderError);  // refused without force
-    EXPECT_EQ(slurp(out / "result.ply"), "ply one");
+    EXPECT_EQ(fileBytes(out / "result.ply"), "ply one");
     exportText("two", /*force=*/true);
-    EXPECT_EQ(slurp(out / "result.ply"), "ply two");
-    EXPECT_EQ(slurp(out / "notes.txt"), "keep me");
-    EXPECT_EQ(slurp(out / "scans" / "ct.dcm"), "DICM");
+    EXPECT_EQ(fileBytes(out / "result.ply"), "ply two");
+    EXPECT_EQ(fileBytes(out / "notes.txt"), "keep me");
+    EXPECT_EQ(fileBytes(out / "scans" / "ct.dcm"), "DICM");
     EXPECT_FALSE(fs::exists(out / "extra.csv"));
     const auto found = files::checkExportTarget(out, kKind, true);
     EXPECT_EQ(found.foreign, (std::vector<std::string>{"notes.txt", "scans"}));
@@ -112,7 +108,7 @@ TEST_F(ExportFolderTier, AnEditedManifestCannotClaimAUsersFile) {
     put(out / "thesis.docx", "mine");
     put(out / files::kExportManifestName, R"({"module": "demo", "files": ["result.ply", "thesis.docx"]})");
     exportText("two", true);
-    EXPECT_EQ(slurp(out / "thesis.docx"), "mine");
+    EXPECT_EQ(fileBytes(out / "thesis.docx"), "mine");
 }
 
 TEST_F(ExportFolderTier, AWriteThatFailsMidExportLeavesTheOldExportWhole) {
@@ -135,7 +131,7 @@ TEST_F(ExportFolderTier, AWriteThatFailsMidExportLeavesTheOldExportWhole) {
         EXPECT_NE(what.find("export to " + out.string() + " failed"), std::string::npos) << what;
         EXPECT_NE(what.find("the disk is full"), std::string::npos) << what;
     }
-    EXPECT_EQ(slurp(out / "result.ply"), "ply one");
+    EXPECT_EQ(fileBytes(out / "result.ply"), "ply one");
     EXPECT_EQ(entries(out), before);
     EXPECT_TRUE(temporaries().empty());
 }
@@ -157,16 +153,16 @@ TEST_F(ExportFolderTier, AKilledExportLeavesTheOldOneAndItsTemporaryIsSweptNextT
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);
     ASSERT_TRUE(WIFSIGNALED(status));
-    EXPECT_EQ(slurp(out / "result.ply"), "ply one");
+    EXPECT_EQ(fileBytes(out / "result.ply"), "ply one");
     ASSERT_EQ(temporaries().size(), 1u);
     // Another module's temporary for the same folder, also of a dead process: not ours to sweep.
     const fs::path others = files::makeExportTemporary(out, kOther);
-    Json marker = Json::parse(slurp(others / files::temporaryMarkerName(kOther)));
+    Json marker = Json::parse(fileBytes(others / files::temporaryMarkerName(kOther)));
     marker["pid"] = static_cast<long long>(child);
     put(others / files::temporaryMarkerName(kOther), marker.dump());
 
     exportText("two");
-    EXPECT_EQ(slurp(out / "result.ply"), "ply two");
+    EXPECT_EQ(fileBytes(out / "result.ply"), "ply two");
     EXPECT_EQ(temporaries(), std::vector<std::string>{others.filename().string()});
     EXPECT_EQ(files::sweepStaleTemporaries(out, kOther), std::vector<fs::path>{others});
     EXPECT_TRUE(temporaries().empty());
@@ -179,13 +175,13 @@ TEST_F(ExportFolderTier, AStaleTemporaryHoldingAnythingElseIsNeverSwept) {
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);
     const fs::path dead = files::makeExportTemporary(out, kKind);
-    Json marker = Json::parse(slurp(dead / files::temporaryMarkerName(kKind)));
+    Json marker = Json::parse(fileBytes(dead / files::temporaryMarkerName(kKind)));
     marker["pid"] = static_cast<long long>(child);
     put(dead / files::temporaryMarkerName(kKind), marker.dump());
     put(dead / "result.ply", "ply half");
     put(dead / "thesis.docx", "mine");  // how it got there does not matter: it is not ours
     EXPECT_TRUE(files::sweepStaleTemporaries(out, kKind).empty());
-    EXPECT_EQ(slurp(dead / "thesis.docx"), "mine");
+    EXPECT_EQ(fileBytes(dead / "thesis.docx"), "mine");
     fs::remove(dead / "thesis.docx");
     EXPECT_EQ(files::sweepStaleTemporaries(out, kKind), std::vector<fs::path>{dead});
 }
@@ -209,5 +205,5 @@ TEST_F(ExportFolderTier, AnExportThroughASymbolicLinkKeepsTheLink) {
     exportText("one");
     exportText("two");
     EXPECT_TRUE(fs::is_symlink(out));
-    EXPECT_EQ(slurp(real / "result.ply"), "ply two");
+    EXPECT_EQ(fileBytes(real / "result.ply"), "ply two");
 }

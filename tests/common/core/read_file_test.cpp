@@ -10,24 +10,14 @@
 #include "planner/checksum.h"
 #include "planner/geometry/markups.h"
 #include "planner/read_file.h"
+#include "temp_folder.h"
 
 using namespace planner;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "planner-read-file-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-        path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
+using planner::test::TempFolder;
 
 std::string readError(const std::string& path, std::uint64_t limit = 1000) {
     try {
@@ -41,25 +31,25 @@ std::string readError(const std::string& path, std::uint64_t limit = 1000) {
 }  // namespace
 
 TEST(ReadRegularFile, ReadsAPlainFileWhole) {
-    TempDir dir;
-    const std::string path = (dir.path / "a.txt").string();
+    TempFolder dir("planner-read-file");
+    const std::string path = (dir.path() / "a.txt").string();
     std::ofstream(path, std::ios::binary) << std::string("abc\0def", 7);
     EXPECT_EQ(readRegularFile(path, 7, "test file"), std::string("abc\0def", 7));
 }
 
 TEST(ReadRegularFile, RefusesFifosDevicesFoldersAndMissingFiles) {
-    TempDir dir;
-    const std::string fifo = (dir.path / "fifo").string();
+    TempFolder dir("planner-read-file");
+    const std::string fifo = (dir.path() / "fifo").string();
     ASSERT_EQ(0, ::mkfifo(fifo.c_str(), 0600));
     EXPECT_NE(readError(fifo).find("named pipe (FIFO), not a regular file"), std::string::npos) << readError(fifo);
     EXPECT_NE(readError("/dev/zero").find("character device"), std::string::npos) << readError("/dev/zero");
-    EXPECT_NE(readError(dir.path.string()).find("folder"), std::string::npos);
-    EXPECT_NE(readError((dir.path / "absent").string()).find("no such file"), std::string::npos);
+    EXPECT_NE(readError(dir.path().string()).find("folder"), std::string::npos);
+    EXPECT_NE(readError((dir.path() / "absent").string()).find("no such file"), std::string::npos);
 }
 
 TEST(ReadRegularFile, RefusesAFileOverTheLimitBeforeReadingIt) {
-    TempDir dir;
-    const std::string path = (dir.path / "big").string();
+    TempFolder dir("planner-read-file");
+    const std::string path = (dir.path() / "big").string();
     std::ofstream(path) << std::string(1001, 'x');
     EXPECT_NE(readError(path, 1000).find("1001 bytes, more than a test file may be"), std::string::npos)
         << readError(path, 1000);
@@ -67,8 +57,8 @@ TEST(ReadRegularFile, RefusesAFileOverTheLimitBeforeReadingIt) {
 }
 
 TEST(ReadRegularFile, MarkupsReaderUsesIt) {
-    TempDir dir;
-    const std::string fifo = (dir.path / "m.mrk.json").string();
+    TempFolder dir("planner-read-file");
+    const std::string fifo = (dir.path() / "m.mrk.json").string();
     ASSERT_EQ(0, ::mkfifo(fifo.c_str(), 0600));
     EXPECT_THROW(geometry::readMarkups(fifo), geometry::MarkupsError);
     try {
@@ -77,7 +67,7 @@ TEST(ReadRegularFile, MarkupsReaderUsesIt) {
     } catch (const geometry::MarkupsError& e) {
         EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
     }
-    const std::string huge = (dir.path / "huge.mrk.json").string();
+    const std::string huge = (dir.path() / "huge.mrk.json").string();
     std::ofstream(huge) << "{";
     fs::resize_file(huge, kMaxMarkupsFileBytes + 1);  // sparse
     try {

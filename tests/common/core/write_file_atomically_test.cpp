@@ -10,36 +10,17 @@
 #include <sstream>
 
 #include "planner/files/write_file_atomically.h"
+#include "temp_folder.h"
+#include "file_bytes.h"
 
 using namespace planner;
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "planner-atomic-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-        path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    std::size_t entries() const {
-        std::size_t n = 0;
-        for ([[maybe_unused]] const auto& e : fs::directory_iterator(path)) ++n;
-        return n;
-    }
-};
+using planner::test::TempFolder;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using planner::test::fileBytes;
 
 // write(2) that writes `budget` bytes in all, then fails with `error`: a disk filling up, or
 // (EIO) a crash half-way as far as the file is concerned.
@@ -61,11 +42,11 @@ files::AtomicWriteOptions failingAfter(std::size_t budget, int error) {
 }  // namespace
 
 TEST(WriteFileAtomically, ReplacesTheFileWholeAndLeavesNothingBeside) {
-    TempDir dir;
-    const fs::path file = dir.path / "report.json";
+    TempFolder dir("planner-atomic");
+    const fs::path file = dir.path() / "report.json";
     files::writeFileAtomically(file.string(), "old");
     files::writeFileAtomically(file.string(), std::string(3 << 20, 'n'));  // several write(2) chunks
-    EXPECT_EQ(slurp(file), std::string(3 << 20, 'n'));
+    EXPECT_EQ(fileBytes(file), std::string(3 << 20, 'n'));
     EXPECT_EQ(dir.entries(), 1u);
     const auto perms = fs::status(file).permissions();
     EXPECT_NE(perms & fs::perms::owner_read, fs::perms::none);
@@ -73,8 +54,8 @@ TEST(WriteFileAtomically, ReplacesTheFileWholeAndLeavesNothingBeside) {
 }
 
 TEST(WriteFileAtomically, AWriteThatFailsHalfWayLeavesTheOldFileIntact) {
-    TempDir dir;
-    const fs::path file = dir.path / "plan.planner";
+    TempFolder dir("planner-atomic");
+    const fs::path file = dir.path() / "plan.planner";
     files::writeFileAtomically(file.string(), "the previous session");
     try {
         files::writeFileAtomically(file.string(), std::string(100000, 'x'), failingAfter(50000, EIO));
@@ -84,13 +65,13 @@ TEST(WriteFileAtomically, AWriteThatFailsHalfWayLeavesTheOldFileIntact) {
         EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("previous file is untouched"), std::string::npos) << e.what();
     }
-    EXPECT_EQ(slurp(file), "the previous session");
+    EXPECT_EQ(fileBytes(file), "the previous session");
     EXPECT_EQ(dir.entries(), 1u) << "the temporary was left behind";
 }
 
 TEST(WriteFileAtomically, AFullDiskSaysSoAndLeavesTheOldFile) {
-    TempDir dir;
-    const fs::path file = dir.path / "result.ply";
+    TempFolder dir("planner-atomic");
+    const fs::path file = dir.path() / "result.ply";
     files::writeFileAtomically(file.string(), "ply old");
     try {
         files::writeFileAtomically(file.string(), std::string(4096, 'x'), failingAfter(1000, ENOSPC));
@@ -108,13 +89,13 @@ TEST(WriteFileAtomically, AFullDiskSaysSoAndLeavesTheOldFile) {
     } catch (const files::FileWriteError& e) {
         EXPECT_EQ(e.error(), ENOSPC) << e.what();
     }
-    EXPECT_EQ(slurp(file), "ply old");
+    EXPECT_EQ(fileBytes(file), "ply old");
     EXPECT_EQ(dir.entries(), 1u);
 }
 
 TEST(WriteFileAtomically, AMissingFolderIsNamedAndNothingIsCreated) {
-    TempDir dir;
-    const fs::path file = dir.path / "absent" / "x.json";
+    TempFolder dir("planner-atomic");
+    const fs::path file = dir.path() / "absent" / "x.json";
     try {
         files::writeFileAtomically(file.string(), "{}");
         FAIL();

@@ -9,11 +9,12 @@
 #include "planner/geometry/region.h"
 #include "planner/geometry/snap_to_surface.h"
 #include "region_checks.h"
+#include "numbers.h"
 
 namespace planner::geometry {
 namespace {
 
-const double kPi = std::acos(-1.0);
+using planner::test::kPi;
 
 std::vector<SurfacePoint> circleMarkers(const TriMesh& m, double r, Vec3 centre = Vec3::Zero()) {
     std::vector<Vec3> pts;

@@ -8,11 +8,12 @@
 #include "planner/geometry/subdivide_midpoint.h"
 #include "planner/geometry/volume.h"
 #include "planner/geometry/volume_between.h"
+#include "numbers.h"
 
 namespace planner::geometry {
 namespace {
 
-const double kPi = std::acos(-1.0);
+using planner::test::kPi;
 
 TEST(Icosphere, CountsFollowTheFormula) {
     for (int level = 0; level <= 5; ++level) {

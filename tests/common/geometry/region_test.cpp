@@ -9,13 +9,14 @@
 #include "planner/geometry/snap_to_surface.h"
 #include "planner/geometry/subdivide_midpoint.h"
 #include "region_checks.h"
+#include "numbers.h"
 
 namespace planner::geometry {
 namespace {
 
 using testing::expectRegionInvariants;
 
-const double kPi = std::acos(-1.0);
+using planner::test::kPi;
 
 std::vector<SurfacePoint> markersAt(const TriMesh& mesh, const std::vector<Vec3>& positions) {
     return snapToSurface(mesh, positions, 0.05);

@@ -25,11 +25,12 @@
 #include "read_ply_for_tests.h"
 #include "region_checks.h"
 #include "test_paths.h"
+#include "numbers.h"
 
 namespace planner::geometry {
 namespace {
 
-const double kPi = std::acos(-1.0);
+using planner::test::kPi;
 
 double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
     const Vec3 d = b - a;

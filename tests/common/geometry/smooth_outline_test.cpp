@@ -9,12 +9,13 @@
 #include "planner/geometry/region.h"
 #include "planner/geometry/snap_to_surface.h"
 #include "region_checks.h"
+#include "numbers.h"
 
 namespace planner::geometry {
 namespace {
 
 using testing::expectRegionInvariants;
-const double kPi = std::acos(-1.0);
+using planner::test::kPi;
 
 std::vector<Vec3> circle(int n, double r, double phase = 0.21) {
     std::vector<Vec3> out;

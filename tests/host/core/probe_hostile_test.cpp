@@ -14,26 +14,16 @@
 #include "planner/host/blocking_queue.h"
 #include "planner/host/module_instance.h"
 #include "planner/host/module_library.h"
+#include "temp_folder.h"
 
 using namespace planner::host;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string hostile(const std::string& name) { return std::string(PLANNER_HOSTILE_MODULE_DIR) + "/libhostile-" + name + ".so"; }
+using planner::test::TempFolder;
 
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "planner-probe-test-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-        path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
+std::string hostile(const std::string& name) { return std::string(PLANNER_HOSTILE_MODULE_DIR) + "/libhostile-" + name + ".so"; }
 
 // Sets an environment variable for one scope.
 struct ScopedEnv {
@@ -87,8 +77,8 @@ TEST(ProbeHostile, AForgedResultLineOnStdoutIsNotAVerdict) {
 }
 
 TEST(ProbeHostile, AChildHoldingThePipesIsNotWaitedForAndDoesNotSurvive) {
-    TempDir dir;
-    const std::string pidFile = (dir.path / "pid").string();
+    TempFolder dir("planner-probe-test");
+    const std::string pidFile = (dir.path() / "pid").string();
     ScopedEnv env("PLANNER_FIXTURE_PID_FILE", pidFile);
     const ProbeResult probe = probeOutOfProcess(hostile("lingering_child"));
     // The probe finished its checks and said so; the module's extra process changes nothing.
@@ -102,8 +92,8 @@ TEST(ProbeHostile, AChildHoldingThePipesIsNotWaitedForAndDoesNotSurvive) {
 }
 
 TEST(ProbeHostile, ATimeoutKillsTheWholeProcessGroup) {
-    TempDir dir;
-    const std::string pidFile = (dir.path / "pid").string();
+    TempFolder dir("planner-probe-test");
+    const std::string pidFile = (dir.path() / "pid").string();
     ScopedEnv env("PLANNER_FIXTURE_PID_FILE", pidFile);
     ScopedEnv hang("PLANNER_FIXTURE_HANG", "1");
     // 3 s: long enough for the probe to reach create on a busy machine under a sanitizer.
@@ -119,33 +109,33 @@ TEST(ProbeHostile, ATimeoutKillsTheWholeProcessGroup) {
 }
 
 TEST(ProbeHostile, ARandomElfFileIsNotCalledAMissingFile) {
-    TempDir dir;
-    const std::string path = (dir.path / "librandom.so").string();
+    TempFolder dir("planner-probe-test");
+    const std::string path = (dir.path() / "librandom.so").string();
     writeRandomElf(path, 1);
     const ProbeResult probe = probeOutOfProcess(path);
     EXPECT_FALSE(probe.ok);
     EXPECT_EQ(probe.message.find("No such file"), std::string::npos) << probe.message;
     EXPECT_NE(probe.message.find("not a shared library"), std::string::npos) << probe.message;
     // A program is not a library either.
-    fs::copy_file("/bin/true", dir.path / "libtrue.so");
-    const ProbeResult program = probeOutOfProcess((dir.path / "libtrue.so").string());
+    fs::copy_file("/bin/true", dir.path() / "libtrue.so");
+    const ProbeResult program = probeOutOfProcess((dir.path() / "libtrue.so").string());
     EXPECT_FALSE(program.ok);
     EXPECT_EQ(program.message.find("No such file"), std::string::npos) << program.message;
 }
 
 TEST(ProbeCache, ARunProbesOnlyNewOrChangedLibraries) {
-    TempDir dir;
-    const fs::path modules = dir.path / "modules";
+    TempFolder dir("planner-probe-test");
+    const fs::path modules = dir.path() / "modules";
     fs::create_directories(modules);
     fs::copy_file(std::string(PLANNER_FIXTURE_MODULE_DIR) + "/libecho.so", modules / "libecho.so");
     for (unsigned i = 0; i < 3; ++i) writeRandomElf((modules / ("libbogus" + std::to_string(i) + ".so")).string(), i);
     std::ofstream(modules / "libtext.so") << "not a library\n";
-    ScopedEnv cacheFile("PLANNER_PROBE_CACHE", (dir.path / "cache" / "probes.json").string());
+    ScopedEnv cacheFile("PLANNER_PROBE_CACHE", (dir.path() / "cache" / "probes.json").string());
 
     const auto first = discoverModules({modules.string()});
     ASSERT_EQ(first.size(), 5u);
     for (const auto& r : first) EXPECT_FALSE(r.fromCache) << r.descriptor.path;
-    ASSERT_TRUE(fs::is_regular_file(dir.path / "cache" / "probes.json"));
+    ASSERT_TRUE(fs::is_regular_file(dir.path() / "cache" / "probes.json"));
 
     const auto second = discoverModules({modules.string()});
     ASSERT_EQ(second.size(), first.size());
@@ -168,8 +158,8 @@ TEST(ProbeCache, ARunProbesOnlyNewOrChangedLibraries) {
 }
 
 TEST(ProbeCache, ACorruptCacheFileIsIgnored) {
-    TempDir dir;
-    const std::string cache = (dir.path / "probes.json").string();
+    TempFolder dir("planner-probe-test");
+    const std::string cache = (dir.path() / "probes.json").string();
     std::ofstream(cache) << "{ not json";
     ScopedEnv cacheFile("PLANNER_PROBE_CACHE", cache);
     const auto results = discoverModules({PLANNER_FIXTURE_MODULE_DIR});
@@ -178,12 +168,12 @@ TEST(ProbeCache, ACorruptCacheFileIsIgnored) {
 }
 
 TEST(ProbeCache, ADuplicateModuleIdIsRefusedEvenFromTheCache) {
-    TempDir dir;
+    TempFolder dir("planner-probe-test");
     for (const char* name : {"liba.so", "libb.so"})
-        fs::copy_file(std::string(PLANNER_FIXTURE_MODULE_DIR) + "/libecho.so", dir.path / name);
-    ScopedEnv cacheFile("PLANNER_PROBE_CACHE", (dir.path / "probes.json").string());
+        fs::copy_file(std::string(PLANNER_FIXTURE_MODULE_DIR) + "/libecho.so", dir.path() / name);
+    ScopedEnv cacheFile("PLANNER_PROBE_CACHE", (dir.path() / "probes.json").string());
     for (int run = 0; run < 2; ++run) {
-        const auto results = discoverModules({dir.path.string()});
+        const auto results = discoverModules({dir.path().string()});
         ASSERT_EQ(results.size(), 2u);
         EXPECT_TRUE(results[0].ok) << results[0].message;
         EXPECT_FALSE(results[1].ok);

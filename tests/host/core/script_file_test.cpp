@@ -9,11 +9,14 @@
 
 #include "planner/host/script_file.h"
 #include "planner/read_file.h"
+#include "temp_folder.h"
 
 using namespace planner::host;
 namespace fs = std::filesystem;
 
 namespace {
+
+using planner::test::TempFolder;
 
 std::string scriptError(const std::string& path) {
     try {
@@ -24,28 +27,15 @@ std::string scriptError(const std::string& path) {
     return "(it was read)";
 }
 
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "planner-script-test-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
-        path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
-
 }  // namespace
 
 TEST(ScriptFile, AFifoADeviceAndAnOversizedFileAreRefused) {
-    TempDir dir;
-    const std::string fifo = (dir.path / "s.json").string();
+    TempFolder dir("planner-script-test");
+    const std::string fifo = (dir.path() / "s.json").string();
     ASSERT_EQ(0, ::mkfifo(fifo.c_str(), 0600));
     EXPECT_NE(scriptError(fifo).find("named pipe"), std::string::npos) << scriptError(fifo);
     EXPECT_NE(scriptError("/dev/zero").find("not a regular file"), std::string::npos) << scriptError("/dev/zero");
-    const std::string huge = (dir.path / "huge.json").string();
+    const std::string huge = (dir.path() / "huge.json").string();
     std::ofstream(huge) << "{";
     fs::resize_file(huge, planner::kMaxScriptFileBytes + 1);
     EXPECT_NE(scriptError(huge).find("more than a script may be"), std::string::npos) << scriptError(huge);

@@ -124,7 +124,7 @@ bool idType(const std::string& type) {
     return type == "int" || type == "long" || type == "vtkIdType" || type == "vtktypeint32" || type == "vtktypeint64";
 }
 
-struct Reader {
+struct GeometryWalker {
     Cursor& c;
     bool binary;
     bool offsetsLayout;  // 5.x files: OFFSETS and CONNECTIVITY; 4.x: counts and ids (VTK decides by the version)
@@ -203,7 +203,7 @@ size_t checkLegacyVtkGeometry(const std::string& name, const std::string& bytes)
     if (encoding != "ASCII" && encoding != "BINARY") c.fail("neither ASCII nor BINARY");
     if (c.token() != "DATASET" || c.token() != "POLYDATA") c.fail("not DATASET POLYDATA");
     c.endOfLine();
-    Reader r{c, encoding == "BINARY", offsetsLayout};
+    GeometryWalker r{c, encoding == "BINARY", offsetsLayout};
     while (true) {
         c.skipBlank();
         const size_t start = c.at();
