@@ -81,5 +81,7 @@ add_subdirectory(common)
 add_subdirectory(thirdparty-wrappers)
 add_subdirectory(host)
 add_subdirectory(modules)
+# The Python binding (pybind11; optional): docs/PYTHON.md.
+add_subdirectory(python)
 add_subdirectory(resources)
 add_subdirectory(tests)

@@ -26,6 +26,25 @@ bool switchValue(const std::string& name, const std::string& v) {
 
 }  // namespace
 
+Json cliParameters(const Json& flags) {
+    Json params = Json::object();
+    for (const auto& f : cliFlags())
+        if (!f.param.empty() && f.kind != sdk::CliFlagKind::Switch && flags.contains(f.name)) {
+            const Json& v = flags[f.name];
+            params[f.param] = v.is_string() ? v.get<std::string>() : v.dump();
+        }
+    try {
+        applyParameters(Parameters{}, params);
+    } catch (const std::invalid_argument& e) {
+        // "keep_fraction must ..." -> "--keep-fraction must ..."
+        std::string message = e.what();
+        for (size_t i = 0; i < message.size() && message[i] != ' ' && message[i] != ':'; ++i)
+            if (message[i] == '_') message[i] = '-';
+        throw std::invalid_argument("--" + message);
+    }
+    return params;
+}
+
 Json cliPlan(const Json& flags) {
     if (!flags.is_object()) throw std::invalid_argument("cli.plan needs {\"flags\": {...}}");
     for (auto it = flags.begin(); it != flags.end(); ++it)
@@ -53,20 +72,9 @@ Json cliPlan(const Json& flags) {
     const double scale = has("scale") ? parseDecimal(text("scale"), "--scale", 1e-9, 1e9) : 1.0;
 
     // Every parameter is checked now, before any work, by the same code the panel's params.set uses.
-    Json params = Json::object();
-    for (const auto& f : cliFlags())
-        if (!f.param.empty() && f.kind != sdk::CliFlagKind::Switch && has(f.name.c_str())) params[f.param] = text(f.name.c_str());
+    Json params = cliParameters(flags);
     params["mirror"] = mirror;
-    Parameters checked;
-    try {
-        checked = applyParameters(Parameters{}, params);
-    } catch (const std::invalid_argument& e) {
-        // "keep_fraction must ..." -> "--keep-fraction must ..."
-        std::string message = e.what();
-        for (size_t i = 0; i < message.size() && message[i] != ' ' && message[i] != ':'; ++i)
-            if (message[i] == '_') message[i] = '-';
-        throw std::invalid_argument("--" + message);
-    }
+    const Parameters checked = applyParameters(Parameters{}, params);
     const bool landmarks = checked.align == Align::Landmarks || checked.align == Align::LandmarksThenIcp;
     if (landmarks && !mirror && (!has("landmarks-a") || !has("landmarks-b")))
         throw std::invalid_argument("--align " + std::string(alignName(checked.align)) + " needs --landmarks-a FILE and --landmarks-b FILE");

@@ -13,4 +13,9 @@ namespace planner::compare {
 // required flag, an unknown one, a value that is not one, or flags that contradict each other.
 Json cliPlan(const Json& flags);
 
+// The params.set keys of the flags that set a parameter (not --mirror, a switch; the others are
+// skipped), checked by applyParameters; throws std::invalid_argument with the CLI's message
+// ("--keep-fraction must ..."). The Python binding's keyword arguments.
+Json cliParameters(const Json& flags);
+
 }  // namespace planner::compare

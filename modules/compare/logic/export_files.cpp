@@ -40,6 +40,25 @@ Json checkExportTarget(const std::string& text, bool force) {
     return Json{{"out", dir.string()}, {"exists", found.exists}, {"own", found.own}, {"foreign", found.foreign}};
 }
 
+Json reportForExport(const Json& resultReport, LengthUnit unit, double scale, const Json& inputs) {
+    Json report = resultReport;
+    report["module"] = "compare";
+    report["schema_version"] = io::kReportSchemaVersion;
+    report["tool"] = {{"name", "surgery-planner"}, {"module", "compare"}, {"version", io::plannerVersion()}};
+    report["inputs"] = inputs;
+    report["file_unit"] = unitName(unit);
+    report["file_scale"] = scale;
+    // What each volume is (docs/REPORT.md); B is aligned onto A first.
+    report["volumes_explained"] = {
+        {"volume_between_cm3", "the solid between A and the aligned B inside the outline, over A's normals: "
+                               "positive where B lies outside A (swelling, a retained graft), negative inside"},
+        {"volume_between_everywhere_cm3", "the same over the whole of A (two closed models: their volume difference)"},
+        {"deficit_cm3", "--mirror only: volume_between_cm3 against A's mirror image: what the healthy side has more"},
+        {"follow_up.retained_cm3", "volume_between_cm3 as the part of the injected volume that is still there"},
+        {"follow_up.retention_percent", "retained_cm3 / injected_cm3 x 100"}};
+    return report;
+}
+
 Json writeExport(const std::string& text, const ExportData& data, bool force) {
     const fs::path dir = files::exportFolderPath(text);
     if (data.distanceMm.size() != static_cast<size_t>(data.meshDm.V.rows())) throw ExportError("there is no distance map to export");
@@ -75,21 +94,7 @@ Json writeExport(const std::string& text, const ExportData& data, bool force) {
             csv += line;
         }
         writeText(tmp / "distances.csv", csv);
-        report = data.report;
-        report["module"] = "compare";
-        report["schema_version"] = io::kReportSchemaVersion;
-        report["tool"] = {{"name", "surgery-planner"}, {"module", "compare"}, {"version", io::plannerVersion()}};
-        report["inputs"] = data.inputs;
-        report["file_unit"] = unitName(unit);
-        report["file_scale"] = scale;
-        // What each volume is (docs/REPORT.md); B is aligned onto A first.
-        report["volumes_explained"] = {
-            {"volume_between_cm3", "the solid between A and the aligned B inside the outline, over A's normals: "
-                                   "positive where B lies outside A (swelling, a retained graft), negative inside"},
-            {"volume_between_everywhere_cm3", "the same over the whole of A (two closed models: their volume difference)"},
-            {"deficit_cm3", "--mirror only: volume_between_cm3 against A's mirror image: what the healthy side has more"},
-            {"follow_up.retained_cm3", "volume_between_cm3 as the part of the injected volume that is still there"},
-            {"follow_up.retention_percent", "retained_cm3 / injected_cm3 x 100"}};
+        report = reportForExport(data.report, unit, scale, data.inputs);
         writeText(tmp / "report.json", report.dump(2) + "\n");
         return std::vector<std::string>{"compared.ply", "distances.csv", "report.json"};
     });

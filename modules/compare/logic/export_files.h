@@ -14,6 +14,7 @@
 #include "planner/files/export_folder.h"
 #include "planner/json.h"
 #include "planner/mesh.h"
+#include "planner/units.h"
 
 namespace planner::compare {
 
@@ -33,6 +34,9 @@ struct ExportData {
 
 // What export would refuse, checked before any work. Throws ExportError; returns {out, exists, own[], foreign[]}.
 Json checkExportTarget(const std::string& dir, bool force);
+// report.json: the result's report with module, schema_version, tool, inputs, the files' unit and
+// what each volume means.
+Json reportForExport(const Json& resultReport, LengthUnit unit, double scale, const Json& inputs);
 // Writes the export; returns {out, files[], report} (the report as written, docs/REPORT.md). Throws ExportError.
 Json writeExport(const std::string& dir, const ExportData& data, bool force);
 

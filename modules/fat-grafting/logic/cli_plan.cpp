@@ -27,13 +27,7 @@ std::string asFlagMessage(const std::string& message, const std::string& key, co
 
 }  // namespace
 
-Json cliPlan(const Json& flags) {
-    if (!flags.is_object()) throw std::invalid_argument("cli.plan needs {\"flags\": {...}}");
-    auto text = [&](const char* key) -> std::string {
-        if (!flags.contains(key)) return {};
-        const Json& v = flags[key];
-        return v.is_string() ? v.get<std::string>() : v.dump();
-    };
+Json cliParameters(const Json& flags) {
     Json params = Json::object();
     for (auto it = flags.begin(); it != flags.end(); ++it) {
         const std::string& key = it.key();
@@ -50,6 +44,17 @@ Json cliPlan(const Json& flags) {
         }
         params[param] = value;
     }
+    return params;
+}
+
+Json cliPlan(const Json& flags) {
+    if (!flags.is_object()) throw std::invalid_argument("cli.plan needs {\"flags\": {...}}");
+    auto text = [&](const char* key) -> std::string {
+        if (!flags.contains(key)) return {};
+        const Json& v = flags[key];
+        return v.is_string() ? v.get<std::string>() : v.dump();
+    };
+    const Json params = cliParameters(flags);
     for (const char* required : {"model", "markers", "volume-cm3", "out"})
         if (text(required).empty() || text(required) == "true")
             throw std::invalid_argument(std::string("fat-grafting needs --") + required + " VALUE");

@@ -14,4 +14,9 @@ namespace planner::fat_grafting {
 // strictly: decimal, whole-string, in range; counts as whole numbers).
 Json cliPlan(const Json& flags);
 
+// The params.set keys of the flags that set a parameter (the others are skipped), each value
+// checked on its own as cliPlan checks it; throws std::invalid_argument with the CLI's message
+// ("--density must be ..."; an unknown flag too). The Python binding's keyword arguments.
+Json cliParameters(const Json& flags);
+
 }  // namespace planner::fat_grafting
