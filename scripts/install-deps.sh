@@ -11,7 +11,8 @@ packages=(cmake ninja-build g++ ccache pkg-config
   xvfb xauth libgl1-mesa-dri xdotool imagemagick
   chromium
   clang  # scripts/fuzz.sh: libFuzzer harnesses (tests/fuzz)
-  python3-numpy)  # scripts/graft-shape-metrics.py
+  python3-numpy  # scripts/graft-shape-metrics.py
+  pybind11-dev python3-dev python3-pytest)  # the Python binding (python/) and its tests (tests/python)
 
 sudo_cmd=""
 [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
@@ -34,6 +35,9 @@ if ! python3 -c "import numpy, scipy, trimesh, rtree, matplotlib" 2>/dev/null; t
   python3 -m pip --version >/dev/null 2>&1 || { $sudo_cmd apt-get update -qq; DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq python3-pip >/dev/null; }
   python3 -m pip install --quiet --break-system-packages numpy scipy trimesh rtree matplotlib
 fi
+
+# pytest for the python3 on PATH too, when that is not Debian's (pyenv, a virtual environment).
+python3 -c "import pytest" 2>/dev/null || python3 -m pip install --quiet --break-system-packages pytest
 
 # The panel tests drive headless Chromium with playwright-core (no browser download).
 panel="$here/tests/host/panel"
