@@ -21,7 +21,7 @@ Json positionsJsonDm(const std::vector<Vec3>& mm) {
 
 const std::vector<sdk::CliFlag>& compareFlags() { return compare::cliFlags(); }
 
-CompareOutcome runCompare(const CompareRun& run, const EmbeddedHost::Interrupted& interrupted) {
+CompareOutcome runCompare(const CompareRun& run, const EmbeddedHost::InterruptCheck& interrupted) {
     Json params;
     try {
         params = compare::cliParameters(run.flags);  // the CLI's check and message, before any work

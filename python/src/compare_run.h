@@ -32,6 +32,6 @@ const std::vector<sdk::CliFlag>& compareFlags();
 
 // Throws InputError with planner-cli's message for everything it refuses, Interrupted when
 // `interrupted()` says so.
-CompareOutcome runCompare(const CompareRun& run, const EmbeddedHost::Interrupted& interrupted);
+CompareOutcome runCompare(const CompareRun& run, const EmbeddedHost::InterruptCheck& interrupted);
 
 }  // namespace planner::python

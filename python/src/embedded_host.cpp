@@ -75,7 +75,7 @@ void EmbeddedHost::skipEvents() {
     consumed_ = events_.size();
 }
 
-Json EmbeddedHost::waitFor(const std::string& type, const Interrupted& interrupted) {
+Json EmbeddedHost::waitFor(const std::string& type, const InterruptCheck& interrupted) {
     for (;;) {
         for (; consumed_ < events_.size(); ++consumed_) {
             const Json& e = events_[consumed_];
@@ -86,7 +86,7 @@ Json EmbeddedHost::waitFor(const std::string& type, const Interrupted& interrupt
                 throw InputError(e.value("message", std::string("the module reported an error")));
             }
         }
-        if (interrupted && interrupted()) throw Interrupted();
+        if (interrupted && interrupted()) throw python::Interrupted();
         pump(0.1);
     }
 }

@@ -18,14 +18,14 @@ namespace planner::python {
 
 class EmbeddedHost final : public sdk::LogicHost {
 public:
-    using Interrupted = std::function<bool()>;
+    using InterruptCheck = std::function<bool()>;
 
     // main thread
     const sdk::Model& model(const std::string& id) const;
     // Runs the queued main-thread work until an event of `type` arrives and returns it. An
     // "error" event first throws InputError with its message, as planner-cli's wait_for fails;
     // `interrupted()` returning true throws python::Interrupted.
-    Json waitFor(const std::string& type, const Interrupted& interrupted);
+    Json waitFor(const std::string& type, const InterruptCheck& interrupted);
     // Before a command: the events so far are no longer waited for (planner-cli's script runner
     // clears them at each call).
     void skipEvents();

@@ -14,7 +14,7 @@ namespace planner::python {
 
 const std::vector<sdk::CliFlag>& fatGraftingFlags() { return fat_grafting::cliFlags(); }
 
-FatGraftingOutcome runFatGrafting(const FatGraftingRun& run, const EmbeddedHost::Interrupted& interrupted) {
+FatGraftingOutcome runFatGrafting(const FatGraftingRun& run, const EmbeddedHost::InterruptCheck& interrupted) {
     Json params;
     try {
         params = fat_grafting::cliParameters(run.flags);  // the CLI's check and message, before any work

@@ -33,6 +33,6 @@ const std::vector<sdk::CliFlag>& fatGraftingFlags();
 
 // Throws InputError with planner-cli's message for everything it refuses (std::invalid_argument
 // from the flag check too), Interrupted when `interrupted()` says so.
-FatGraftingOutcome runFatGrafting(const FatGraftingRun& run, const EmbeddedHost::Interrupted& interrupted);
+FatGraftingOutcome runFatGrafting(const FatGraftingRun& run, const EmbeddedHost::InterruptCheck& interrupted);
 
 }  // namespace planner::python

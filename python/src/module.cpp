@@ -27,6 +27,17 @@ bool pythonInterrupted() {
     return PyErr_CheckSignals() != 0;
 }
 
+// `run()` with the GIL released; Ctrl-C during it (pythonInterrupted) raises KeyboardInterrupt.
+template <class Run>
+auto withoutGil(const Run& run) -> decltype(run()) {
+    try {
+        py::gil_scoped_release release;
+        return run();
+    } catch (const Interrupted&) {
+        throw py::error_already_set();  // the KeyboardInterrupt PyErr_CheckSignals raised
+    }
+}
+
 py::object fromJson(const Json& value) { return py::module_::import("json").attr("loads")(value.dump()); }
 
 void warnAll(const std::vector<std::string>& warnings, PyObject* category = PyExc_UserWarning) {
@@ -76,11 +87,7 @@ void warnIfNotConverged(const Json& report, const char* what) {
 py::tuple loadModel(py::handle path, const std::string& units, py::handle scale) {
     const std::string file = pathOf(path);
     const std::string scaleText = flagText(scale, "scale", false, "load_model");
-    LoadedModel model;
-    {
-        py::gil_scoped_release release;
-        model = loadModelMm(file, units, scaleText);
-    }
+    const LoadedModel model = withoutGil([&] { return loadModelMm(file, units, scaleText); });
     warnAll(model.warnings);
     return py::make_tuple(numpyFrom(model.mesh.V), numpyFrom(model.mesh.F));
 }
@@ -111,11 +118,7 @@ py::object fatGrafting(py::handle V, py::handle F, py::handle markers, py::handl
         if (!markup.is_none()) throw py::type_error("fat_grafting(): markup= chooses a markup of a markers file; the markers given are an array");
         run.markersMm = pointsFrom(markers, "markers");
     }
-    FatGraftingOutcome out;
-    {
-        py::gil_scoped_release release;
-        out = runFatGrafting(run, pythonInterrupted);
-    }
+    const FatGraftingOutcome out = withoutGil([&] { return runFatGrafting(run, pythonInterrupted); });
     warnAll(out.warnings);
     warnIfNotConverged(out.report, "the simulation");
     return resultTuple("FatGraftingResult", numpyFrom(mmFromDm(out.meshDm.V, mesh.dm.V, mesh.mm)), numpyFrom(out.meshDm.F),
@@ -139,11 +142,7 @@ py::object compare(py::handle Va, py::handle Fa, py::object Vb, py::object Fb, p
     if (!markers.is_none()) run.outlineMm = pointsFrom(markers, "markers");
     if (!landmarksA.is_none()) run.landmarksAMm = pointsFrom(landmarksA, "landmarks_a");
     if (!landmarksB.is_none()) run.landmarksBMm = pointsFrom(landmarksB, "landmarks_b");
-    CompareOutcome out;
-    {
-        py::gil_scoped_release release;
-        out = runCompare(run, pythonInterrupted);
-    }
+    const CompareOutcome out = withoutGil([&] { return runCompare(run, pythonInterrupted); });
     warnAll(out.warnings);
     warnIfNotConverged(out.report, "the alignment");
     const Vertices& inputDm = b.dm.V.rows() ? b.dm.V : a.dm.V;
@@ -162,8 +161,6 @@ PYBIND11_MODULE(surgery_planner, m) {
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
-        } catch (const Interrupted&) {
-            // KeyboardInterrupt is pending already (PyErr_CheckSignals set it)
         } catch (const InputError& e) {
             inputError(e.what());
         } catch (const std::invalid_argument& e) {
