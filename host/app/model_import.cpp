@@ -45,7 +45,7 @@ std::optional<std::string> importModel(host::ModelStore& store, const std::strin
         }
     }
     Json metadata{{"source", {{"path", path}, {"format", imported.format}, {"unit", unitName(used)},
-                              {"scale", usedScale}, {"to_dm", imported.toDecimetres}}}};
+                              {"scale", usedScale}, {"to_dm", imported.toDecimetres}, {"sha256", imported.sha256}}}};
     if (!imported.warnings.empty()) metadata["source"]["warnings"] = imported.warnings;
     if (!imported.frame.empty()) metadata["source"]["frame"] = imported.frame;  // the file's SPACE= (RAS was turned into LPS)
     return store.add(std::filesystem::path(path).stem().string(), std::move(imported.mesh), std::move(metadata));

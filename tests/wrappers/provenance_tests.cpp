@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "planner/io/mesh_io.h"
 #include "planner/io/provenance.h"
 
 using planner::io::fileSha256Hex;
@@ -26,4 +27,21 @@ TEST(Provenance, AFileIsHashedInChunksAsAWhole) {
     std::filesystem::remove(path);
     EXPECT_EQ(fileSha256Hex(path.string()), "");
     EXPECT_NE(std::string(planner::io::plannerVersion()), "");
+}
+
+// report.json names the model as it was read, not as the file is at export time: readMesh hashes
+// the bytes it read, and describeInputModel takes that hash from the model's source.
+TEST(Provenance, TheModelIsNamedByTheBytesReadNotTheFileAtExportTime) {
+    const auto path = std::filesystem::temp_directory_path() / ("planner-sha-" + std::to_string(::getpid()) + ".obj");
+    std::ofstream(path, std::ios::binary) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    const planner::io::ImportedMesh imported = planner::io::readMesh(path.string());
+    const std::string atLoad = fileSha256Hex(path.string());
+    EXPECT_EQ(imported.sha256, atLoad);
+    std::ofstream(path, std::ios::binary | std::ios::app) << "# edited after loading\n";
+    ASSERT_NE(fileSha256Hex(path.string()), atLoad);
+    const planner::Json source{{"path", path.string()}, {"unit", "dm"}, {"scale", 1.0}, {"sha256", imported.sha256}};
+    EXPECT_EQ(planner::io::describeInputModel(source)["sha256"], atLoad);
+    // A source that recorded no hash (a session of an earlier version): the file as it is now.
+    EXPECT_EQ(planner::io::describeInputModel({{"path", path.string()}})["sha256"], fileSha256Hex(path.string()));
+    std::filesystem::remove(path);
 }

@@ -37,7 +37,7 @@ std::string loadModelFile(ModelStore& store, const std::string& path, const std:
     if (!(scale > 0.0) || !std::isfinite(scale)) throw std::invalid_argument("the scale must be a positive number");
     io::ImportedMesh imported = io::readMesh(path, io::ImportOptions{*parsedUnit, scale});
     Json metadata{{"source", {{"path", path}, {"format", imported.format}, {"unit", unitName(*parsedUnit)},
-                              {"scale", scale}, {"to_dm", imported.toDecimetres}}}};
+                              {"scale", scale}, {"to_dm", imported.toDecimetres}, {"sha256", imported.sha256}}}};
     for (const auto& w : imported.warnings) std::cerr << "[warning] " << w << "\n";
     if (!imported.warnings.empty()) metadata["source"]["warnings"] = imported.warnings;
     if (!imported.frame.empty()) metadata["source"]["frame"] = imported.frame;  // the file's SPACE= (RAS was turned into LPS)

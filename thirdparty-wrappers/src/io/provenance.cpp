@@ -129,7 +129,15 @@ Json describeInputFile(const std::string& path) {
 
 Json describeInputModel(const Json& source) {
     if (!source.is_object() || !source.contains("path") || !source["path"].is_string()) return nullptr;
-    Json out = describeInputFile(source["path"].get<std::string>());
+    const std::string path = source["path"].get<std::string>();
+    Json out;
+    if (source.contains("sha256") && source["sha256"].is_string() && !source["sha256"].get<std::string>().empty()) {
+        std::error_code ec;
+        const auto absolute = std::filesystem::absolute(path, ec);
+        out = Json{{"path", ec ? path : absolute.lexically_normal().string()}, {"sha256", source["sha256"]}};
+    } else {
+        out = describeInputFile(path);
+    }
     for (const char* key : {"format", "unit", "scale", "frame"})
         if (source.contains(key)) out[key] = source[key];
     return out;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "mesh_io_detail.h"
+#include "planner/io/provenance.h"
 #include "planner/read_file.h"
 
 namespace planner::io {
@@ -87,6 +88,7 @@ ImportedMesh readMesh(const std::string& path, const ImportOptions& options) {
     imported.statedUnit = parsed.statedUnit;
     imported.frame = parsed.frame;
     imported.warnings = parsed.warnings;
+    imported.sha256 = sha256Hex(bytes.data(), bytes.size());
     const LengthUnit unit = options.useStatedUnit && parsed.statedUnit ? *parsed.statedUnit : options.unit;
     imported.toDecimetres = lengthFactor(unit, LengthUnit::Decimetre) * options.scale;
     imported.mesh = std::move(parsed.mesh);

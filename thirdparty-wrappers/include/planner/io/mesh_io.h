@@ -37,6 +37,9 @@ struct ImportedMesh {
     // A RAS file is turned into LPS on reading (x and y negated), the frame markups are read in
     // (geometry/markups.h), so a model and its markups agree; write it back with the same frame.
     std::string frame;
+    // Lower-case hex SHA-256 of the bytes read (`sha256sum FILE`): what report.json's inputs name,
+    // the file as it was when loaded, not as it may be at export time.
+    std::string sha256;
 };
 
 enum class MeshFormat { Ply, Stl, Obj, Vtk, Vtp };

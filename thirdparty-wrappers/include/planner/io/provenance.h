@@ -26,7 +26,9 @@ namespace planner::io {
 constexpr int kReportSchemaVersion = 1;
 
 // {path (absolute), sha256} of an input file; with a model's metadata "source" ({path, unit,
-// scale, format, frame}) also {format, unit, scale, frame}. Null when `source` names no path.
+// scale, format, frame, sha256}) also {format, unit, scale, frame}, and the sha256 the source
+// recorded when the file was read (the file is hashed now only when it recorded none). Null
+// when `source` names no path.
 PLANNER_API Json describeInputFile(const std::string& path);
 PLANNER_API Json describeInputModel(const Json& source);
 
