@@ -33,7 +33,7 @@ FatGraftingOutcome runFatGrafting(const FatGraftingRun& run, const EmbeddedHost:
         const Json loaded = callModule(logic, host, "markers.load", args);
         // report.json's inputs.markers, as the logic keeps them for its export
         inputs["markers"] = io::describeInputFile(run.markersPath);
-        if (loaded.value("markup", std::string()) != "") inputs["markers"]["markup"] = loaded["markup"];
+        if (!loaded.value("markup", std::string()).empty()) inputs["markers"]["markup"] = loaded["markup"];
     } else {
         for (const Vec3& p : run.markersMm)
             callModule(logic, host, "markers.add", {{"position", positionJson(p * kDmPerMm)}});
