@@ -96,6 +96,8 @@ add_subdirectory(common)
 add_subdirectory(thirdparty-wrappers)
 add_subdirectory(host)
 add_subdirectory(modules)
+# The Python binding (pybind11; optional): docs/PYTHON.md.
+add_subdirectory(python)
 add_subdirectory(resources)
 if(PLANNER_BUILD_TESTS)
   add_subdirectory(tests)  # the benchmarks too, when they are on
