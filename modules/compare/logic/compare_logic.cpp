@@ -7,6 +7,7 @@
 #include "planner/io/provenance.h"
 #include "logic/cli_plan.h"
 #include "logic/export_files.h"
+#include "logic/session_result.h"
 #include "planner/geometry/markups.h"
 #include "planner/sdk/error_boundary.h"
 
@@ -96,10 +97,13 @@ Json CompareLogic::commands() const {
         cmd("export", "step 4: write compared.ply (distance as vertex quality), distances.csv, report.json, "
                       "export-manifest.json", {{"out", "folder"}, {"force", "optional boolean"}}),
         cmd("export.check", "what export would refuse, checked before any work", {{"out", "folder"}, {"force", "optional boolean"}}),
-        cmd("session.save", "what a saved session needs to continue: the models, the outline, the landmarks, the parameters"),
-        cmd("session.load", "continue a saved session (the output of session.save); the comparison is run again by the user",
+        cmd("session.save", "what a saved session needs to continue: the models, the outline, the landmarks, the parameters "
+                            "and the result (its model id, report and per-vertex distances: session_result.h)"),
+        cmd("session.load", "continue a saved session (the output of session.save); a saved result comes back on its model "
+                            "(step 4, view.show, event session.restored {restored, result_model_id, message})",
             {{"version", "1"}, {"a", "model id"}, {"b", "model id or null"}, {"outline", "[[x,y,z] dm]"},
-             {"landmarks_a", "[[x,y,z] dm]"}, {"landmarks_b", "[[x,y,z] dm]"}, {"parameters", "object"}}),
+             {"landmarks_a", "[[x,y,z] dm]"}, {"landmarks_b", "[[x,y,z] dm]"}, {"parameters", "object"},
+             {"result", "object or null"}}),
     });
 }
 
@@ -386,12 +390,7 @@ void CompareLogic::onJobFinished() {  // main thread
             result_ = o.result;
             step_ = 4;
             host_.postEvent({{"type", "completed"}, {"result_model_id", resultModelId_}, {"report", result_->report}});
-            const Json range = result_->report["distance"]["colour_range_mm"];
-            host_.postEvent({{"type", "view.show"},
-                             {"model_ids", {a_->id, resultModelId_}},
-                             {"compare", true},
-                             {"scalars", {{"model_id", resultModelId_}, {"name", "signed_distance_mm"},
-                                          {"values", result_->distanceMm}, {"colormap", "diverging"}, {"range", range}}}});
+            postResultView();
             if (params_.mirror && result_->report.contains("deficit_cm3")) {
                 // Handed to whoever listens (a fat-grafting panel, a script): the volume to graft.
                 host_.postEvent({{"type", "volume.suggested"}, {"for_module", "fat-grafting"},
@@ -407,14 +406,27 @@ void CompareLogic::onJobFinished() {  // main thread
     postState();
 }
 
+void CompareLogic::postResultView() {
+    // A and the result side by side, the result coloured by its signed distances.
+    const Json range = result_->report["distance"]["colour_range_mm"];
+    host_.postEvent({{"type", "view.show"},
+                     {"model_ids", {a_->id, resultModelId_}},
+                     {"compare", true},
+                     {"scalars", {{"model_id", resultModelId_}, {"name", "signed_distance_mm"},
+                                  {"values", result_->distanceMm}, {"colormap", "diverging"}, {"range", range}}}});
+}
+
 Json CompareLogic::saveSession() const {
-    return Json{{"version", 1},
-                {"a", a_ ? Json(a_->id) : Json(nullptr)},
-                {"b", b_ ? Json(b_->id) : Json(nullptr)},
-                {"outline", pointsJson(outline_)},
-                {"landmarks_a", pointsJson(landmarksA_)},
-                {"landmarks_b", pointsJson(landmarksB_)},
-                {"parameters", toJson(params_)}};
+    Json out{{"version", 1},
+             {"a", a_ ? Json(a_->id) : Json(nullptr)},
+             {"b", b_ ? Json(b_->id) : Json(nullptr)},
+             {"outline", pointsJson(outline_)},
+             {"landmarks_a", pointsJson(landmarksA_)},
+             {"landmarks_b", pointsJson(landmarksB_)},
+             {"parameters", toJson(params_)},
+             {"result", nullptr}};
+    if (result_ && !resultModelId_.empty()) out["result"] = resultToSession(*result_, resultModelId_);
+    return out;
 }
 
 Json CompareLogic::loadSession(const Json& args) {
@@ -430,6 +442,24 @@ Json CompareLogic::loadSession(const Json& args) {
     // Everything is checked before anything changes.
     const Parameters params = applyParameters(Parameters{}, args.value("parameters", Json::object()));
     std::vector<Vec3> outline = points("outline"), la = points("landmarks_a"), lb = points("landmarks_b");
+    // The saved result, back on the result model the session holds (nothing to compute again).
+    std::shared_ptr<CompareResult> restored;
+    std::string restoredId, notRestored;
+    const Json saved = args.value("result", Json());
+    if (saved.is_object()) {
+        try {
+            restoredId = saved.at("model_id").get<std::string>();
+            const auto model = host_.getModel(restoredId);
+            if (!model) throw std::invalid_argument("its model " + restoredId + " is not in the session");
+            const Json meta = model->metadata.is_object() ? model->metadata.value("compare", Json()) : Json();
+            if (!meta.is_object() || meta.value("a", Json()) != args.value("a", Json()))
+                throw std::invalid_argument("the model " + restoredId + " is not this comparison's result");
+            restored = std::make_shared<CompareResult>(resultFromSession(saved, model->mesh));
+        } catch (const std::exception& e) {
+            notRestored = std::string("the saved comparison could not be restored: ") + e.what();
+            restored.reset();
+        }
+    }
     if (args.value("a", Json()).is_string()) {
         Json select{{"a", args["a"]}};
         if (args.value("b", Json()).is_string()) select["b"] = args["b"];
@@ -440,6 +470,19 @@ Json CompareLogic::loadSession(const Json& args) {
     landmarksA_ = std::move(la);
     landmarksB_ = std::move(lb);
     postOverlay();
+    if (restored && a_) {
+        result_ = restored;
+        resultModelId_ = restoredId;
+        step_ = 4;
+        postPickMode();
+        postResultView();
+        host_.postEvent({{"type", "session.restored"}, {"restored", true}, {"result_model_id", resultModelId_}});
+    } else if (saved.is_object()) {
+        if (notRestored.empty()) notRestored = "the saved comparison could not be restored: its first model is not in the session";
+        lastError_ = notRestored;
+        host_.logWarning(notRestored);
+        host_.postEvent({{"type", "session.restored"}, {"restored", false}, {"result_model_id", nullptr}, {"message", notRestored}});
+    }
     postState();
     return stateJson();
 }

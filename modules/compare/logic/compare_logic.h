@@ -68,6 +68,7 @@ private:
     void postState();
     void postOverlay();
     void postPickMode();
+    void postResultView();  // view.show: A and the result, coloured by the distances
     void dropResult();
 
     LogicHost& host_;

@@ -154,6 +154,76 @@ TEST_F(CompareModuleLogic, SessionRoundTrip) {
     EXPECT_THROW(other.call("session.load", bad), UserError);
 }
 
+// A reopened session shows the same result: the map (view.show with the same values), the
+// numbers, step 4, and an export byte for byte the first one's; nothing is computed again.
+TEST_F(CompareModuleLogic, AReopenedSessionRestoresTheResultAndItsMap) {
+    namespace fs = std::filesystem;
+    logic.call("select", {{"a", a}, {"b", b}});
+    logic.call("markers.set", {{"positions", pointsDm(scene->markers)}});
+    logic.call("compare.start", {});
+    ASSERT_FALSE(host.waitFor("completed", 60).is_null());
+    ASSERT_TRUE(host.waitIdle(logic));
+    const Json saved = logic.call("session.save", {});
+    ASSERT_TRUE(saved["result"].is_object());
+    const std::string resultId = saved["result"]["model_id"];
+    const fs::path dir = fs::path(PLANNER_BINARY_DIR) / "compare-session-restore";
+    fs::remove_all(dir);
+    logic.call("export", {{"out", (dir / "first").string()}});
+
+    host.events.clear();
+    CompareLogic reopened(host);
+    reopened.call("session.load", saved);
+    const Json state = reopened.call("state", {});
+    EXPECT_EQ(state["step"], 4);
+    EXPECT_EQ(state["result_model_id"], resultId);
+    EXPECT_EQ(state["report"], logic.call("state", {})["report"]);
+    EXPECT_FALSE(reopened.busy());  // nothing runs: the result is the saved one
+    Json show, restored;
+    host.pump(0.1);
+    for (const auto& e : host.events) {
+        if (e.value("type", "") == "view.show") show = e;
+        if (e.value("type", "") == "session.restored") restored = e;
+    }
+    ASSERT_TRUE(restored.is_object());
+    EXPECT_EQ(restored["restored"], true);
+    ASSERT_TRUE(show.is_object()) << "the reopened session does not show the map";
+    EXPECT_EQ(show["scalars"]["model_id"], resultId);
+    EXPECT_EQ(show["scalars"]["values"], saved["result"]["distance_mm"]);
+    EXPECT_EQ(show["scalars"]["range"], saved["result"]["report"]["distance"]["colour_range_mm"]);
+    EXPECT_EQ(reopened.call("session.save", {}), saved);
+    reopened.call("export", {{"out", (dir / "again").string()}});
+    for (const char* f : {"compared.ply", "distances.csv"}) {
+        std::ifstream x(dir / "first" / f, std::ios::binary), y(dir / "again" / f, std::ios::binary);
+        const std::string bx((std::istreambuf_iterator<char>(x)), {}), by((std::istreambuf_iterator<char>(y)), {});
+        EXPECT_FALSE(bx.empty());
+        EXPECT_TRUE(bx == by) << f << " differs after the session was reopened";
+    }
+    fs::remove_all(dir);
+
+    // The result model deleted, or its distances not fitting it: the rest loads, the result does
+    // not, and the event says why.
+    Json broken = saved;
+    broken["result"]["distance_mm"].erase(0);
+    host.events.clear();
+    CompareLogic other(host);
+    other.call("session.load", broken);
+    EXPECT_EQ(other.call("state", {})["step"], 2);
+    EXPECT_TRUE(other.call("state", {})["report"].is_null());
+    EXPECT_EQ(other.call("state", {})["outline"].size(), scene->markers.size());
+    host.pump(0.1);
+    Json refused;
+    for (const auto& e : host.events)
+        if (e.value("type", "") == "session.restored") refused = e;
+    ASSERT_TRUE(refused.is_object());
+    EXPECT_EQ(refused["restored"], false);
+    EXPECT_NE(refused["message"].get<std::string>().find("distances"), std::string::npos) << refused.dump();
+    host.remove(resultId);
+    CompareLogic third(host);
+    third.call("session.load", saved);
+    EXPECT_TRUE(third.call("state", {})["report"].is_null());
+    EXPECT_NE(third.call("state", {})["error"].get<std::string>().find("not in the session"), std::string::npos);
+}
+
 TEST_F(CompareModuleLogic, ExportWritesThePlyCsvReportAndManifest) {
     namespace fs = std::filesystem;
     logic.call("select", {{"a", a}, {"b", b}});
