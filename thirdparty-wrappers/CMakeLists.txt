@@ -4,6 +4,8 @@ find_package(assimp REQUIRED)
 # VTK's own readers and writers for .vtk and .vtp (3D Slicer's model formats); only its IO and
 # data model, so the headless build needs no rendering.
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOLegacy IOXML)
+# zlib's deflate for PNG pictures (png_image.h): a map written headless, without X or VTK rendering.
+find_package(ZLIB REQUIRED)
 
 file(GLOB PLANNER_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/*.cpp)
 add_library(planner_io SHARED ${PLANNER_IO_SOURCES})
@@ -11,7 +13,7 @@ add_library(Planner::io ALIAS planner_io)
 target_include_directories(planner_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(planner_io PUBLIC planner_common PRIVATE assimp::assimp
+target_link_libraries(planner_io PUBLIC planner_common PRIVATE assimp::assimp ZLIB::ZLIB
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOLegacy VTK::IOXML)
 target_compile_options(planner_io PRIVATE ${PLANNER_WARNINGS})
 # planner::io::plannerVersion(): the version a report states (provenance.h).

@@ -43,8 +43,8 @@ IcpResult rigidAlignIcp(const TriMesh& a, const TriMesh& b, const IcpOptions& op
         samples.swap(strided);
     }
     // Radius for turning a rotation into a displacement (the convergence test).
-    const Eigen::RowVector3d centre = a.V.colwise().mean();
-    const double radius = std::max(1e-300, (a.V.rowwise() - centre).rowwise().norm().maxCoeff());
+    const Eigen::RowVector3d centroid = a.V.colwise().mean();
+    const double radius = std::max(1e-300, (a.V.rowwise() - centroid).rowwise().norm().maxCoeff());
 
     IcpResult result;
     result.transform = options.initial;
@@ -56,6 +56,10 @@ IcpResult rigidAlignIcp(const TriMesh& a, const TriMesh& b, const IcpOptions& op
             result.cancelled = true;
             return result;
         }
+        // Rotations are linearised about A's centroid where A is now: after a landmark start that
+        // may be far from A's own frame, and about a far centre every small rotation comes with a
+        // large translation (its lever arm), which slows the steps and the convergence test down.
+        const Vec3 centre = result.transform.apply(Vec3(centroid.transpose()));
         pairs.clear();
         for (const int v : samples) {
             const Vec3 p = result.transform.apply(Vec3(a.V.row(v).transpose()));
@@ -85,7 +89,7 @@ IcpResult rigidAlignIcp(const TriMesh& a, const TriMesh& b, const IcpOptions& op
         for (size_t k = 0; k < kept; ++k) {
             const Pair& pr = pairs[k];
             Eigen::Matrix<double, 6, 1> row;
-            row << (pr.a - centre.transpose()).cross(pr.n), pr.n;  // rotation about the centre: better conditioned
+            row << (pr.a - centre).cross(pr.n), pr.n;  // rotation about the centre: better conditioned
             const double r = (pr.a - pr.b).dot(pr.n);
             ata += row * row.transpose();
             atb -= row * r;
@@ -101,7 +105,7 @@ IcpResult rigidAlignIcp(const TriMesh& a, const TriMesh& b, const IcpOptions& op
         const Vec3 omega = x.head<3>(), dt = x.tail<3>();
         const Eigen::Matrix3d dr = rotationOf(omega);
         // Step about the centre c: p -> dR (p - c) + c + dt.
-        const RigidTransform step{dr, centre.transpose() - dr * centre.transpose() + dt};
+        const RigidTransform step{dr, centre - dr * centre + dt};
         result.transform = step.after(result.transform);
         if (omega.norm() * radius + dt.norm() < tolerance) {
             result.converged = true;

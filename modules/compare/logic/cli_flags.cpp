@@ -12,6 +12,8 @@ const std::vector<CliFlag>& cliFlags() {
         {"b", "", K::InputFile, "", 0, 0, {}, "", false, "the compared model (after); leave out with --mirror", kModels},
         {"mirror", "mirror", K::Switch, "", 0, 0, {}, "", false,
          "compare --a with its own mirror image (mid-sagittal plane found by ICP)", ""},
+        {"mirror-plane", "mirror_plane", K::Choice, "", 0, 0, {"automatic", "landmarks"}, "automatic", false,
+         "with --mirror: the plane by ICP, or from symmetric pairs (--landmarks-a one side, --landmarks-b the other, on A)", ""},
         {"units", "", K::Choice, "", 0, 0, {"mm", "cm", "dm", "m"}, "dm", false, "what one unit of the model files is", ""},
         {"scale", "", K::Number, "", 1e-9, 1e9, {}, "1", false, "a factor on top of --units", ""},
         {"markers", "", K::InputFile, "", 0, 0, {}, "", false,

@@ -67,11 +67,17 @@ Json cliPlan(const Json& flags) {
             if (message[i] == '_') message[i] = '-';
         throw std::invalid_argument("--" + message);
     }
-    const bool landmarks = checked.align == Align::Landmarks || checked.align == Align::LandmarksThenIcp;
-    if (landmarks && !mirror && (!has("landmarks-a") || !has("landmarks-b")))
+    if (checked.mirrorFromLandmarks && !mirror) throw std::invalid_argument("--mirror-plane is used with --mirror");
+    const bool mirrorPairs = mirror && checked.mirrorFromLandmarks;
+    if (mirrorPairs && (!has("landmarks-a") || !has("landmarks-b")))
+        throw std::invalid_argument("--mirror-plane landmarks needs --landmarks-a FILE (one side of A) and --landmarks-b FILE "
+                                    "(their partners on the other side)");
+    const bool landmarks = (checked.align == Align::Landmarks || checked.align == Align::LandmarksThenIcp) && !mirror;
+    if (landmarks && (!has("landmarks-a") || !has("landmarks-b")))
         throw std::invalid_argument("--align " + std::string(alignName(checked.align)) + " needs --landmarks-a FILE and --landmarks-b FILE");
-    if (!landmarks && (has("landmarks-a") || has("landmarks-b")))
-        throw std::invalid_argument("--landmarks-a/--landmarks-b are used with --align landmarks or landmarks+icp");
+    if (!landmarks && !mirrorPairs && (has("landmarks-a") || has("landmarks-b")))
+        throw std::invalid_argument("--landmarks-a/--landmarks-b are used with --align landmarks or landmarks+icp, "
+                                    "or with --mirror --mirror-plane landmarks");
     if (has("injected-cm3") && !has("markers"))
         throw std::invalid_argument("--injected-cm3 needs --markers (the graft's outline)");
 
@@ -91,7 +97,7 @@ Json cliPlan(const Json& flags) {
         if (has("markup")) markersArgs["markup"] = required("markup");  // which markup of a scene's file
         steps.push_back({{"call", "markers.load"}, {"args", markersArgs}});
     }
-    if (landmarks && !mirror) {
+    if (landmarks || mirrorPairs) {
         steps.push_back({{"call", "landmarks.load"}, {"args", {{"model", "a"}, {"path", required("landmarks-a")}}}});
         steps.push_back({{"call", "landmarks.load"}, {"args", {{"model", "b"}, {"path", required("landmarks-b")}}}});
     }

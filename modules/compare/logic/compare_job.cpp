@@ -181,7 +181,27 @@ CompareResult runCompare(const CompareInput& in, const std::atomic<bool>& cancel
     geometry::RigidTransform bToA;  // maps B's frame into A's
     bool converged = true;
     Json alignment{{"method", in.mirror ? "mirror" : alignName(in.align)}};
-    if (in.mirror) {
+    if (in.mirror && in.mirrorFromLandmarks) {
+        if (in.landmarksADm.size() != in.landmarksBDm.size() || in.landmarksADm.empty())
+            throw std::invalid_argument("a mirror plane from landmarks needs pairs: as many points on one side (landmarks A) "
+                                        "as on the other (landmarks B), at least one");
+        const Vertices one = toRows(in.landmarksADm, kMmPerDm), other = toRows(in.landmarksBDm, kMmPerDm);
+        const geometry::Plane plane = geometry::mirrorPlaneFromLandmarks(one, other);
+        // How far each point's mirror image is from its partner: the landmarks' own asymmetry.
+        double sum = 0.0, worst = 0.0;
+        for (Eigen::Index i = 0; i < one.rows(); ++i) {
+            const double e = (plane.reflect(one.row(i).transpose()) - other.row(i).transpose()).norm();
+            sum += e * e;
+            worst = std::max(worst, e);
+        }
+        b = geometry::reflectMesh(a, plane);
+        report["mirror"] = Json{{"plane_from", "landmarks"},
+                                {"plane_normal", {plane.normal.x(), plane.normal.y(), plane.normal.z()}},
+                                {"plane_offset_mm", plane.offset},
+                                {"landmark_pairs", one.rows()},
+                                {"landmark_pair_rms_mm", std::sqrt(sum / static_cast<double>(one.rows()))},
+                                {"landmark_pair_max_mm", worst}};
+    } else if (in.mirror) {
         stage("mirror plane", 0.0);
         geometry::IcpOptions o;
         o.keepFraction = in.keepFraction;
@@ -194,7 +214,8 @@ CompareResult runCompare(const CompareInput& in, const std::atomic<bool>& cancel
         check(cancel);
         converged = fit.icp.converged;
         b = geometry::reflectMesh(a, fit.plane);
-        report["mirror"] = Json{{"plane_normal", {fit.plane.normal.x(), fit.plane.normal.y(), fit.plane.normal.z()}},
+        report["mirror"] = Json{{"plane_from", "automatic"},
+                                {"plane_normal", {fit.plane.normal.x(), fit.plane.normal.y(), fit.plane.normal.z()}},
                                 {"plane_offset_mm", fit.plane.offset},
                                 {"asymmetry_rms_mm", fit.icp.rmsResidual},
                                 {"icp_iterations", fit.icp.iterations},

@@ -25,6 +25,9 @@ struct CompareInput {
     Align align = Align::Icp;
     bool mirror = false;           // B := A reflected across its mid-sagittal plane (found automatically)
     Vec3 mirrorAxis = Vec3::UnitX();  // the first guess of the plane's normal (the file's left-right axis)
+    // The plane from symmetric landmark pairs instead (mirror_plane.h): landmarksADm[i] on one side
+    // of A mirrors landmarksBDm[i] on the other (both on A; B is not used when mirroring).
+    bool mirrorFromLandmarks = false;
     double keepFraction = 0.9;     // ICP trimming
     double excludeMarginMm = 10.0; // the outline grown by this is kept out of the ICP (the graft's skin moves beyond it)
     int maxIterations = 60;

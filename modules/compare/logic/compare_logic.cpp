@@ -297,6 +297,7 @@ Json CompareLogic::start() {
     in.landmarksBDm = landmarksB_;
     in.align = params_.align;
     in.mirror = params_.mirror;
+    in.mirrorFromLandmarks = params_.mirrorFromLandmarks;
     in.keepFraction = params_.keepFraction;
     in.excludeMarginMm = params_.excludeMarginMm;
     in.maxIterations = params_.maxIterations;

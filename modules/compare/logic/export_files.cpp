@@ -6,7 +6,9 @@
 #include <filesystem>
 
 #include "planner/files/write_file_atomically.h"
+#include "logic/map_image.h"
 #include "planner/io/mesh_io.h"
+#include "planner/io/png_image.h"
 #include "planner/io/provenance.h"
 #include "planner/units.h"
 
@@ -30,7 +32,7 @@ void sourceUnit(const Json& source, LengthUnit& unit, double& scale) {
 }  // namespace
 
 const files::ExportKind& exportKind() {
-    static const files::ExportKind kind{"compare", {"compared.ply", "distances.csv", "report.json"}};
+    static const files::ExportKind kind{"compare", {"compared.ply", "distances.csv", "report.json", "map.png"}};
     return kind;
 }
 
@@ -91,7 +93,11 @@ Json writeExport(const std::string& text, const ExportData& data, bool force) {
             {"follow_up.retained_cm3", "volume_between_cm3 as the part of the injected volume that is still there"},
             {"follow_up.retention_percent", "retained_cm3 / injected_cm3 x 100"}};
         writeText(tmp / "report.json", report.dump(2) + "\n");
-        return std::vector<std::string>{"compared.ply", "distances.csv", "report.json"};
+        // The picture of the map, drawn without a display (map_image.h), in the report's colour range.
+        const Json range = data.report.value("distance", Json()).value("colour_range_mm", Json());
+        const double rangeMm = range.is_array() && range.size() == 2 && range[1].is_number() ? range[1].get<double>() : 1.0;
+        io::writePng((tmp / "map.png").string(), renderDistanceMap(data.meshDm, data.distanceMm, data.covered, data.inside, rangeMm));
+        return std::vector<std::string>{"compared.ply", "distances.csv", "report.json", "map.png"};
     });
     Json paths = Json::array();
     for (const auto& f : written) paths.push_back(f.string());

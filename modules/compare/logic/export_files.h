@@ -2,7 +2,8 @@
 // The compare module's export: DIR/compared.ply (the compared surface in A's file frame, as its
 // SPACE= says, and unit, the signed distance in mm as the per-vertex scalar "quality": MeshLab
 // and CloudCompare read it as such; vertex normals), DIR/distances.csv (vertex, x, y, z in that unit, distance_mm, covered,
-// inside_outline), DIR/report.json (units in the keys) and DIR/export-manifest.json (the files
+// inside_outline), DIR/report.json (units in the keys), DIR/map.png (the map drawn headless with
+// its colour bar, map_image.h) and DIR/export-manifest.json (the files
 // written). The folder is replaced as planner/files/export_folder.h says: written beside DIR,
 // then renamed or exchanged into place, stale temporaries of a killed run swept. An export never
 // deletes or replaces a file it did not write: DIR must be absent, empty or an earlier export of

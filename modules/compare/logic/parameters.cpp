@@ -43,6 +43,9 @@ Json parameterSchema() {
                    {"description", "how the second model is brought onto the first"}}},
         {"mirror", {{"values", {true, false}}, {"default", false},
                     {"description", "compare the first model with its own mirror image (mid-sagittal plane found by ICP)"}}},
+        {"mirror_plane", {{"values", {"automatic", "landmarks"}}, {"default", "automatic"},
+                          {"description", "with mirror: the plane found by ICP, or from symmetric landmark pairs "
+                                          "(landmarks A on one side, landmarks B their partners on the other, both on A)"}}},
         {"injected_cm3", {{"unit", "cm3"}, {"min", 0}, {"max", 1000}, {"default", 0},
                           {"description", "the volume injected (follow-up: retention); 0 = none"}}},
         {"keep_fraction", {{"unit", "1"}, {"min", 0.3}, {"max", 1}, {"default", 0.9},
@@ -57,6 +60,7 @@ Json parameterSchema() {
 
 Json toJson(const Parameters& p) {
     return Json{{"align", alignName(p.align)},      {"mirror", p.mirror},
+                {"mirror_plane", p.mirrorFromLandmarks ? "landmarks" : "automatic"},
                 {"injected_cm3", p.injectedCm3},    {"keep_fraction", p.keepFraction},
                 {"exclude_margin_mm", p.excludeMarginMm}, {"range_mm", p.rangeMm},
                 {"max_iterations", p.maxIterations}};
@@ -76,6 +80,10 @@ Parameters applyParameters(Parameters p, const Json& changes) {
             }
         } else if (key == "mirror") {
             p.mirror = boolean(v, key);
+        } else if (key == "mirror_plane") {
+            if (!v.is_string() || (v.get<std::string>() != "automatic" && v.get<std::string>() != "landmarks"))
+                throw std::invalid_argument("mirror_plane must be automatic or landmarks");
+            p.mirrorFromLandmarks = v.get<std::string>() == "landmarks";
         } else if (key == "injected_cm3") {
             p.injectedCm3 = number(v, key, 0.0, 1000.0);
         } else if (key == "keep_fraction") {

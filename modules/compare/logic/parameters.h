@@ -8,6 +8,7 @@ namespace planner::compare {
 struct Parameters {
     Align align = Align::Icp;
     bool mirror = false;
+    bool mirrorFromLandmarks = false;  // "mirror_plane": "landmarks" (pairs) or "automatic" (ICP)
     double injectedCm3 = 0.0;      // 0: no follow-up
     double keepFraction = 0.9;
     double excludeMarginMm = 10.0;

@@ -3,7 +3,8 @@
 file(GLOB COMPARE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(compare_tests ${COMPARE_TEST_SOURCES})
 target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common/geometry)
-target_link_libraries(compare_tests PRIVATE compare_logic planner_test_support GTest::gtest GTest::gtest_main)
+find_package(ZLIB REQUIRED)  # map_image_test decodes the PNG
+target_link_libraries(compare_tests PRIVATE compare_logic planner_test_support ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 target_compile_options(compare_tests PRIVATE ${PLANNER_WARNINGS})
 target_compile_definitions(compare_tests PRIVATE
   PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLANNER_BINARY_DIR="${PROJECT_BINARY_DIR}")

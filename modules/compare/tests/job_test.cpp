@@ -159,6 +159,42 @@ TEST_F(CompareJob, MirrorFindsTheGraftAsADeficitOnTheOtherSide) {
     std::cout << "mirror deficit " << deficit << " mm3 of " << s.volume << "\n";
 }
 
+// The plane from symmetric landmark pairs instead of ICP: six points on the left of the face and
+// their partners on the right, the graft found as the deficit. Picked by hand (1 mm off each),
+// the pairs' own disagreement is reported: the deficit is sensitive to the plane (a 0.1 mm shift
+// of a 25 cm² outline is 250 mm³), so the report says how far to trust it.
+TEST_F(CompareJob, MirrorPlaneFromLandmarkPairs) {
+    const test::BumpScene& s = *scene;
+    CompareInput in;
+    in.aDm = toDm(s.after);
+    in.mirror = true;
+    in.mirrorFromLandmarks = true;
+    const geometry::Plane truth{Vec3::UnitX(), 0.0};
+    for (const Vec3& m : s.markers) in.outlineDm.push_back(truth.reflect(m) * kDmPerMm);
+    for (Eigen::Index v = 0; v < s.before.V.rows() && in.landmarksADm.size() < 6; v += 311) {
+        const Vec3 p = s.before.V.row(v).transpose();
+        if (p.x() < 20.0 || (p - s.centre).norm() < 2.0 * s.radius) continue;  // one side, off the graft
+        in.landmarksADm.push_back(p * kDmPerMm);
+        in.landmarksBDm.push_back(truth.reflect(p) * kDmPerMm);
+    }
+    ASSERT_EQ(in.landmarksADm.size(), 6u);
+    const CompareResult r = runCompare(in, cancel);
+    EXPECT_EQ(r.report["mirror"]["plane_from"], "landmarks");
+    EXPECT_EQ(r.report["mirror"]["landmark_pairs"], 6);
+    EXPECT_LT(r.report["mirror"]["landmark_pair_rms_mm"].get<double>(), 1e-9);
+    EXPECT_LT(std::abs(r.report["mirror"]["plane_offset_mm"].get<double>()), 1e-9);
+    const double deficit = r.report["deficit_cm3"].get<double>() * 1000.0;
+    EXPECT_NEAR(deficit, s.volume, 0.05 * s.volume);
+    for (size_t k = 0; k < in.landmarksBDm.size(); ++k) in.landmarksBDm[k].y() += (k % 2 ? 1.0 : -1.0) * kDmPerMm;
+    const CompareResult noisy = runCompare(in, cancel);
+    EXPECT_NEAR(noisy.report["mirror"]["landmark_pair_rms_mm"].get<double>(), 1.0, 0.2);
+    std::cout << "mirror from landmark pairs: deficit " << deficit << " mm3 of " << s.volume << "; with 1 mm picking error "
+              << noisy.report["deficit_cm3"].get<double>() * 1000.0 << " mm3, pairs disagree by "
+              << noisy.report["mirror"]["landmark_pair_rms_mm"] << " mm RMS\n";
+    in.landmarksBDm.pop_back();
+    EXPECT_THROW(runCompare(in, cancel), std::invalid_argument);
+}
+
 TEST_F(CompareJob, LandmarksAloneAndTheirRefusals) {
     const test::BumpScene& s = *scene;
     CompareInput in;
@@ -176,6 +212,37 @@ TEST_F(CompareJob, LandmarksAloneAndTheirRefusals) {
     EXPECT_LT(rmsAwayFromBump(r.bAlignedDm, s.after, s), 1e-6);
     in.landmarksBDm.pop_back();
     EXPECT_THROW(runCompare(in, cancel), std::invalid_argument);
+}
+
+// B in a frame far from A's (another scanner's origin: 1 m off, turned 35 degrees), landmarks
+// picked by hand (1.5 mm off each), then ICP: ICP's rotations are linearised about A where the
+// landmark start put it, not about A's own centroid a metre away, and it converges to the motion.
+TEST_F(CompareJob, LandmarksThenIcpFromAFarFrame) {
+    const test::BumpScene& s = *scene;
+    geometry::RigidTransform far;
+    far.rotation = Eigen::AngleAxisd(35.0 * M_PI / 180.0, Vec3(0.2, 1.0, -0.1).normalized()).toRotationMatrix();
+    far.translation = Vec3(800.0, -300.0, 600.0);
+    CompareInput in;
+    in.aDm = toDm(s.before);
+    in.bDm = toDm(far.apply(s.after));
+    in.outlineDm = toDm(s.markers);
+    in.align = Align::LandmarksThenIcp;
+    const Vec3 offsets[] = {{1.5, 0, 0}, {0, -1.5, 0}, {0, 0, 1.5}, {-1, 1, 0}};
+    int k = 0;
+    for (Eigen::Index v : {0, 2000, 5000, 9000}) {
+        const Vec3 p = s.after.V.row(v).transpose();
+        in.landmarksADm.push_back(p * kDmPerMm);
+        in.landmarksBDm.push_back((far.apply(p) + offsets[k++]) * kDmPerMm);
+    }
+    const CompareResult r = runCompare(in, cancel);
+    EXPECT_TRUE(r.converged);
+    EXPECT_GT(r.report["alignment"]["landmark_rms_mm"].get<double>(), 0.5);  // the start is off
+    EXPECT_LT(rmsAwayFromBump(r.bAlignedDm, s.after, s), 0.1);
+    EXPECT_NEAR(r.report["volume_between_cm3"].get<double>() * 1000.0, s.volume, 0.01 * s.volume);
+    EXPECT_LE(r.report["alignment"]["icp_iterations"].get<int>(), 30);
+    std::cout << "far frame: landmarks " << r.report["alignment"]["landmark_rms_mm"] << " mm RMS, then ICP "
+              << r.report["alignment"]["icp_iterations"] << " iterations, aligned RMS " << rmsAwayFromBump(r.bAlignedDm, s.after, s)
+              << " mm\n";
 }
 
 TEST_F(CompareJob, CancelStopsAtOnce) {

@@ -192,7 +192,7 @@ TEST_F(CompareModuleLogic, AReopenedSessionRestoresTheResultAndItsMap) {
     EXPECT_EQ(show["scalars"]["range"], saved["result"]["report"]["distance"]["colour_range_mm"]);
     EXPECT_EQ(reopened.call("session.save", {}), saved);
     reopened.call("export", {{"out", (dir / "again").string()}});
-    for (const char* f : {"compared.ply", "distances.csv"}) {
+    for (const char* f : {"compared.ply", "distances.csv", "map.png"}) {
         std::ifstream x(dir / "first" / f, std::ios::binary), y(dir / "again" / f, std::ios::binary);
         const std::string bx((std::istreambuf_iterator<char>(x)), {}), by((std::istreambuf_iterator<char>(y)), {});
         EXPECT_FALSE(bx.empty());
@@ -240,9 +240,10 @@ TEST_F(CompareModuleLogic, ExportWritesThePlyCsvReportAndManifest) {
     fs::last_write_time(stale, fs::file_time_type::clock::now() - std::chrono::hours(2));
     const Json written = logic.call("export", {{"out", dir.string()}});
     EXPECT_FALSE(fs::exists(stale)) << "the killed run's temporary was not swept";
-    EXPECT_EQ(written["files"].size(), 4u);
+    EXPECT_EQ(written["files"].size(), 5u);
     EXPECT_FALSE(written.contains("exit_code"));
-    for (const char* f : {"compared.ply", "distances.csv", "report.json", "export-manifest.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+    for (const char* f : {"compared.ply", "distances.csv", "report.json", "map.png", "export-manifest.json"})
+        EXPECT_TRUE(fs::exists(dir / f)) << f;
     std::ifstream ply(dir / "compared.ply");
     std::string header, line;
     while (std::getline(ply, line) && line != "end_header") header += line + "\n";

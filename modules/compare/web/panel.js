@@ -57,7 +57,9 @@
       li.textContent = '(' + p.map(function (v) { return fmt(v * 100, 1); }).join(', ') + ') mm';
       list.appendChild(li);
     });
-    $('landmark-count').textContent = s.landmarks_a.length + ' landmarks on A, ' + s.landmarks_b.length + ' on B';
+    $('landmark-count').textContent = s.parameters.mirror && s.parameters.mirror_plane === 'landmarks'
+      ? s.landmarks_a.length + ' mirror landmarks on one side, ' + s.landmarks_b.length + ' partners on the other'
+      : s.landmarks_a.length + ' landmarks on A, ' + s.landmarks_b.length + ' on B';
   }
 
   function setIfIdle(id, value) {
@@ -70,6 +72,8 @@
     var p = s.parameters;
     setIfIdle('align', p.align);
     setIfIdle('mirror', p.mirror);
+    setIfIdle('mirror-plane', p.mirror_plane);
+    $('mirror-plane').disabled = !$('mirror').checked;
     setIfIdle('keep-fraction', p.keep_fraction);
     setIfIdle('exclude-margin-mm', p.exclude_margin_mm);
     setIfIdle('injected-cm3', p.injected_cm3);
@@ -120,7 +124,11 @@
     row(table, 'Not covered by A', String(d.uncovered_vertices) + ' vertices (left out)');
     if (typeof al.icp_rms_mm === 'number') row(table, 'Alignment (ICP)', fmt(al.icp_rms_mm, 3) + ' mm RMS, ' + al.icp_iterations + ' iterations' + (al.icp_converged ? '' : ', NOT converged'));
     if (typeof al.landmark_rms_mm === 'number') row(table, 'Alignment (landmarks)', fmt(al.landmark_rms_mm, 2) + ' mm RMS');
-    if (r.mirror) row(table, 'Mirror plane', 'asymmetry ' + fmt(r.mirror.asymmetry_rms_mm, 2) + ' mm RMS');
+    if (r.mirror && r.mirror.plane_from === 'landmarks') {
+      row(table, 'Mirror plane', 'from ' + r.mirror.landmark_pairs + ' landmark pairs, ' + fmt(r.mirror.landmark_pair_rms_mm, 2) + ' mm RMS between partners');
+    } else if (r.mirror) {
+      row(table, 'Mirror plane', 'automatic, asymmetry ' + fmt(r.mirror.asymmetry_rms_mm, 2) + ' mm RMS');
+    }
   }
 
   function renderBusy(s) {
@@ -151,6 +159,7 @@
     var p = {
       align: $('align').value,
       mirror: $('mirror').checked,
+      mirror_plane: $('mirror-plane').value,
       keep_fraction: number('keep-fraction'),
       exclude_margin_mm: number('exclude-margin-mm'),
       injected_cm3: number('injected-cm3'),
@@ -188,6 +197,7 @@
       if (!current.b && !p.mirror) p.mirror = true;  // one model: the only comparison there is
       call('params.set', p).then(function () { return call('compare.start'); }).then(refresh, shown);
     });
+    $('mirror').addEventListener('change', function () { $('mirror-plane').disabled = !$('mirror').checked; });
     $('cancel').addEventListener('click', function () { call('compare.cancel').then(refresh, shown); });
     $('export').addEventListener('click', function () {
       call('export', { out: $('export-dir').value }).then(function (r) {

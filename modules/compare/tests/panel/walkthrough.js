@@ -70,6 +70,38 @@ module.exports = async ({ panel, server, check }) => {
   check(fs.existsSync(path.join(out, 'compared.ply')) && fs.existsSync(path.join(out, 'report.json')), 'the export is written');
   fs.rmSync(path.dirname(out), { recursive: true, force: true });
 
+  // ---- the mirror plane from landmark pairs: the cheek markers (one side) and their mirror
+  // images across x = 0 (the phantom's plane) as partners; the plane found is that one.
+  const pairs = fs.mkdtempSync(path.join(os.tmpdir(), 'compare-pairs-'));
+  const oneSide = JSON.parse(fs.readFileSync(markerFile, 'utf8'));
+  const otherSide = JSON.parse(JSON.stringify(oneSide));
+  otherSide.markups[0].controlPoints.forEach((p) => { p.position[0] = -p.position[0]; });
+  fs.writeFileSync(path.join(pairs, 'one.mrk.json'), JSON.stringify(oneSide));
+  fs.writeFileSync(path.join(pairs, 'other.mrk.json'), JSON.stringify(otherSide));
+  await page.click('#step-2');
+  await pageShown(2);
+  await page.fill('#landmarks-a-path', path.join(pairs, 'one.mrk.json'));
+  await page.click('#landmarks-a-load');
+  await page.fill('#landmarks-b-path', path.join(pairs, 'other.mrk.json'));
+  await page.click('#landmarks-b-load');
+  await waitFor(() => /8 mirror landmarks on one side, 8 partners/.test(document.getElementById('landmark-count').textContent) ||
+                      /8 landmarks on A, 8 on B/.test(document.getElementById('landmark-count').textContent));
+  await page.click('#to-compare');
+  await pageShown(3);
+  check(!(await page.isDisabled('#mirror-plane')), 'the mirror plane choice is open while mirroring');
+  await page.selectOption('#mirror-plane', 'landmarks');
+  await page.click('#run');
+  await idle();
+  await pageShown(4);
+  check(await errorText() === '', 'no error after the landmark mirror: ' + await errorText());
+  check(/from 8 landmark pairs, 0\.00 mm RMS/.test(await reportRow('Mirror plane')), 'the plane from the pairs: ' + await reportRow('Mirror plane'));
+  const deficitPairs = await reportRow('Deficit against the mirrored side');
+  check(Math.abs(parseFloat(deficitPairs.replace(/^[^0-9-]*/, ''))) < 0.2, 'the symmetric phantom, landmark plane: no deficit: ' + deficitPairs);
+  fs.rmSync(pairs, { recursive: true, force: true });
+  await page.click('#step-3');
+  await pageShown(3);
+  await page.selectOption('#mirror-plane', 'automatic');
+
   // ---- a second model (the phantom again) through the host, compared with A: nothing between.
   const loaded = await panel.call('host.load_model', { path: path.join(sourceDir, 'resources/models/phantom-head.ply'), units: 'mm' });
   check(loaded.ok, 'host.load_model: ' + JSON.stringify(loaded));
