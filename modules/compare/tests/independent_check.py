@@ -12,6 +12,9 @@ compare run. Checked here, without the module's code:
   - the volume: volume_between_everywhere_cm3 equals trimesh's volume difference of the two
     closed meshes (the injected 10 cm3) within 1 %; the volume inside the outline is positive
     and smaller than that (the feathering band lies outside the outline);
+  - remeshed and open: B subdivided (another topology), both cropped to the face, compared again:
+    the map against trimesh on the crop (1e-5 mm), the volume inside the outline as on the
+    closed meshes (1 %);
   - the mirror: the graft on the left cheek is found as the right cheek's deficit against the
     mirrored left, inside the mirrored outline, within 5 % of the graft's own volume inside the
     left outline (the phantom is symmetric; with --with-head, also on the shared head scan, where
@@ -126,6 +129,43 @@ def main():
         failures.append(f"volume everywhere {everywhere} vs trimesh {truth}")
     if not 0 < inside < everywhere:
         failures.append(f"volume inside the outline {inside} not in (0, {everywhere})")
+
+    # Remeshed and open: B subdivided by trimesh (another topology) and both cropped to the face
+    # (z > 0, A a little wider), compared again; the map against trimesh on the crop, the volume
+    # inside the outline the same as on the closed meshes (within 1 %).
+    def crop(mesh, z, any_corner):
+        keep = mesh.vertices[mesh.faces][:, :, 2] > z
+        keep = keep.any(axis=1) if any_corner else keep.all(axis=1)
+        part = trimesh.Trimesh(mesh.vertices, mesh.faces[keep], process=False)
+        part.remove_unreferenced_vertices()
+        return part
+    finer = trimesh.Trimesh(*trimesh.remesh.subdivide(grafted.vertices, grafted.faces), process=False)
+    open_b = crop(finer, 0.0, False)
+    open_b.vertices = open_b.vertices @ R.T + t
+    open_a = crop(before, 0.0, True)
+    open_b_path, open_a_path = os.path.join(args.work, "open-b.ply"), os.path.join(args.work, "open-a.ply")
+    open_b.export(open_b_path)
+    open_a.export(open_a_path)
+    out_open = os.path.join(args.work, "compare-open")
+    run([args.cli, "run", "compare", "--a", open_a_path, "--b", open_b_path, "--units", "mm", "--markers", markers, "--out", out_open])
+    report_open = json.load(open(os.path.join(out_open, "report.json")))
+    ply_open = trimesh.load(os.path.join(out_open, "compared.ply"), process=False)
+    q_open = np.asarray(ply_open.metadata["_ply_raw"]["vertex"]["data"]["quality"], float)
+    rows_open = list(csv.DictReader(open(os.path.join(out_open, "distances.csv"))))
+    covered = np.array([r["covered"] == "1" for r in rows_open])
+    closest, dist, tri = trimesh.proximity.closest_point(open_a, ply_open.vertices[covered])
+    along = np.einsum("ij,ij->i", ply_open.vertices[covered] - closest, open_a.face_normals[tri])
+    clear = np.abs(along) > 0.5 * dist
+    sd = np.where(clear, np.sign(along) * dist, np.sign(q_open[covered]) * dist)
+    err_open = float(np.max(np.abs(sd - q_open[covered])))
+    inside_open = report_open["volume_between_cm3"]
+    print(f"remeshed ({len(open_b.vertices)} vertices) and open: max |module - trimesh| {err_open:.2e} mm over {int(covered.sum())} "
+          f"covered vertices ({int((~covered).sum())} beside A's border); inside the outline {inside_open:.4f} cm3 against "
+          f"{inside:.4f} closed ({100 * (inside_open - inside) / inside:+.3f} %); ICP rms {report_open['alignment']['icp_rms_mm']:.2e} mm")
+    if not err_open <= 1e-5 * max(1.0, float(np.max(np.abs(sd)))):
+        failures.append(f"remeshed/open distance map differs from trimesh by {err_open} mm")
+    if abs(inside_open - inside) > 0.01 * abs(inside):
+        failures.append(f"remeshed/open volume inside {inside_open} vs {inside}")
 
     # Mirror: the left graft is the right cheek's deficit.
     def mirrored_markers(src, dst, n, d):
