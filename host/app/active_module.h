@@ -47,6 +47,9 @@ public:
     // main thread. {"ok":true,"result":...} or {"ok":false,"error":"..."}; never throws.
     Json call(const std::string& method, const Json& args);
 
+    // What modules addressed to each other, kept across activations (a session saves it).
+    host::ModuleMailbox& mailbox() { return mailbox_; }
+
     // main thread. Every event of whichever module is active; survives module changes.
     int subscribe(EventListener listener);
     void unsubscribe(int token);

@@ -9,6 +9,7 @@ session::Session captureSession(const host::ModelStore& store, ActiveModule& mod
         s.models.push_back(session::SessionModel{m->id, m->name, m->mesh, m->metadata, m->visible, m->color, m->opacity});
     }
     s.activeModule = module.id();
+    s.mailbox = module.mailbox().keptAll();  // compare's suggestion for fat grafting (issue 13)
     if (module.hasCommand("session.save")) {
         const Json reply = module.call("session.save", Json::object());
         if (!reply.value("ok", false))
@@ -27,6 +28,7 @@ void restoreSession(const session::Session& session, host::ModelStore& store, Ac
             throw session::SessionError("model " + m.id + " (" + m.name + ") in the session is not a valid mesh");
     }
     module.deactivate();  // its state refers to the models being replaced
+    module.mailbox().restore(session.mailbox);  // before the module is attached: it gets what is kept for it
     store.clear();
     for (const auto& m : session.models) {
         host::StoredModel stored;

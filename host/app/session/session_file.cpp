@@ -120,7 +120,8 @@ void saveSession(const std::string& path, const Session& session) {
                         {"models", models},
                         {"active_module", session.activeModule},
                         {"module_state", session.moduleState},
-                        {"view", session.view}};
+                        {"view", session.view},
+                        {"mailbox", session.mailbox}};  // compare (issue 13)
     const std::string manifestText = manifest.dump();
 
     std::string bytes;
@@ -199,6 +200,8 @@ Session parseSession(const std::string& bytes, const std::string& path) {
         session.activeModule = manifest.value("active_module", std::string());
         session.moduleState = manifest.contains("module_state") ? manifest["module_state"] : Json();
         session.view = manifest.value("view", Json::object());
+        session.mailbox = manifest.value("mailbox", Json::object());  // compare (issue 13)
+        if (!session.mailbox.is_object()) session.mailbox = Json::object();  // a suggestion is not worth refusing the work
         for (const Json& jm : manifest.at("models")) {
             SessionModel m;
             m.id = jm.at("id").get<std::string>();

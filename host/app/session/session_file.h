@@ -43,6 +43,12 @@ struct Session {
     std::string activeModule;      // module id, empty for none
     Json moduleState = nullptr;    // the module's "session.save" result, null if it has none
     Json view = Json::object();    // host view state (camera, ...), free-form
+
+    // --- compare (issue 13): what one module addressed to another and the host keeps for it
+    // (host/module_mailbox.h), e.g. compare's suggested volume for fat grafting:
+    // {addressee module id: {event type: event}}. Manifest key "mailbox"; absent: none.
+    Json mailbox = Json::object();
+    // --- end compare
 };
 
 // Writes `path` atomically: a temporary file beside it, flushed to disk, then renamed over

@@ -55,6 +55,23 @@ std::vector<Json> ModuleMailbox::kept(const std::string& moduleId) const {
     return out;
 }
 
+Json ModuleMailbox::keptAll() const {
+    Json out = Json::object();
+    for (const auto& [to, byType] : kept_)
+        for (const auto& [type, event] : byType) out[to][type] = event;
+    return out;
+}
+
+void ModuleMailbox::restore(const Json& saved) {
+    kept_.clear();
+    if (!saved.is_object()) return;
+    for (const auto& [to, byType] : saved.items()) {
+        if (!byType.is_object()) continue;
+        for (const auto& [type, event] : byType.items())
+            if (event.is_object() && event.value("type", "") == type && event.value("for_module", "") == to) kept_[to][type] = event;
+    }
+}
+
 void ModuleMailbox::deliver(ModuleInstance& to, const Json& event) {
     for (const Attached& a : attached_)
         if (a.instance == &to && !a.listens) return;

@@ -100,6 +100,17 @@ TEST(ModuleMailbox, CompareSuggestsTheVolumeToFatGraftingLiveOrLater) {
     EXPECT_DOUBLE_EQ(call(later, "state")["suggested_volume"]["volume_cm3"].get<double>(), deficit);
     mailbox.detach(later);
     mailbox.detach(compare);
+
+    // A saved session keeps what is kept (session_file.h's "mailbox"); a reopened one hands it to
+    // the fat-grafting instance attached after it.
+    const Json saved = mailbox.keptAll();
+    ModuleMailbox reopened;
+    reopened.restore(saved);
+    ModuleInstance afterReopen(moduleLibrary("fat-grafting"), store, queue);
+    reopened.attach(afterReopen);
+    EXPECT_DOUBLE_EQ(call(afterReopen, "state")["suggested_volume"]["volume_cm3"].get<double>(), deficit);
+    EXPECT_EQ(reopened.keptAll(), saved);
+    reopened.detach(afterReopen);
 }
 
 TEST(ModuleMailbox, OnlyAddressedEventsAreKeptAndTheSenderIsStampedByTheHost) {
@@ -113,4 +124,18 @@ TEST(ModuleMailbox, OnlyAddressedEventsAreKeptAndTheSenderIsStampedByTheHost) {
     ASSERT_EQ(kept.size(), 1u);  // the latest of its type
     EXPECT_EQ(kept[0]["volume_cm3"], 2.0);
     EXPECT_EQ(kept[0]["from_module"], "compare");
+}
+
+TEST(ModuleMailbox, RestoreKeepsOnlyEventsAddressedWhereTheyAreFiled) {
+    ModuleMailbox mailbox;
+    mailbox.post(Json{{"type", "volume.suggested"}, {"for_module", "fat-grafting"}, {"volume_cm3", 2.0}}, "compare");
+    const Json good = mailbox.keptAll();
+    ASSERT_EQ(good["fat-grafting"]["volume.suggested"]["volume_cm3"], 2.0);
+    Json odd = good;
+    odd["compare"]["volume.suggested"] = good["fat-grafting"]["volume.suggested"];  // filed under another addressee
+    odd["fat-grafting"]["other"] = 3;
+    mailbox.restore(odd);
+    EXPECT_EQ(mailbox.keptAll(), good);
+    mailbox.restore(Json());
+    EXPECT_TRUE(mailbox.keptAll().empty());
 }

@@ -26,6 +26,7 @@ gtest_discover_tests(host_bridge_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3
 
 add_executable(host_screenshot_tests screenshot_test.cpp)
 target_link_libraries(host_screenshot_tests PRIVATE planner_session planner_test_support Qt5::Gui GTest::gtest GTest::gtest_main)
+target_include_directories(host_screenshot_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common/geometry)  # bump_scene.h (compare)
 target_compile_options(host_screenshot_tests PRIVATE ${PLANNER_WARNINGS})
 target_compile_definitions(host_screenshot_tests PRIVATE
   PLANNER_GUI_FIXTURE_MODULE_DIR="${PLANNER_GUI_FIXTURE_MODULE_DIR}"

@@ -14,6 +14,7 @@
 #include <QImage>
 #include <gtest/gtest.h>
 
+#include "bump_scene.h"
 #include "session_file.h"
 #include "test_paths.h"
 
@@ -274,4 +275,74 @@ TEST_F(Screenshot, ReopenedSessionHasItsResult) {
     // The panel on step 4 (the rightmost step button current) with its report.
     EXPECT_GT(count(image, 0.92, 1.0, 0.0, 0.15, stepBlue), 1000) << "the panel is not on step 4 in " << shot;
     EXPECT_GT(count(image, panelLeft, 1.0, 0.1, 0.6, ink), 1500) << "no report in the panel in " << shot;
+}
+
+// compare (issue 13): the desktop shows the map with its legend and numbers, and a reopened
+// session shows them again. A session of the phantom and a copy with a known bump on the left
+// cheek (bump_scene.h) is opened, compare runs on it with the cheek's outline, the window is
+// saved and photographed; the saved session is opened in a new window, which must restore the
+// result (session.restored) and show the same thing.
+static bool compareBuilt() { return std::filesystem::exists(std::string(PLANNER_BIN_DIR) + "/modules/libcompare.so"); }
+
+static void checkCompareScreenshot(const std::string& shot) {
+    const QImage image(QString::fromStdString(shot));
+    ASSERT_FALSE(image.isNull());
+    const double split = 0.455, viewRight = 0.695, panelLeft = 0.71;
+    auto mapRed = [](QColor c) { return c.red() > 190 && c.green() < 90 && c.blue() < 70; };
+    auto mapWhite = [](QColor c) { return c.red() > 200 && c.green() > 200 && c.blue() > 200 && std::abs(c.red() - c.blue()) < 25; };
+    auto mapBlue = [](QColor c) { return c.blue() > 170 && c.red() < 80 && c.blue() > c.green() + 70; };
+    auto ink = [](QColor c) { return c.red() < 120 && c.green() < 120 && c.blue() < 120; };
+    auto stepBlue = [](QColor c) { return std::abs(c.red() - 58) < 12 && std::abs(c.green() - 110) < 12 && std::abs(c.blue() - 165) < 12; };
+    std::cout << "pixels in " << shot << ": map white/red " << count(image, split, viewRight, 0.1, 0.8, mapWhite) << "/"
+              << count(image, split, viewRight, 0.1, 0.8, mapRed) << ", legend red/blue "
+              << count(image, split, viewRight, 0.8, 0.95, mapRed) << "/" << count(image, split, viewRight, 0.8, 0.95, mapBlue)
+              << ", panel ink " << count(image, panelLeft, 1.0, 0.1, 0.6, ink) << std::endl;
+    // The result (right viewport): white where nothing changed, the bump red.
+    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapWhite), 3000) << "the result is not coloured in " << shot;
+    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapRed), 10) << "no bump in red in " << shot;
+    // The legend: the scalar bar's two sides.
+    EXPECT_GT(count(image, split, viewRight, 0.8, 0.95, mapRed), 100) << "no scalar bar in " << shot;
+    EXPECT_GT(count(image, split, viewRight, 0.8, 0.95, mapBlue), 100) << "no scalar bar in " << shot;
+    // The numbers: the panel on step 4 with its report table.
+    EXPECT_GT(count(image, panelLeft, 1.0, 0.1, 0.6, ink), 1500) << "no report in the panel in " << shot;
+    EXPECT_GT(count(image, 0.92, 1.0, 0.0, 0.15, stepBlue), 1000) << "the panel is not on step 4 in " << shot;
+}
+
+TEST_F(Screenshot, CompareShowsTheMapLegendAndNumbersAndAReopenedSessionToo) {
+    if (!compareBuilt()) GTEST_SKIP() << "the compare module is not built";
+    const planner::test::BumpScene scene = planner::test::makeBumpScene(3.0);
+    planner::session::Session two;
+    for (const auto& [id, mesh] : {std::pair<const char*, const planner::TriMesh*>{"m1", &scene.before}, {"m2", &scene.after}}) {
+        planner::session::SessionModel m;
+        m.id = id;
+        m.name = std::string(id) == "m1" ? "before" : "after";
+        m.mesh = planner::TriMesh{mesh->V * 0.01, mesh->F};
+        m.metadata = planner::Json{{"source", {{"unit", "mm"}, {"scale", 1.0}}}};
+        two.models.push_back(m);
+    }
+    const auto input = (outDir() / "compare-input.planner").string();
+    planner::session::saveSession(input, two);
+    const auto script = (outDir() / "compare.json").string();
+    std::ofstream(script) << R"({"module": "compare", "steps": [
+        {"call": "select", "args": {"a": "m1", "b": "m2"}},
+        {"call": "markers.load", "args": {"path": ")" << PLANNER_SOURCE_DIR << R"(/resources/models/phantom-left-cheek.mrk.json"}},
+        {"call": "params.set", "args": {"range_mm": 2}},
+        {"call": "compare.start", "args": {}},
+        {"wait_for": "completed", "timeout_s": 120, "fail_on": ["error"]}]})";
+    const auto saved = (outDir() / "compare-result.planner").string();
+    const auto shot = (outDir() / "compare.png").string();
+    ASSERT_EQ(0, runPlanner("--session " + input + " --script " + script + " --save-session " + saved + " --screenshot " + shot))
+        << "see " << (outDir() / "planner.log").string();
+    checkCompareScreenshot(shot);
+
+    const auto wait = (outDir() / "compare-wait-restored.json").string();
+    std::ofstream(wait) << R"({"module": "compare", "steps": [
+        {"wait_for": "session.restored", "where": {"restored": true}, "timeout_s": 60, "fail_on": ["error"]}]})";
+    const auto reopened = (outDir() / "compare-reopened.png").string();
+    ASSERT_EQ(0, runPlanner("--session " + saved + " --script " + wait + " --screenshot " + reopened))
+        << "the reopened session did not restore the comparison; see " << (outDir() / "planner.log").string();
+    checkCompareScreenshot(reopened);
+    const auto s = planner::session::loadSession(saved);
+    EXPECT_EQ(s.activeModule, "compare");
+    EXPECT_TRUE(s.moduleState.value("result", planner::Json()).is_object());
 }

@@ -75,6 +75,7 @@ void expectSame(const Session& a, const Session& b) {
     }
     EXPECT_EQ(a.activeModule, b.activeModule);
     EXPECT_EQ(a.moduleState, b.moduleState);
+    EXPECT_EQ(a.mailbox, b.mailbox);
 }
 
 }  // namespace
@@ -200,4 +201,17 @@ TEST(SessionFile, AFormat1SessionWithoutChecksumStillLoads) {
         f.write(reinterpret_cast<const char*>(header), sizeof header);
     }
     expectSame(session, loadSession(path));
+}
+
+// compare (issue 13): the host's kept events (compare's suggested volume for fat grafting) are in
+// the session; a session without them (an older one) has none.
+TEST(SessionFile, TheMailboxOfSuggestionsRoundTrips) {
+    const auto path = (tempDir() / "mailbox.planner").string();
+    Session s = sampleSession();
+    s.mailbox = Json{{"fat-grafting", {{"volume.suggested", {{"type", "volume.suggested"}, {"for_module", "fat-grafting"},
+                                                             {"from_module", "compare"}, {"volume_cm3", 6.543210987654321}}}}}};
+    saveSession(path, s);
+    EXPECT_EQ(loadSession(path).mailbox, s.mailbox);
+    saveSession(path, sampleSession());
+    EXPECT_EQ(loadSession(path).mailbox, Json::object());
 }

@@ -32,6 +32,11 @@ public:
     void post(const Json& event, const std::string& fromModule);
     // The events kept for `moduleId`, oldest type first.
     std::vector<Json> kept(const std::string& moduleId) const;
+    // Everything kept, {addressee: {type: event}} (a saved session's "mailbox"), and back: what
+    // `saved` holds replaces what is kept (entries that are not events addressed there are left
+    // out); delivered to the addressees attached later.
+    Json keptAll() const;
+    void restore(const Json& saved);
 
 private:
     void deliver(ModuleInstance& to, const Json& event);
