@@ -5,6 +5,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 packages=(cmake ninja-build g++ ccache pkg-config
   libeigen3-dev nlohmann-json3-dev libassimp-dev libsuitesparse-dev libopenblas-dev
+  zlib1g-dev  # planner/io/png_image.h (compare's map.png; also pulled in by libassimp-dev)
   qtbase5-dev qtwebengine5-dev libqt5webchannel5-dev libqt5websockets5-dev libqt5opengl5-dev
   libvtk9-dev libvtk9-qt-dev
   libbenchmark-dev libgtest-dev
