@@ -27,7 +27,7 @@ const std::vector<CliFlag>& cliFlags() {
          "the volume injected (follow-up: retention); 0 = none", ""},
         {"keep-fraction", "keep_fraction", K::Number, "", 0.3, 1, {}, "0.9", false,
          "trimmed ICP: the share of best-matching pairs that drives each step", ""},
-        {"exclude-margin-mm", "exclude_margin_mm", K::Number, "mm", 0, 100, {}, "10", false,
+        {"exclude-margin-mm", "exclude_margin_mm", K::Number, "mm", 0, 100, {}, "20", false,
          "the outline grown by this is kept out of the alignment", ""},
         {"range-mm", "range_mm", K::Number, "mm", 0, 1000, {}, "0", false,
          "colour range +-range; 0 = automatic (98th percentile)", ""},

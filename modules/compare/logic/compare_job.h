@@ -29,7 +29,10 @@ struct CompareInput {
     // of A mirrors landmarksBDm[i] on the other (both on A; B is not used when mirroring).
     bool mirrorFromLandmarks = false;
     double keepFraction = 0.9;     // ICP trimming
-    double excludeMarginMm = 10.0; // the outline grown by this is kept out of the ICP (the graft's skin moves beyond it)
+    // The outline grown by this is kept out of the ICP: the graft moves the skin beyond the outline
+    // (fat grafting feathers 10 mm past it, and the tissue spreads further); at 10 mm the mirror
+    // plane of the head scan moved 0.2 mm with a 4 cm³ graft (the deficit -5.8 %), at 20 mm 0.005 mm.
+    double excludeMarginMm = 20.0;
     int maxIterations = 60;
     double injectedCm3 = 0.0;      // > 0: report the retention (follow-up)
     double rangeMm = 0.0;          // colour range ±rangeMm; 0 = the 98th percentile of |distance|, rounded up

@@ -50,7 +50,7 @@ Json parameterSchema() {
                           {"description", "the volume injected (follow-up: retention); 0 = none"}}},
         {"keep_fraction", {{"unit", "1"}, {"min", 0.3}, {"max", 1}, {"default", 0.9},
                            {"description", "trimmed ICP: the share of best-matching pairs that drives each step"}}},
-        {"exclude_margin_mm", {{"unit", "mm"}, {"min", 0}, {"max", 100}, {"default", 10},
+        {"exclude_margin_mm", {{"unit", "mm"}, {"min", 0}, {"max", 100}, {"default", 20},
                                {"description", "the outline grown by this is kept out of the alignment"}}},
         {"range_mm", {{"unit", "mm"}, {"min", 0}, {"max", 1000}, {"default", 0},
                       {"description", "colour range ±range; 0 = automatic (98th percentile)"}}},

@@ -11,7 +11,7 @@ struct Parameters {
     bool mirrorFromLandmarks = false;  // "mirror_plane": "landmarks" (pairs) or "automatic" (ICP)
     double injectedCm3 = 0.0;      // 0: no follow-up
     double keepFraction = 0.9;
-    double excludeMarginMm = 10.0;
+    double excludeMarginMm = 20.0;  // compare_job.h says why
     double rangeMm = 0.0;          // 0: automatic
     int maxIterations = 60;
 };
