@@ -44,7 +44,9 @@ Json checkExportTarget(const std::string& text, bool force) {
 
 Json writeExport(const std::string& text, const ExportData& data, bool force) {
     const fs::path dir = files::exportFolderPath(text);
-    if (data.distanceMm.size() != static_cast<size_t>(data.meshDm.V.rows())) throw ExportError("there is no distance map to export");
+    const size_t vertices = static_cast<size_t>(data.meshDm.V.rows());
+    if (data.distanceMm.size() != vertices || data.covered.size() != vertices || data.inside.size() != vertices)
+        throw ExportError("there is no distance map to export (its values do not match the compared surface)");
     LengthUnit unit;
     double scale;
     sourceUnit(data.inputSource, unit, scale);

@@ -42,6 +42,27 @@ TEST(CompareCliPlan, MirrorNeedsNoSecondModel) {
     EXPECT_FALSE(s[2]["args"].contains("b"));
 }
 
+TEST(CompareCliPlan, MirrorPlaneFromLandmarkPairs) {
+    const Json s = steps({{"a", "face.ply"}, {"mirror", "true"}, {"mirror-plane", "landmarks"}, {"landmarks-a", "one.mrk.json"},
+                          {"landmarks-b", "other.mrk.json"}, {"out", "OUT"}});
+    std::vector<std::string> loaded;
+    Json params;
+    for (const auto& step : s) {
+        if (step.value("call", "") == "landmarks.load") loaded.push_back(step["args"]["model"].get<std::string>() + ":" +
+                                                                         step["args"]["path"].get<std::string>());
+        if (step.value("call", "") == "params.set") params = step["args"];
+    }
+    EXPECT_EQ(loaded, (std::vector<std::string>{"a:one.mrk.json", "b:other.mrk.json"}));
+    EXPECT_EQ(params["mirror_plane"], "landmarks");
+    EXPECT_NE(refusal({{"a", "x"}, {"mirror", "true"}, {"mirror-plane", "landmarks"}, {"out", "o"}}).find("--landmarks-a"),
+              std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"mirror-plane", "landmarks"}, {"out", "o"}}).find("--mirror"), std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"mirror", "true"}, {"mirror-plane", "pca"}, {"out", "o"}}).find("--mirror-plane"),
+              std::string::npos);
+    EXPECT_NE(refusal({{"a", "x"}, {"mirror", "true"}, {"landmarks-a", "l"}, {"out", "o"}}).find("--mirror-plane landmarks"),
+              std::string::npos);
+}
+
 TEST(CompareCliPlan, StrictFlags) {
     EXPECT_NE(refusal({{"a", "x"}, {"out", "o"}}).find("--b"), std::string::npos);
     EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"mirror", "true"}, {"out", "o"}}).find("--mirror"), std::string::npos);
