@@ -26,7 +26,8 @@ if(TARGET planner-cli)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/independent_check.py
                      --cli $<TARGET_FILE:planner-cli> --source ${PROJECT_SOURCE_DIR}
                      --work ${CMAKE_CURRENT_BINARY_DIR}/independent-check)
-    # ~11 s on the 2-core machine shared by three sessions (8 planner-cli runs of ~1 s, trimesh)
+    # 28 s wall (18 s CPU) on the 2-core machine at load 7, shared by five sessions (9 planner-cli
+    # runs of ~1 s CPU each, trimesh)
     set_tests_properties(compare_cli_independent_check PROPERTIES TIMEOUT 300)
   endif()
 endif()

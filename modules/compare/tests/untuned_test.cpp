@@ -78,6 +78,9 @@ std::string rightCheekMarkers(const Case& c, const geometry::Plane& planeMm) {
     return path;
 }
 
+// gtest names the case by this, not by its bytes.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
+
 class CompareUntuned : public ::testing::TestWithParam<Case> {};
 
 TEST_P(CompareUntuned, RightCheekRemeshedOpenCropsAndMirror) {
