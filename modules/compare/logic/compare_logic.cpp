@@ -425,6 +425,7 @@ Json CompareLogic::saveSession() const {
              {"landmarks_a", pointsJson(landmarksA_)},
              {"landmarks_b", pointsJson(landmarksB_)},
              {"parameters", toJson(params_)},
+             {"input_files", inputFiles_},  // the report's inputs: which files the points came from
              {"result", nullptr}};
     if (result_ && !resultModelId_.empty()) out["result"] = resultToSession(*result_, resultModelId_);
     return out;
@@ -470,6 +471,7 @@ Json CompareLogic::loadSession(const Json& args) {
     outline_ = std::move(outline);
     landmarksA_ = std::move(la);
     landmarksB_ = std::move(lb);
+    inputFiles_ = args.value("input_files", Json::object()).is_object() ? args.value("input_files", Json::object()) : Json::object();
     postOverlay();
     if (restored && a_) {
         result_ = restored;

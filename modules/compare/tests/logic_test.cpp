@@ -159,11 +159,12 @@ TEST_F(CompareModuleLogic, SessionRoundTrip) {
 TEST_F(CompareModuleLogic, AReopenedSessionRestoresTheResultAndItsMap) {
     namespace fs = std::filesystem;
     logic.call("select", {{"a", a}, {"b", b}});
-    logic.call("markers.set", {{"positions", pointsDm(scene->markers)}});
+    logic.call("markers.load", {{"path", planner::test::sourceDir() + "/resources/models/phantom-left-cheek.mrk.json"}});
     logic.call("compare.start", {});
     ASSERT_FALSE(host.waitFor("completed", 60).is_null());
     ASSERT_TRUE(host.waitIdle(logic));
     const Json saved = logic.call("session.save", {});
+    EXPECT_TRUE(saved["input_files"].contains("markers"));
     ASSERT_TRUE(saved["result"].is_object());
     const std::string resultId = saved["result"]["model_id"];
     const fs::path dir = fs::path(PLANNER_BINARY_DIR) / "compare-session-restore";
@@ -192,7 +193,7 @@ TEST_F(CompareModuleLogic, AReopenedSessionRestoresTheResultAndItsMap) {
     EXPECT_EQ(show["scalars"]["range"], saved["result"]["report"]["distance"]["colour_range_mm"]);
     EXPECT_EQ(reopened.call("session.save", {}), saved);
     reopened.call("export", {{"out", (dir / "again").string()}});
-    for (const char* f : {"compared.ply", "distances.csv", "map.png"}) {
+    for (const char* f : {"compared.ply", "distances.csv", "map.png", "report.json"}) {
         std::ifstream x(dir / "first" / f, std::ios::binary), y(dir / "again" / f, std::ios::binary);
         const std::string bx((std::istreambuf_iterator<char>(x)), {}), by((std::istreambuf_iterator<char>(y)), {});
         EXPECT_FALSE(bx.empty());
