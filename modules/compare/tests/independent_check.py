@@ -20,6 +20,7 @@ compare run. Checked here, without the module's code:
     left outline (the phantom is symmetric; with --with-head, also on the shared head scan, where
     the deficit of the scan without the graft, its natural asymmetry, is subtracted: about 10 s
     more, so not in CTest, where job_test.cpp measures the same on the head with a known bump);
+  - map.png is a PNG of the size drawn (its pixels: map_image_test.cpp);
   - the usage errors exit with 2 and an unusable --out with 1.
 Usage: independent_check.py --cli PLANNER_CLI --source REPO --work DIR [--with-head]
 """
@@ -129,6 +130,13 @@ def main():
         failures.append(f"volume everywhere {everywhere} vs trimesh {truth}")
     if not 0 < inside < everywhere:
         failures.append(f"volume inside the outline {inside} not in (0, {everywhere})")
+
+    # The map's picture, drawn headless: a PNG (signature, IHDR first) of the size map_image.h draws.
+    png = open(os.path.join(out, "map.png"), "rb").read()
+    width, height = int.from_bytes(png[16:20], "big"), int.from_bytes(png[20:24], "big")
+    print(f"map.png: {len(png)} bytes, {width} x {height}")
+    if png[:8] != b"\x89PNG\r\n\x1a\n" or png[12:16] != b"IHDR" or (width, height) != (900, 830):
+        failures.append("map.png is not the 900 x 830 PNG expected")
 
     # Remeshed and open: B subdivided by trimesh (another topology) and both cropped to the face
     # (z > 0, A a little wider), compared again; the map against trimesh on the crop, the volume
