@@ -3,7 +3,8 @@
 file(GLOB COMPARE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(compare_tests ${COMPARE_TEST_SOURCES})
 target_include_directories(compare_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common/geometry)
-target_link_libraries(compare_tests PRIVATE compare_logic planner_test_support GTest::gtest GTest::gtest_main)
+find_package(ZLIB REQUIRED)  # map_image_test decodes the PNG
+target_link_libraries(compare_tests PRIVATE compare_logic planner_test_support ZLIB::ZLIB GTest::gtest GTest::gtest_main)
 target_compile_options(compare_tests PRIVATE ${PLANNER_WARNINGS})
 target_compile_definitions(compare_tests PRIVATE
   PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PLANNER_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -25,7 +26,8 @@ if(TARGET planner-cli)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/independent_check.py
                      --cli $<TARGET_FILE:planner-cli> --source ${PROJECT_SOURCE_DIR}
                      --work ${CMAKE_CURRENT_BINARY_DIR}/independent-check)
-    # ~11 s on the 2-core machine shared by three sessions (8 planner-cli runs of ~1 s, trimesh)
-    set_tests_properties(compare_cli_independent_check PROPERTIES TIMEOUT 300 COST 8)
+    # 28 s wall (18 s CPU) on the 2-core machine at load 7, shared by five sessions (9 planner-cli
+    # runs of ~1 s CPU each, trimesh)
+    set_tests_properties(compare_cli_independent_check PROPERTIES TIMEOUT 300 COST 28)
   endif()
 endif()
