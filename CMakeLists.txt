@@ -92,6 +92,8 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOLe
   OPTIONAL_COMPONENTS FiltersSources FiltersModeling RenderingCore RenderingOpenGL2 InteractionStyle
   RenderingAnnotation RenderingFreeType GUISupportQt IOImage ChartsCore ViewsContext2D RenderingContextOpenGL2)
 
+# planner_test_unavailable(): the modules' test folders use it too, so it is defined first.
+include(tests/unavailable_test.cmake)
 add_subdirectory(common)
 add_subdirectory(thirdparty-wrappers)
 add_subdirectory(host)

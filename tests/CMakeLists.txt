@@ -1,5 +1,3 @@
-include(${CMAKE_CURRENT_SOURCE_DIR}/unavailable_test.cmake)
-
 # One GoogleTest executable per tier and area; each globs its folder.
 # The long script tests carry a COST (their seconds): ctest -j starts the costliest first, and a
 # fresh CI clone has no timings of its own yet, so without it they would start last and run alone.

@@ -19,8 +19,7 @@ if(TARGET planner-cli)
                     RESULT_VARIABLE _compare_py OUTPUT_QUIET ERROR_QUIET)
   endif()
   if(NOT _compare_py EQUAL 0)
-    message(STATUS "compare: python3 lacks numpy/trimesh/rtree (scripts/install-deps.sh), "
-                   "compare_cli_independent_check not registered")
+    planner_test_unavailable(compare_cli_independent_check "python3 lacks numpy/trimesh/rtree (scripts/install-deps.sh)")
   else()
     add_test(NAME compare_cli_independent_check
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/independent_check.py
