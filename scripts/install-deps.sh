@@ -9,6 +9,7 @@ packages=(cmake ninja-build g++ ccache pkg-config
   libvtk9-dev libvtk9-qt-dev
   libbenchmark-dev libgtest-dev
   xvfb xauth libgl1-mesa-dri xdotool imagemagick
+  poppler-utils  # pdftotext: the window test reads the report PDF back
   chromium
   clang  # scripts/fuzz.sh: libFuzzer harnesses (tests/fuzz)
   python3-numpy)  # scripts/graft-shape-metrics.py

@@ -37,13 +37,17 @@ add_executable(planner
   session_io.cpp
   unit_scale_dialog.cpp
   unsaved_changes.cpp
-  module_parking.cpp)
+  module_parking.cpp
+  patient_dialog.cpp
+  report_content.cpp
+  report_writer.cpp)
 set_target_properties(planner PROPERTIES AUTOMOC ON)
 target_link_libraries(planner PRIVATE planner_app_bridge planner_session planner_vtk
   Qt5::Widgets Qt5::WebEngineWidgets
   VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingAnnotation
   VTK::RenderingFreeType VTK::FiltersSources VTK::FiltersCore VTK::FiltersModeling VTK::IOImage)
 target_compile_options(planner PRIVATE ${PLANNER_WARNINGS})
+target_compile_definitions(planner PRIVATE PLANNER_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS planner MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 # The module probe is spawned from beside the executable.
 if(TARGET planner-module-probe)

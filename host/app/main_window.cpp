@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDateTime>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFileDialog>
@@ -24,6 +25,8 @@
 #include "model_list_widget.h"
 #include "model_view.h"
 #include "panel_scheme_handler.h"
+#include "patient_dialog.h"
+#include "report_writer.h"
 #include "session_file.h"
 #include "session_io.h"
 #include "unit_scale_dialog.h"
@@ -82,11 +85,18 @@ MainWindow::MainWindow(host::ModelStore& store, ActiveModule& module, PanelBridg
     moduleToken_ = module_.subscribe([this](const Json& event) { onModuleEvent(event); });
     for (const std::string& id : store_.ids()) onStoreChange(id);
 
+    // The panel's result step asks for the same report as the File menu (after the call returns:
+    // a dialog inside the panel's call would run a nested event loop under it).
+    bridge_.setHostMethod("host.report", [this](const Json&) {
+        QTimer::singleShot(0, this, &MainWindow::exportReportDialog);
+        return Json{{"opening", true}};
+    });
     buildMenus();
     statusBar()->showMessage(tr("Left drag rotates, middle drag pans, the wheel zooms, r resets the view"));
 }
 
 MainWindow::~MainWindow() {
+    bridge_.setHostMethod("host.report", {});
     store_.unsubscribe(storeToken_);
     module_.unsubscribe(moduleToken_);
     QWebEngineProfile::defaultProfile()->removeUrlSchemeHandler(scheme_);
@@ -115,6 +125,11 @@ void MainWindow::buildMenus() {
         tr("Save the models, markers and results to the session's file"));
     tip(file->addAction(tr("Save session &as…"), this, &MainWindow::saveSessionDialog, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)),
         tr("Save the session to another file"));
+    file->addSeparator();
+    tip(file->addAction(tr("&Patient details…"), this, &MainWindow::patientDialog),
+        tr("The patient's name, ID and dates for the report (kept in the session file, never sent anywhere)"));
+    tip(file->addAction(tr("Export &report…"), this, &MainWindow::exportReportDialog, QKeySequence(Qt::CTRL | Qt::Key_R)),
+        tr("Write the last result as a PDF report (views, numbers, parameters) and a CSV of its numbers"));
     file->addSeparator();
     tip(file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit), tr("Quit (asks first if work is unsaved)"));
     file->setToolTipsVisible(true);
@@ -197,6 +212,84 @@ void MainWindow::snapshotDialog() {
     if (!path.endsWith(".png", Qt::CaseInsensitive)) path += ".png";
     if (view_->saveSnapshot(path)) statusBar()->showMessage(tr("Saved the view to %1").arg(path), 6000);
     else showError(tr("Save snapshot"), tr("Cannot write %1").arg(path));
+}
+
+void MainWindow::patientDialog() {
+    if (auto fields = askPatientFields(this, patient_)) {
+        patient_ = *fields;
+        scheduleTitleUpdate();
+        statusBar()->showMessage(patient_.name.empty() ? tr("Patient details cleared")
+                                                       : tr("Patient: %1").arg(QString::fromStdString(patient_.name)),
+                                 6000);
+    }
+}
+
+std::string MainWindow::exportReport(const std::string& pdfPath) {
+    if (!module_.instance() || !module_.hasCommand("result"))
+        throw std::runtime_error("the active module has no result to report");
+    const Json reply = module_.call("result", Json::object());
+    if (!reply.value("ok", false)) throw std::runtime_error(reply.value("error", std::string("there is no result yet")));
+    const Json& result = reply["result"];
+    const Json report = result.value("report", Json::object());
+    ReportContent content = reportContentFrom(report);
+    content.patient = patient_;
+    const auto& d = module_.instance()->descriptor();
+    content.moduleName = d.name;
+    content.moduleVersion = d.version;
+    content.softwareVersion = std::string("Surgery Planner ") + PLANNER_VERSION;
+    content.createdAt = QDateTime::currentDateTimeUtc().toString("yyyy-MM-dd HH:mm 'UTC'").toStdString();
+    const std::string modelId = report.value("model_id", Json()).is_string() ? report["model_id"].get<std::string>() : "";
+    const std::string resultId = result.value("result_model_id", Json()).is_string() ? result["result_model_id"].get<std::string>() : "";
+    auto nameOf = [this](const std::string& id) {
+        const host::StoredModel* m = store_.find(id);
+        return m ? m->name : std::string();
+    };
+    content.modelName = nameOf(modelId);
+    content.title = nameOf(resultId).empty() ? content.modelName : nameOf(resultId);
+    // The views as wide as the window: the docks step aside while they are grabbed (the side by
+    // side viewports are otherwise tall slivers on the page).
+    std::vector<QDockWidget*> aside;
+    for (QDockWidget* dock : {listDock_, panelDock_})
+        if (dock->isVisible() && !dock->isFloating()) {
+            dock->hide();
+            aside.push_back(dock);
+        }
+    for (int i = 0; i < 3; ++i) QApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+    auto images = view_->viewportImages();
+    for (QDockWidget* dock : aside) dock->show();
+    std::vector<ReportView> views;
+    for (auto& [id, image] : images) {
+        const QString name = QString::fromStdString(nameOf(id));
+        const QString caption = id.empty() ? tr("View") : id == modelId ? tr("Before: %1").arg(name)
+                                                        : id == resultId ? tr("After: %1").arg(name) : name;
+        views.push_back(ReportView{caption, image});
+    }
+    return writeReport(pdfPath, content, views);
+}
+
+void MainWindow::exportReportDialog() {
+    if (!module_.hasCommand("result")) {
+        showError(tr("Export report"), tr("The active module has no result to report: choose a module and run it first"));
+        return;
+    }
+    if (!module_.call("result", Json::object()).value("ok", false)) {
+        showError(tr("Export report"), tr("There is no result yet: run the simulation first"));
+        return;
+    }
+    if (patient_.name.empty()) {
+        // The report is about someone: asked once here rather than printed blank.
+        patientDialog();
+        if (patient_.name.empty() && patient_.id.empty()) return;
+    }
+    QString path = QFileDialog::getSaveFileName(this, tr("Export report"), QString(), tr("PDF reports (*.pdf)"));
+    if (path.isEmpty()) return;
+    if (!path.endsWith(".pdf", Qt::CaseInsensitive)) path += ".pdf";
+    try {
+        const std::string csv = exportReport(path.toStdString());
+        statusBar()->showMessage(tr("Wrote the report %1 and its numbers %2").arg(path, QString::fromStdString(csv)), 10000);
+    } catch (const std::exception& e) {
+        showError(tr("Export report"), QString::fromStdString(e.what()));
+    }
 }
 
 void MainWindow::undoInModule(bool redo) {
@@ -371,7 +464,9 @@ void MainWindow::exportModelDialog(const QString& modelId) {
 }
 
 void MainWindow::saveSessionTo(const std::string& path) {
-    session::saveSession(path, captureSession(store_, module_));
+    session::Session s = captureSession(store_, module_);
+    s.patient = patient_;
+    session::saveSession(path, s);
     markSaved(QString::fromStdString(path));
 }
 
@@ -380,6 +475,7 @@ void MainWindow::loadSessionFrom(const std::string& path) {
     view_->resetViewState();
     parking_.clear();  // the other modules' work belonged to the models being replaced
     restoreSession(s, store_, module_, [this](const std::string& id) { switchModule(id, false); });
+    patient_ = s.patient;
     view_->resetCamera();
     view_->render();
     settlingAfterLoad_ = true;
@@ -390,11 +486,12 @@ void MainWindow::markSaved(const QString& path) {
     sessionPath_ = path;
     savedStoreRevision_ = storeRevision_;
     savedModuleState_ = moduleStateNow(module_);
+    savedPatient_ = patient_;
     updateTitle();
 }
 
 bool MainWindow::hasUnsavedChanges() {
-    return storeRevision_ != savedStoreRevision_ || moduleStateNow(module_) != savedModuleState_;
+    return storeRevision_ != savedStoreRevision_ || patient_ != savedPatient_ || moduleStateNow(module_) != savedModuleState_;
 }
 
 void MainWindow::scheduleTitleUpdate() {

@@ -13,6 +13,7 @@
 #include "panel_files.h"
 #include "planner/host/model_store.h"
 #include "planner/units.h"
+#include "session_file.h"
 
 class QCloseEvent;
 class QDockWidget;
@@ -42,6 +43,11 @@ public:
     void loadSessionFrom(const std::string& path);  // throws session::SessionError
     // Pumps events until the panel page finished loading (true) or `timeoutMs` passed.
     bool waitForPanel(int timeoutMs);
+    // The report of the module's last result: `pdfPath` and the CSV beside it (report_writer.h).
+    // Throws std::runtime_error (no result, the module has no "result" command, a write failed).
+    // Returns the CSV's path.
+    std::string exportReport(const std::string& pdfPath);
+    const session::PatientFields& patient() const { return patient_; }
     ModelView* view() { return view_; }
 
 protected:
@@ -58,7 +64,9 @@ private:
     void buildMenus();
     void rebuildModulesMenu();
     void undoInModule(bool redo);
-    void snapshotDialog();  // Edit > Undo / Redo: the module's last marker change
+    void snapshotDialog();
+    void patientDialog();       // File > Patient details…; false if cancelled
+    void exportReportDialog();  // File > Export report… (also the panel's host.report)  // Edit > Undo / Redo: the module's last marker change
     void onStoreChange(const std::string& id);
     void onModuleEvent(const Json& event);
     void runViewCommand(const QString& command, const QString& argsJson);
@@ -89,6 +97,7 @@ private:
     QString sessionPath_;
     long storeRevision_ = 0, savedStoreRevision_ = 0;
     Json savedModuleState_;
+    session::PatientFields patient_, savedPatient_;
     bool titleUpdatePending_ = false;
     bool settlingAfterLoad_ = false;  // a reopened session's module is still restoring its result
 };

@@ -541,6 +541,22 @@ bool ModelView::saveSnapshot(const QString& path) {
     return !image.isNull() && image.save(path, "PNG");
 }
 
+std::vector<std::pair<std::string, QImage>> ModelView::viewportImages() {
+    render();
+    const QImage whole = widget_->grabFramebuffer();
+    std::vector<std::pair<std::string, QImage>> out;
+    if (whole.isNull()) return out;
+    for (size_t i = 0; i < renderers_.size(); ++i) {
+        double vp[4];
+        renderers_[i]->GetViewport(vp);  // normalised, origin bottom left; the image's is top left
+        const QRect rect(static_cast<int>(std::lround(vp[0] * whole.width())), static_cast<int>(std::lround((1 - vp[3]) * whole.height())),
+                         static_cast<int>(std::lround((vp[2] - vp[0]) * whole.width())),
+                         static_cast<int>(std::lround((vp[3] - vp[1]) * whole.height())));
+        out.emplace_back(compare_ && i < shownIds_.size() ? shownIds_[i] : std::string(), whole.copy(rect));
+    }
+    return out;
+}
+
 void ModelView::updateScaleBar() {
     if (renderers_.empty()) return;
     vtkRenderer* r = renderers_.front();

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <QImage>
 #include <QPoint>
 #include <QWidget>
 #include <vtkSmartPointer.h>
@@ -46,6 +47,9 @@ public:
     void render();
     // What the view shows now, as a PNG file; false if it cannot be written.
     bool saveSnapshot(const QString& path);
+    // What each viewport shows now (a comparison: before, after, ...), with the name of the model
+    // it shows ("" for the single view of every model). For the report.
+    std::vector<std::pair<std::string, QImage>> viewportImages();
     // The marker spheres' radius now (dm): a fixed fraction of the visible height.
     double markerRadiusDm() const;
     double visibleHeightDm() const;  // at the camera's focal point

@@ -46,7 +46,13 @@ Json PanelBridge::callJson(const std::string& method, const Json& args) {
     return module_.call(method, args);
 }
 
+void PanelBridge::setHostMethod(const std::string& method, std::function<Json(const Json& args)> handler) {
+    if (handler) hostMethods_[method] = std::move(handler);
+    else hostMethods_.erase(method);
+}
+
 Json PanelBridge::hostCall(const std::string& method, const Json& args) {
+    if (const auto it = hostMethods_.find(method); it != hostMethods_.end()) return it->second(args);
     if (method == "host.models") {
         Json out = Json::array();
         for (const std::string& id : store_.ids()) {

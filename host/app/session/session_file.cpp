@@ -120,7 +120,11 @@ void saveSession(const std::string& path, const Session& session) {
                         {"models", models},
                         {"active_module", session.activeModule},
                         {"module_state", session.moduleState},
-                        {"view", session.view}};
+                        {"view", session.view},
+                        {"patient", {{"name", session.patient.name},
+                                     {"id", session.patient.id},
+                                     {"date_of_birth", session.patient.dateOfBirth},
+                                     {"session_date", session.patient.sessionDate}}}};
     const std::string manifestText = manifest.dump();
 
     std::string bytes;
@@ -199,6 +203,12 @@ Session parseSession(const std::string& bytes, const std::string& path) {
         session.activeModule = manifest.value("active_module", std::string());
         session.moduleState = manifest.contains("module_state") ? manifest["module_state"] : Json();
         session.view = manifest.value("view", Json::object());
+        if (const Json patient = manifest.value("patient", Json::object()); patient.is_object()) {
+            session.patient.name = patient.value("name", std::string());
+            session.patient.id = patient.value("id", std::string());
+            session.patient.dateOfBirth = patient.value("date_of_birth", std::string());
+            session.patient.sessionDate = patient.value("session_date", std::string());
+        }
         for (const Json& jm : manifest.at("models")) {
             SessionModel m;
             m.id = jm.at("id").get<std::string>();

@@ -38,8 +38,24 @@ struct SessionModel {
     double opacity = 1.0;
 };
 
+// Who the plan is for, typed in the desktop (File > Patient details…). Kept in the session file
+// and printed on the report only: never sent anywhere. Free text; dates as the surgeon typed them
+// (the dialog proposes YYYY-MM-DD).
+struct PatientFields {
+    std::string name;
+    std::string id;           // the clinic's patient number
+    std::string dateOfBirth;
+    std::string sessionDate;  // the date of the planning session
+    bool empty() const { return name.empty() && id.empty() && dateOfBirth.empty() && sessionDate.empty(); }
+    bool operator==(const PatientFields& o) const {
+        return name == o.name && id == o.id && dateOfBirth == o.dateOfBirth && sessionDate == o.sessionDate;
+    }
+    bool operator!=(const PatientFields& o) const { return !(*this == o); }
+};
+
 struct Session {
     std::vector<SessionModel> models;
+    PatientFields patient;         // manifest "patient" (absent in older files: empty)
     std::string activeModule;      // module id, empty for none
     Json moduleState = nullptr;    // the module's "session.save" result, null if it has none
     Json view = Json::object();    // host view state (camera, ...), free-form

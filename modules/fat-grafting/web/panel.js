@@ -267,6 +267,11 @@
     });
   }
 
+  function wireReport() {
+    // The host writes the report (its views, the patient from the session): the panel only asks.
+    $('report-pdf').addEventListener('click', function () { call('host.report', {}).then(null, shown); });
+  }
+
   function onEvent(e) {
     if (!e || !e.type) return;
     if (e.type === 'state') refresh();
@@ -279,6 +284,7 @@
 
   document.addEventListener('DOMContentLoaded', function () {
     wire();
+    wireReport();
     window.planner.ready.then(function () {
       window.planner.onEvent(onEvent);
       return refresh();

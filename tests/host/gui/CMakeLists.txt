@@ -8,7 +8,9 @@ set(PLANNER_MODULE_OUTPUT_DIR ${PLANNER_GUI_FIXTURE_MODULE_DIR})
 planner_add_module(view-demo NO_INSTALL SOURCES fixtures/view_demo_module.cpp TARGET fixture_view_demo
   WEB_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/view-demo-web)
 
-add_executable(host_session_tests session_file_test.cpp)
+# The report's content (units from keys, the CSV) is plain C++: tested here without Qt.
+add_executable(host_session_tests session_file_test.cpp report_content_test.cpp ${PROJECT_SOURCE_DIR}/host/app/report_content.cpp)
+target_include_directories(host_session_tests PRIVATE ${PROJECT_SOURCE_DIR}/host/app)
 target_link_libraries(host_session_tests PRIVATE planner_session planner_test_support GTest::gtest GTest::gtest_main)
 target_compile_options(host_session_tests PRIVATE ${PLANNER_WARNINGS})
 gtest_discover_tests(host_session_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
@@ -76,7 +78,7 @@ if(PLANNER_REQUIRE_ALL_TESTS)
 endif()
 
 # The real window driven by xdotool (dialogs, clicks, drags); skips without a DISPLAY or xdotool.
-add_executable(host_window_tests window_test.cpp window_session_test.cpp window_edit_test.cpp)
+add_executable(host_window_tests window_test.cpp window_session_test.cpp window_edit_test.cpp window_report_test.cpp)
 target_link_libraries(host_window_tests PRIVATE planner_session planner_test_support Qt5::Gui GTest::gtest GTest::gtest_main)
 target_compile_options(host_window_tests PRIVATE ${PLANNER_WARNINGS})
 target_compile_definitions(host_window_tests PRIVATE
@@ -84,4 +86,7 @@ target_compile_definitions(host_window_tests PRIVATE
   PLANNER_GUI_FIXTURE_MODULE_DIR="${PLANNER_GUI_FIXTURE_MODULE_DIR}"
   PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(host_window_tests planner planner-module-probe fixture_view_demo)
+if(PLANNER_REQUIRE_ALL_TESTS)
+  target_compile_definitions(host_window_tests PRIVATE PLANNER_REQUIRE_ALL_TESTS=1)  # pdftotext must be there
+endif()
 gtest_discover_tests(host_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_screen)

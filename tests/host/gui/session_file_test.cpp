@@ -54,6 +54,7 @@ Session sampleSession() {
     s.models.push_back(awkwardModel("m3", 17));
     s.activeModule = "fat-grafting";
     s.moduleState = Json{{"step", 3}, {"markers", Json::array({{0.1, 0.2, 0.3}})}};
+    s.patient = PatientFields{"Zoë O'Brien, \"Jo\"", "P-0042", "1980-02-29", "2026-12-15"};
     return s;
 }
 
@@ -75,6 +76,10 @@ void expectSame(const Session& a, const Session& b) {
     }
     EXPECT_EQ(a.activeModule, b.activeModule);
     EXPECT_EQ(a.moduleState, b.moduleState);
+    EXPECT_EQ(a.patient.name, b.patient.name);
+    EXPECT_EQ(a.patient.id, b.patient.id);
+    EXPECT_EQ(a.patient.dateOfBirth, b.patient.dateOfBirth);
+    EXPECT_EQ(a.patient.sessionDate, b.patient.sessionDate);
 }
 
 }  // namespace
