@@ -14,3 +14,11 @@ planner_add_module(fat-grafting
 if(PLANNER_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# The live preview's rate on the phantom's cheek (a printed table, not a test: see BENCHMARKS.md).
+if(PLANNER_BUILD_TESTS)
+  add_executable(bench_live_preview bench/bench_live_preview.cpp)
+  target_link_libraries(bench_live_preview PRIVATE fat_grafting_logic planner_io)
+  target_compile_options(bench_live_preview PRIVATE ${PLANNER_WARNINGS})
+  target_compile_definitions(bench_live_preview PRIVATE PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

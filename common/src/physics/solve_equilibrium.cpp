@@ -518,6 +518,11 @@ SolveResult solveEquilibrium(const InjectionProblem& pb, const SolveOptions& o) 
     SolveResult res;
     Newton newton(P, o, watch);
     Vertices x = pb.closed.V;
+    if (o.initialPositions && o.initialPositions->rows() == x.rows() && o.initialPositions->cols() == 3 &&
+        o.initialPositions->allFinite()) {
+        x = *o.initialPositions;
+        for (int i : pb.fixed) x.row(i) = pb.closed.V.row(i);
+    }
     double lastRes = 0.0;
     using O = Newton::Outcome;
     O out = O::Converged;

@@ -153,6 +153,12 @@ Json FatGraftingLogic::commands() const {
                           "volume.suggested (compare's mirror deficit) becomes the state's suggested_volume",
             {{"event", "object: {type, for_module, from_module, ...}"}}),
         cmd("volume.use_suggested", "step 3: set the volume to the suggested one (state's suggested_volume)"),
+        cmd("preview.volume", "step 3, while the volume slider moves: a quick solve at this volume on the worker, "
+                              "warm-started from the last preview (a few Newton steps); event view.preview (the moved "
+                              "patch, its signed displacement) and preview; a request while one solves waits, replacing "
+                              "older ones. The exact solve is simulate.start",
+            {{"volume_cm3", "number"}}),
+        cmd("preview.end", "the preview goes from the view (the slider let go without a simulation)"),
         cmd("export.check", "what export would refuse, checked before any work: the folder is not a file, can be "
                             "written, and holds no files but an earlier export's (unless force)",
             {{"out", "folder"}, {"force", "optional boolean"}}),
@@ -192,6 +198,8 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
         if (method == "session.load") return loadSession(args);
         if (method == "host.event") return hostEvent(args);
         if (method == "volume.use_suggested") return useSuggestedVolume();
+        if (method == "preview.volume") return previewVolume(args);
+        if (method == "preview.end") return previewEnd();
     } catch (const UserError&) {
         throw;
     } catch (const IllegalTransition& e) {
@@ -235,6 +243,7 @@ Json FatGraftingLogic::stateJson() const {
              {"result_model_id", resultModelId_.empty() ? Json(nullptr) : Json(resultModelId_)},
              {"failure", lastFailure_},
              {"suggested_volume", suggested_ ? toJson(*suggested_) : Json(nullptr)},
+             {"preview", previewStats_},
              {"error", lastError_.empty() ? Json(nullptr) : Json(lastError_)}};
     {
         std::lock_guard<std::mutex> lock(jobMutex_);
@@ -305,6 +314,12 @@ bool FatGraftingLogic::modelInStore(const std::string& id) {
 }
 
 void FatGraftingLogic::dropData() {
+    stopPreview();
+    if (previewShown_ && prepared_) host_.postEvent(previewClearEvent(prepared_->modelId));
+    previewShown_ = false;
+    preview_.reset();
+    previewWarm_.reset();
+    previewStats_ = nullptr;
     if (machine_.state() == State::Ready) machine_.transition(State::Null);
     prepared_.reset();
     result_.reset();
@@ -607,9 +622,106 @@ Json FatGraftingLogic::startSimulation(const Json& args) {
     return stateJson();
 }
 
+// ------------------------------------------------------------------ the live preview
+
+Json FatGraftingLogic::previewVolume(const Json& args) {
+    requireIdle("preview");
+    if (!prepared_ || machine_.state() != State::Ready) throw UserError("confirm the region first (step 2): there is no region to preview");
+    const Json v = args.value("volume_cm3", Json());
+    if (!v.is_number() || !std::isfinite(v.get<double>())) throw UserError("preview.volume needs {\"volume_cm3\": number}");
+    Parameters p = params_;
+    p.volumeCm3 = v.get<double>();
+    if (const std::string problem = volumeProblem(*prepared_, p); !problem.empty()) throw UserError(problem);
+    if (previewRunning_) {
+        previewPending_ = p.volumeCm3;  // the newest wins: the slider is already past the older ones
+        return Json{{"queued", true}};
+    }
+    startPreview(p.volumeCm3);
+    return Json{{"started", true}};
+}
+
+Json FatGraftingLogic::previewEnd() {
+    stopPreview();
+    if (previewShown_) host_.postEvent(previewClearEvent(prepared_ ? prepared_->modelId : modelId_));
+    previewShown_ = false;
+    previewStats_ = nullptr;
+    return Json{{"ended", true}};
+}
+
+void FatGraftingLogic::startPreview(double volumeCm3) {
+    Parameters p = params_;
+    p.volumeCm3 = volumeCm3;
+    const std::shared_ptr<const PreparedRegion> prepared = prepared_;
+    // The session and its warm start only while the region and the other parameters stay.
+    const bool fits = preview_ && preview_->fits(prepared.get(), p);
+    const std::shared_ptr<const PreviewSession> session = fits ? preview_ : nullptr;
+    const std::shared_ptr<const Vertices> warm = fits ? previewWarm_ : nullptr;
+    const long generation = previewGeneration_;
+    std::weak_ptr<int> alive = alive_;
+    auto hand = [this, alive, generation](std::shared_ptr<PreviewOutcome> out) {
+        host_.runOnMainThread([this, alive, out, generation]() {
+            if (alive.lock()) onPreviewFinished(out, generation);
+        });
+    };
+    previewRunning_ = true;
+    try {
+        worker_.start(
+            [this, session, prepared, p, warm, hand](const std::atomic<bool>& cancel) {
+                auto out = std::make_shared<PreviewOutcome>();
+                try {
+                    out->session = session ? session : std::make_shared<const PreviewSession>(prepared, p);
+                    out->frame = out->session->solve(p.volumeCm3, warm.get(), &cancel);
+                } catch (const std::exception& e) {
+                    out->frame.message = sdk::userMessageFor(e, "the preview", [this](const std::string& d) { host_.logError(d); });
+                }
+                hand(out);
+            },
+            [hand](std::exception_ptr) {
+                auto out = std::make_shared<PreviewOutcome>();
+                out->frame.message = "the preview failed";
+                hand(out);
+            });
+    } catch (...) {
+        previewRunning_ = false;
+        throw;
+    }
+}
+
+void FatGraftingLogic::onPreviewFinished(const std::shared_ptr<PreviewOutcome>& out, long generation) {
+    previewRunning_ = false;
+    if (generation == previewGeneration_ && machine_.state() == State::Ready) {
+        if (out->session) preview_ = out->session;
+        const PreviewFrame& f = out->frame;
+        if (f.ok) {
+            previewWarm_ = std::make_shared<const Vertices>(f.closedX);
+            previewStats_ = Json{{"volume_cm3", f.volumeCm3}, {"solve_ms", 1000.0 * f.solveSeconds},
+                                 {"iterations", f.iterations}, {"max_displacement_mm", f.maxDisplacementMm}};
+            previewShown_ = true;
+            host_.postEvent(f.event);
+            host_.postEvent(Json{{"type", "preview"}, {"preview", previewStats_}});
+        } else if (f.message != "cancelled") {
+            host_.postEvent(Json{{"type", "preview"}, {"preview", nullptr}, {"volume_cm3", f.volumeCm3}, {"message", f.message}});
+        }
+    }
+    // A request that waited belongs to the current preview (stopPreview, which every job's start
+    // calls, drops older ones). Not worker_.busy(): the frame's thread posts this before it returns.
+    if (previewPending_ && machine_.state() == State::Ready && prepared_) {
+        const double v = *previewPending_;
+        previewPending_.reset();
+        startPreview(v);
+    }
+}
+
+void FatGraftingLogic::stopPreview() {
+    ++previewGeneration_;
+    previewPending_.reset();
+    if (previewRunning_) worker_.requestCancel();
+}
+
 // ------------------------------------------------------------------ the worker's way there and back
 
 void FatGraftingLogic::startJob(Job job, Worker::Job work) {
+    stopPreview();  // the worker is the job's now (the running frame stops within a few ms)
     {
         std::lock_guard<std::mutex> lock(jobMutex_);
         outcome_ = Outcome{};
@@ -655,6 +767,12 @@ void FatGraftingLogic::finishJob(Outcome outcome) {  // worker thread
 }
 
 void FatGraftingLogic::onJobFinished() {  // main thread
+    if (previewShown_) {
+        // Before the result's view.show (same turn of the event loop): the preview does not
+        // flash off before the result is drawn.
+        host_.postEvent(previewClearEvent(prepared_ ? prepared_->modelId : modelId_));
+        previewShown_ = false;
+    }
     Outcome o;
     CancelRequest request;
     {

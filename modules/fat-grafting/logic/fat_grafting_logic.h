@@ -6,8 +6,10 @@
 // LogicHost::runOnMainThread; its progress goes out as events from the worker thread.
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
+#include "logic/live_preview.h"
 #include "logic/marker_editor.h"
 #include "logic/parameters.h"
 #include "logic/prepared_region.h"
@@ -71,6 +73,8 @@ private:
     Json loadSession(const Json& args);
     Json hostEvent(const Json& args);
     Json useSuggestedVolume();
+    Json previewVolume(const Json& args);  // preview.volume: a warm preview frame on the worker
+    Json previewEnd();                     // preview.end: the preview goes from the view
     // A reopened session's result: the region is built again from the session's markers and
     // parameters (worker), then the stored result model and its report are matched to it.
     void restoreResult(const std::string& resultModelId);
@@ -88,6 +92,13 @@ private:
     void postOverlay();
     void postPickMode();  // view.pick on or off, when that changed
     void postProgress(const Json& progress);
+    struct PreviewOutcome {
+        std::shared_ptr<const PreviewSession> session;
+        PreviewFrame frame;
+    };
+    void startPreview(double volumeCm3);
+    void onPreviewFinished(const std::shared_ptr<PreviewOutcome>& outcome, long generation);  // main thread
+    void stopPreview();  // before another job takes the worker: the running frame is cancelled, the waiting one dropped
     int maxStep() const;
 
     LogicHost& host_;
@@ -114,6 +125,16 @@ private:
     Outcome outcome_;
     CancelRequest cancelRequest_ = CancelRequest::None;
     Json progress_;
+
+    // The live preview (main thread only). At most one frame solves on the worker; a request
+    // that comes meanwhile waits, replacing any older waiting one (stale values are dropped).
+    std::shared_ptr<const PreviewSession> preview_;
+    std::shared_ptr<const Vertices> previewWarm_;  // the last frame's positions: the next one's start
+    bool previewRunning_ = false;
+    bool previewShown_ = false;
+    std::optional<double> previewPending_;
+    long previewGeneration_ = 0;  // raised by stopPreview: a frame of an older one is not shown
+    Json previewStats_;           // the last frame shown: {volume_cm3, solve_ms, iterations, max_displacement_mm}
 
     Worker worker_;  // last: nothing it touches may be destroyed before it joins
 };

@@ -85,6 +85,11 @@ struct SolveOptions {
     // Equilibrium only: factorise with CHOLMOD's supernodal Cholesky when the build has it
     // (PLANNER_HAVE_CHOLMOD); false, or a build without it: Eigen's SimplicialLDLT. Same answer.
     bool supernodal = true;
+    // Equilibrium only: a warm start. Newton begins at these positions (#V x 3, m: e.g. the last
+    // solve of the same problem at a nearby target volume) instead of the rest shape; null, a
+    // wrong shape or a non-finite value: the rest shape. Fixed vertices are put back at rest. A
+    // stalled warm start falls back to the ramp from rest, so the answer is the cold solve's.
+    const Vertices* initialPositions = nullptr;
     // PBD / XPBD only:
     double timeStep = 0.0;            // s, fixed; 0 = automatic: 0.5 sqrt(mean mass / k), the time scale of
                                       // one spring. XPBD's fixed point is biased by O(dt^2) (unconverged

@@ -1,0 +1,125 @@
+#include "logic/live_preview.h"
+
+#include <algorithm>
+#include <unordered_map>
+
+#include "logic/result_builder.h"
+#include "logic/unit_conversion.h"
+#include "planner/physics/injection.h"
+
+namespace planner::fat_grafting {
+
+PreviewSession::PreviewSession(std::shared_ptr<const PreparedRegion> prepared, const Parameters& params)
+    : prepared_(std::move(prepared)), params_(params), setup_(makeInjection(*prepared_, params)) {
+    const PreparedRegion& p = *prepared_;
+    const geometry::ClosedRegion& closed = p.closed(params.closing);
+    const TriMesh& s = p.region.surface;
+    std::vector<int> local(static_cast<std::size_t>(s.V.rows()), -1);
+    for (int l : closed.movable) {
+        const int global = closed.toSurface[static_cast<std::size_t>(l)];
+        if (global >= 0 && global < s.V.rows()) local[static_cast<std::size_t>(global)] = l;
+    }
+    // Area-weighted normals of the surface before the run, as the result's signed displacement uses.
+    Eigen::MatrixXd N = Eigen::MatrixXd::Zero(s.V.rows(), 3);
+    for (Eigen::Index t = 0; t < s.F.rows(); ++t) {
+        const Vec3 a = s.V.row(s.F(t, 0)), b = s.V.row(s.F(t, 1)), c = s.V.row(s.F(t, 2));
+        const Vec3 n = (b - a).cross(c - a);
+        for (int k = 0; k < 3; ++k) N.row(s.F(t, k)) += n.transpose();
+    }
+    std::unordered_map<int, int> renumbered;
+    patchTriangles_ = Json::array();
+    for (Eigen::Index t = 0; t < s.F.rows(); ++t) {
+        if (local[static_cast<std::size_t>(s.F(t, 0))] < 0 && local[static_cast<std::size_t>(s.F(t, 1))] < 0 &&
+            local[static_cast<std::size_t>(s.F(t, 2))] < 0)
+            continue;
+        Json tri = Json::array();
+        for (int k = 0; k < 3; ++k) {
+            const int v = s.F(t, k);
+            auto [it, added] = renumbered.emplace(v, static_cast<int>(patchVertices_.size()));
+            if (added) patchVertices_.push_back(v);
+            tri.push_back(it->second);
+        }
+        patchTriangles_.push_back(std::move(tri));
+    }
+    const auto n = static_cast<Eigen::Index>(patchVertices_.size());
+    before_.resize(n, 3);
+    normals_.resize(n, 3);
+    closedOf_.resize(patchVertices_.size());
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const int v = patchVertices_[static_cast<std::size_t>(i)];
+        // The scan's own vertices against the scan as loaded, new ones against the remeshed surface.
+        before_.row(i) = v < p.input.vertexCount() ? p.input.V.row(v) : s.V.row(v);
+        normals_.row(i) = N.row(v);
+        closedOf_[static_cast<std::size_t>(i)] = local[static_cast<std::size_t>(v)];
+    }
+}
+
+bool PreviewSession::fits(const PreparedRegion* prepared, const Parameters& params) const {
+    Parameters a = params_, b = params;
+    const bool sameSign = (a.volumeCm3 < 0) == (b.volumeCm3 < 0);
+    a.volumeCm3 = b.volumeCm3 = 0;
+    return prepared == prepared_.get() && sameSign && toJson(a) == toJson(b);
+}
+
+PreviewFrame PreviewSession::solve(double volumeCm3, const Vertices* warm, const std::atomic<bool>* cancel,
+                                   const PreviewLimits& limits) const {
+    PreviewFrame f;
+    f.volumeCm3 = volumeCm3;
+    const PreparedRegion& p = *prepared_;
+    InjectionSetup setup = setup_;  // the problem at this frame's volume (as makeInjection sets it)
+    setup.requestedM3 = units::cm3ToM3(volumeCm3);
+    setup.solverDeltaM3 = units::cm3ToM3(volumeCm3 - p.refinementVolumeCm3);
+    setup.problem.targetVolume = setup.v0M3 + setup.solverDeltaM3;
+    physics::SolveOptions options;
+    options.tolerance = std::max(limits.tolerance, params_.tolerance);
+    options.maxIterations = std::min(limits.maxIterations, params_.maxIterations);
+    options.timeBudgetSeconds = std::min(limits.timeBudgetS, params_.timeBudgetS);
+    options.damping = params_.damping;
+    options.cancel = cancel;
+    options.initialPositions = warm;
+    const physics::SolveResult solve = physics::solveInjection(setup.problem, params_.solver, options);
+    f.iterations = solve.iterations;
+    f.solveSeconds = solve.seconds;
+    if (solve.status == physics::SolveStatus::Cancelled || (cancel && cancel->load())) {
+        f.message = "cancelled";
+        return f;
+    }
+    if (!acceptable(setup, solve)) {
+        f.message = solve.message.empty() ? std::string("the preview did not reach the volume (") +
+                                                physics::statusName(solve.status) + ")"
+                                          : solve.message;
+        return f;
+    }
+    f.ok = true;
+    f.closedX = solve.x;
+    Json vertices = Json::array(), values = Json::array();
+    for (std::size_t i = 0; i < patchVertices_.size(); ++i) {
+        const int l = closedOf_[i];
+        const auto row = static_cast<Eigen::Index>(i);
+        const Vec3 x = l >= 0 ? Vec3(solve.x.row(l).transpose() / units::kMetresPerDm)
+                              : Vec3(p.region.surface.V.row(patchVertices_[i]).transpose());
+        const Vec3 move = x - Vec3(before_.row(row).transpose());
+        const double mm = units::dmToMm(move.norm());
+        f.maxDisplacementMm = std::max(f.maxDisplacementMm, mm);
+        vertices.push_back({x.x(), x.y(), x.z()});
+        values.push_back(move.dot(Vec3(normals_.row(row).transpose())) < 0 ? -mm : mm);
+    }
+    f.event = Json{{"type", "view.preview"},
+                   {"model_id", p.modelId},
+                   {"volume_cm3", volumeCm3},
+                   {"mesh", {{"vertices", std::move(vertices)}, {"triangles", patchTriangles_}}},
+                   {"values", std::move(values)},
+                   {"name", "displacement_mm"},
+                   {"negative", "inward"},
+                   {"positive", "outward"},
+                   {"iterations", f.iterations},
+                   {"solve_ms", 1000.0 * f.solveSeconds},
+                   {"max_displacement_mm", f.maxDisplacementMm}};
+    return f;
+}
+
+Json previewClearEvent(const std::string& modelId) {
+    return Json{{"type", "view.preview"}, {"model_id", modelId}, {"clear", true}};
+}
+
+}  // namespace planner::fat_grafting
