@@ -89,6 +89,24 @@ TriMesh meshFrom(const Json& value) {
 Json positionJson(const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
 
 // "displacement_mm" -> "displacement (mm)": a short last word after '_' is read as the unit.
+// Signed values: blue (negative) - white (0) - red (positive) over [low, high], white at 0
+// whatever the range (each side scaled to its own end).
+void fillDiverging(vtkLookupTable* lut, double low, double high) {
+    lut->SetNumberOfTableValues(256);
+    for (int i = 0; i < 256; ++i) {
+        const double v = low + (high - low) * i / 255.0;
+        const double t = v < 0 ? (low < 0 ? -v / low : 0.0) : (high > 0 ? v / high : 0.0);
+        const double w = 1.0 - std::clamp(std::abs(t), 0.0, 1.0);
+        if (v < 0) lut->SetTableValue(i, 0.13 + 0.87 * w, 0.35 + 0.65 * w, 0.85 + 0.15 * w, 1.0);
+        else lut->SetTableValue(i, 0.85 + 0.15 * w, 0.16 + 0.84 * w, 0.12 + 0.88 * w, 1.0);
+    }
+    lut->SetBelowRangeColor(0.13, 0.35, 0.85, 1.0);
+    lut->SetAboveRangeColor(0.85, 0.16, 0.12, 1.0);
+    lut->UseBelowRangeColorOn();
+    lut->UseAboveRangeColorOn();
+    lut->SetTableRange(low, high);
+}
+
 std::string scalarTitle(const std::string& name) {
     std::string title = name;
     const size_t cut = title.rfind('_');
@@ -207,20 +225,7 @@ void ModelView::rebuildModel(const std::string& id) {
                 const double m = std::max({std::abs(low), std::abs(high), 1e-12});
                 low = s.hasRange ? s.low : -m;
                 high = s.hasRange ? std::max(s.high, low + 1e-12) : m;
-                lut->SetNumberOfTableValues(256);
-                for (int i = 0; i < 256; ++i) {
-                    // White at 0 whatever the range: each side scaled to its own end.
-                    const double v = low + (high - low) * i / 255.0;
-                    const double t = v < 0 ? (low < 0 ? -v / low : 0.0) : (high > 0 ? v / high : 0.0);
-                    const double w = 1.0 - std::clamp(std::abs(t), 0.0, 1.0);
-                    if (v < 0) lut->SetTableValue(i, 0.13 + 0.87 * w, 0.35 + 0.65 * w, 0.85 + 0.15 * w, 1.0);
-                    else lut->SetTableValue(i, 0.85 + 0.15 * w, 0.16 + 0.84 * w, 0.12 + 0.88 * w, 1.0);
-                }
-                lut->SetBelowRangeColor(0.13, 0.35, 0.85, 1.0);
-                lut->SetAboveRangeColor(0.85, 0.16, 0.12, 1.0);
-                lut->UseBelowRangeColorOn();
-                lut->UseAboveRangeColorOn();
-                lut->SetTableRange(low, high);
+                fillDiverging(lut, low, high);
                 if (!s.negative.empty() || !s.positive.empty())
                     title = "- " + (s.negative.empty() ? std::string("negative") : s.negative) + "   " + title + "   + " +
                             (s.positive.empty() ? std::string("positive") : s.positive);
@@ -374,6 +379,16 @@ void ModelView::rebuildScene() {
     }
     if (!scalarModel.empty())
         if (vtkRenderer* r = rendererOf(scalarModel)) r->AddActor2D(scalarBar_);
+    if (preview_) {
+        vtkRenderer* r = rendererOf(previewModel_);
+        if (!r) r = renderers_.front();
+        r->AddActor(preview_);
+        if (scalarModel.empty()) {
+            scalarBar_->SetLookupTable(previewLut_);
+            scalarBar_->SetTitle(previewTitle_.c_str());
+            r->AddActor2D(scalarBar_);
+        }
+    }
     if (compare_) {
         for (size_t i = 0; i < shownIds_.size() && i < renderers_.size(); ++i) {
             const host::StoredModel* m = store_.find(shownIds_[i]);
@@ -541,6 +556,67 @@ bool ModelView::saveSnapshot(const QString& path) {
     return !image.isNull() && image.save(path, "PNG");
 }
 
+void ModelView::showPreview(const Json& event) {
+    if (event.value("clear", false)) {
+        clearPreview();
+        render();
+        return;
+    }
+    const TriMesh mesh = meshFrom(event.value("mesh", Json()));
+    const Json values = event.value("values", Json());
+    if (mesh.F.rows() == 0 || !values.is_array() || values.size() != static_cast<size_t>(mesh.V.rows())) return;
+    std::vector<double> v;
+    v.reserve(values.size());
+    for (const Json& x : values) v.push_back(x.is_number() ? x.get<double>() : 0.0);
+    const std::string model = event.value("model_id", Json()).is_string() ? event["model_id"].get<std::string>() : "";
+    // The colour range only grows while the slider moves: a colour keeps its meaning from frame to frame.
+    double m = previewModel_ == model ? previewRange_ : 0.0;
+    for (double x : v) m = std::max(m, std::abs(x));
+    previewRange_ = std::max(m, 1e-9);
+    const bool added = !preview_ || previewModel_ != model;
+    previewModel_ = model;
+    auto poly = vtk::toPolyData(mesh);
+    vtk::setPointScalars(poly, "displacement_mm", v);
+    if (!previewLut_) previewLut_ = vtkSmartPointer<vtkLookupTable>::New();
+    fillDiverging(previewLut_, -previewRange_, previewRange_);
+    previewTitle_ = "- " + event.value("negative", std::string("inward")) + "   preview (mm)   + " +
+                    event.value("positive", std::string("outward"));
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(poly);
+    mapper->SetLookupTable(previewLut_);
+    mapper->SetScalarRange(-previewRange_, previewRange_);
+    mapper->SetScalarModeToUsePointData();
+    mapper->ScalarVisibilityOn();
+    // In front of the skin and the region's fill it lies on where nothing moved (its rim).
+    mapper->SetResolveCoincidentTopologyToPolygonOffset();
+    mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(-2.0, -4.0);
+    if (!preview_) preview_ = vtkSmartPointer<vtkActor>::New();
+    preview_->SetMapper(mapper);
+    preview_->PickableOff();
+    preview_->GetProperty()->SetSpecular(0.15);
+    preview_->GetProperty()->SetSpecularPower(20);
+    if (added) rebuildScene();
+    else {
+        scalarBar_->SetLookupTable(previewLut_);
+        scalarBar_->SetTitle(previewTitle_.c_str());
+    }
+    render();
+}
+
+long ModelView::previewVertexCount() const {
+    if (!preview_ || !preview_->GetMapper() || !preview_->GetMapper()->GetInput()) return 0;
+    return static_cast<long>(preview_->GetMapper()->GetInput()->GetNumberOfPoints());
+}
+
+void ModelView::clearPreview() {
+    if (!preview_) return;
+    for (auto& r : renderers_) r->RemoveActor(preview_);
+    preview_ = nullptr;
+    previewModel_.clear();
+    previewRange_ = 0.0;
+    rebuildScene();
+}
+
 std::vector<std::pair<std::string, QImage>> ModelView::viewportImages() {
     render();
     const QImage whole = widget_->grabFramebuffer();
@@ -597,6 +673,12 @@ void ModelView::render() {
 }
 
 void ModelView::resetViewState(bool keepPickMode) {
+    if (preview_) {
+        for (auto& r : renderers_) r->RemoveActor(preview_);
+        preview_ = nullptr;
+        previewModel_.clear();
+        previewRange_ = 0.0;
+    }
     overlays_.clear();
     scalars_.clear();
     shownIds_.clear();
@@ -669,7 +751,12 @@ void ModelView::handleViewEvent(const Json& event) {
         render();
         return;
     }
+    if (type == "view.preview") {
+        showPreview(event);
+        return;
+    }
     if (type == "view.show") {
+        clearPreview();  // a result replaces the preview
         shownIds_.clear();
         const Json ids = event.value("model_ids", Json());
         if (ids.is_array())

@@ -20,6 +20,7 @@ class vtkActor;
 class vtkActor2D;
 class vtkCamera;
 class vtkGenericOpenGLRenderWindow;
+class vtkLookupTable;
 class vtkPolyData;
 class vtkProp;
 class vtkSphereSource;
@@ -70,6 +71,8 @@ public:
     // (the one picked on, else the last shown: the result), never two drawn over each other.
     void singleView();
     bool pickModeActive() const { return !pickCommand_.empty(); }
+    // The module's live preview (view.preview) drawn now: its patch's vertex count, 0 for none.
+    long previewVertexCount() const;
 
 signals:
     // The view wants the module to run `command` with `args` (a pick, a drag end).
@@ -104,6 +107,8 @@ private:
     };
 
     void rebuildModel(const std::string& id);
+    void showPreview(const Json& event);  // view.preview: the moved patch over its model, or "clear"
+    void clearPreview();
     void updateScaleBar();  // before every render: its length in mm at the camera's focal point
     void updateMarkerSize();  // before every render: the spheres a few pixels across
     void rebuildOverlay(const std::string& id);
@@ -130,6 +135,10 @@ private:
     std::map<std::string, ModelActors> actors_;
     std::map<std::string, Overlay> overlays_;
     std::map<std::string, Scalars> scalars_;
+    vtkSmartPointer<vtkActor> preview_;  // the live preview's patch (not a stored model)
+    vtkSmartPointer<vtkLookupTable> previewLut_;
+    std::string previewModel_, previewTitle_;
+    double previewRange_ = 0.0;  // mm: the largest |displacement| of this preview so far
     std::vector<std::string> shownIds_;  // view.show: only these (empty: every visible model)
     bool compare_ = false;
     bool cameraInitialised_ = false;

@@ -108,6 +108,47 @@
         fmt(r.target_edge_mm, 1) + ' mm), closed volume ' + fmt(r.volume_fan_cm3) + ' cm³ (fan)'
       : '';
     $('run').disabled = s.state !== 'READY';
+    var slider = $('volume-slider');
+    slider.disabled = s.state !== 'READY' || !r;
+    if (!sliding) {
+      slider.value = p.volume_cm3;
+      $('volume-slider-value').textContent = fmt(p.volume_cm3, 2) + ' cm³';
+    }
+  }
+
+  // The live preview: while the slider moves the module solves quick frames (it keeps only the
+  // newest request); on release the exact simulation runs with the form's parameters.
+  var sliding = false;
+
+  function renderPreview(e) {
+    var box = $('preview-status');
+    if (e.preview) {
+      var p = e.preview;
+      box.textContent = 'Preview ' + fmt(p.volume_cm3, 2) + ' cm³: largest displacement ' + fmt(p.max_displacement_mm, 1) +
+        ' mm (' + p.iterations + ' Newton step' + (p.iterations === 1 ? '' : 's') + ', ' + fmt(p.solve_ms, 0) + ' ms)';
+    } else if (e.message) {
+      box.textContent = 'No preview at ' + fmt(e.volume_cm3, 2) + ' cm³: ' + humanise(e.message);
+    }
+  }
+
+  function wireSlider() {
+    var slider = $('volume-slider');
+    slider.addEventListener('input', function () {
+      sliding = true;
+      var v = parseFloat(slider.value);
+      $('volume-cm3').value = v;
+      $('volume-slider-value').textContent = fmt(v, 2) + ' cm³';
+      window.planner.call('preview.volume', { volume_cm3: v }).catch(function (e) {
+        $('preview-status').textContent = humanise(e && e.message ? e.message : String(e));
+      });
+    });
+    slider.addEventListener('change', function () {
+      sliding = false;
+      $('volume-cm3').value = parseFloat(slider.value);
+      var p;
+      try { p = parametersFromForm(); } catch (e) { showError(e.message); return; }
+      call('params.set', p).then(function () { return call('simulate.start'); }).then(refresh, shown);
+    });
   }
 
   function renderReport(s) {
@@ -276,6 +317,7 @@
     if (!e || !e.type) return;
     if (e.type === 'state') refresh();
     else if (e.type === 'progress') renderProgress(e);
+    else if (e.type === 'preview') renderPreview(e);
     else if (e.type === 'error') showError(e.message);
     else if (e.type === 'completed' || e.type === 'region.ready' || e.type === 'cancelled') refresh();
     // A model opened (or removed, renamed) in the host after the panel drew its list.
@@ -285,6 +327,7 @@
   document.addEventListener('DOMContentLoaded', function () {
     wire();
     wireReport();
+    wireSlider();
     window.planner.ready.then(function () {
       window.planner.onEvent(onEvent);
       return refresh();
