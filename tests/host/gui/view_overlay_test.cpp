@@ -215,3 +215,50 @@ TEST_F(View, ARegionSentAsItsOwnMeshIsDrawnAndFramed) {
     EXPECT_LT(view.visibleHeightDm(), 0.6 * wholeHeight);
     EXPECT_LT((view.focalPoint() - scene.centre).norm(), 0.1);
 }
+
+// The live preview (view.preview): the moved patch is drawn over the skin in the diverging map
+// (an outward bump red where the skin was skin-coloured), is replaced frame by frame, and goes
+// when a result is shown or the module clears it.
+TEST_F(View, ThePreviewPatchIsDrawnOverTheSkinAndGoesWithTheResult) {
+    view.handleViewEvent(scene.overlay());
+    view.render();
+    const QPoint at = view.widgetPositionOf(scene.centre);
+    auto pixel = [&] {
+        const auto images = view.viewportImages();
+        return images.empty() ? QColor() : images.front().second.pixelColor(at);
+    };
+    const QColor skin = pixel();
+    // The region's triangles pushed 3 mm outward along the direction to the camera, 4 mm at most.
+    const TriMesh m = scene.store.find(scene.id)->mesh;  // a copy: adding the result moves the store's models
+    const Vec3 out = (view.cameraPosition() - view.focalPoint()).normalized();
+    auto frame = [&](double mm) {
+        Json vertices = Json::array(), tris = Json::array(), values = Json::array();
+        for (int t : scene.triangles) {
+            Json tri = Json::array();
+            for (int k = 0; k < 3; ++k) {
+                tri.push_back(vertices.size());
+                vertices.push_back(jsonPoint(m.V.row(m.F(t, k)).transpose() + out * mm / 100.0));
+                values.push_back(mm);
+            }
+            tris.push_back(tri);
+        }
+        return Json{{"type", "view.preview"}, {"model_id", scene.id}, {"volume_cm3", 4.0},
+                    {"mesh", {{"vertices", vertices}, {"triangles", tris}}}, {"values", values},
+                    {"negative", "inward"}, {"positive", "outward"}};
+    };
+    view.handleViewEvent(frame(3.0));
+    EXPECT_EQ(static_cast<long>(3 * scene.triangles.size()), view.previewVertexCount());
+    const QColor bump = pixel();
+    EXPECT_GT(bump.red() - bump.blue(), skin.red() - skin.blue() + 40)
+        << "the outward preview is not red over the cheek: skin " << skin.name().toStdString() << ", preview "
+        << bump.name().toStdString();
+    view.handleViewEvent(frame(4.0));  // the next frame replaces it
+    EXPECT_EQ(static_cast<long>(3 * scene.triangles.size()), view.previewVertexCount());
+
+    const std::string result = scene.addResult();
+    view.handleViewEvent({{"type", "view.show"}, {"model_ids", {scene.id, result}}, {"compare", true}});
+    EXPECT_EQ(0, view.previewVertexCount()) << "the preview stays over the result";
+    view.handleViewEvent(frame(2.0));
+    view.handleViewEvent({{"type", "view.preview"}, {"model_id", scene.id}, {"clear", true}});
+    EXPECT_EQ(0, view.previewVertexCount());
+}
