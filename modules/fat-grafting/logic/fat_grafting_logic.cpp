@@ -772,6 +772,7 @@ void FatGraftingLogic::onJobFinished() {  // main thread
         // flash off before the result is drawn.
         host_.postEvent(previewClearEvent(prepared_ ? prepared_->modelId : modelId_));
         previewShown_ = false;
+        previewStats_ = nullptr;
     }
     Outcome o;
     CancelRequest request;

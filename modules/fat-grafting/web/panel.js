@@ -214,6 +214,9 @@
     renderParameters(s);
     renderReport(s);
     renderBusy(s);
+    // The last preview frame (the state keeps it: a panel loaded after it still says it).
+    if (s.preview) renderPreview({ preview: s.preview });
+    else if (!sliding) $('preview-status').textContent = '';
     // The module keeps its last error until the next job: shown once, not again on every redraw
     // after the surgeon moved to another step.
     if (!s.error) dismissedError = null;

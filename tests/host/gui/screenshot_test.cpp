@@ -275,3 +275,34 @@ TEST_F(Screenshot, ReopenedSessionHasItsResult) {
     EXPECT_GT(count(image, 0.92, 1.0, 0.0, 0.15, stepBlue), 1000) << "the panel is not on step 4 in " << shot;
     EXPECT_GT(count(image, panelLeft, 1.0, 0.1, 0.6, ink), 1500) << "no report in the panel in " << shot;
 }
+
+// Issue 14, live preview: in step 3 a preview frame (what the volume slider asks while it moves)
+// reaches the real window's view as the moved patch in the diverging map over the cheek, with
+// its legend, and no result model is made.
+TEST_F(Screenshot, ThePreviewFrameIsDrawnOverTheCheek) {
+    if (!fatGraftingBuilt()) GTEST_SKIP() << "the fat-grafting module is not built";
+    const auto script = (outDir() / "preview.json").string();
+    std::ofstream(script) << R"({"module": "fat-grafting", "steps": [{"call": "select_model", "args": {"model_id": "m1"}},
+        {"call": "markers.load", "args": {"path": ")" << PLANNER_SOURCE_DIR << R"(/resources/models/phantom-left-cheek.mrk.json"}},
+        {"call": "params.set", "args": {"target_edge_mm": 3}}, {"call": "region.confirm", "args": {}},
+        {"wait_for": "region.ready", "timeout_s": 120, "fail_on": ["error"]},
+        {"call": "preview.volume", "args": {"volume_cm3": 10}},
+        {"wait_for": "preview", "timeout_s": 60, "fail_on": ["error"]},
+        {"call": "state", "print": true}]})";
+    const auto shot = (outDir() / "preview.png").string();
+    ASSERT_EQ(0, runPlanner("--model " + planner::test::phantomHead() + " --units mm --script " + script + " --screenshot " + shot))
+        << "see " << (outDir() / "planner.log").string();
+    const QImage image(QString::fromStdString(shot));
+    ASSERT_FALSE(image.isNull());
+    auto mapRed = [](QColor c) { return c.red() > 190 && c.green() < 110 && c.blue() < 90; };
+    auto mapBlue = [](QColor c) { return c.blue() > 170 && c.red() < 80 && c.blue() > c.green() + 70; };
+    // One view (0.21–0.695 of the width): the bump red over the cheek, the legend below it.
+    const int red = count(image, 0.21, 0.695, 0.1, 0.75, mapRed);
+    std::cout << "pixels in " << shot << ": preview red " << red << std::endl;
+    EXPECT_GT(red, 2000) << "no preview bump over the cheek in " << shot;
+    EXPECT_GT(count(image, 0.21, 0.695, 0.75, 0.95, mapBlue), 100) << "no legend for the preview in " << shot;
+    std::ifstream log((outDir() / "planner.log").string());
+    const std::string text((std::istreambuf_iterator<char>(log)), {});
+    EXPECT_NE(std::string::npos, text.find("\"preview\":{")) << "the state has no preview";
+    EXPECT_NE(std::string::npos, text.find("\"result_model_id\":null")) << "a preview made a result model";
+}
