@@ -10,6 +10,7 @@ packages=(cmake ninja-build g++ ccache pkg-config
   libvtk9-dev libvtk9-qt-dev
   libbenchmark-dev libgtest-dev
   xvfb xauth libgl1-mesa-dri xdotool imagemagick
+  poppler-utils  # pdftotext: the window test reads the report PDF back
   chromium
   clang  # scripts/fuzz.sh: libFuzzer harnesses (tests/fuzz)
   dpkg-dev  # scripts/package.sh, tests/install: dpkg-shlibdeps computes the package's Depends

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <QImage>
 #include <QPoint>
 #include <QWidget>
 #include <vtkSmartPointer.h>
@@ -19,6 +20,7 @@ class vtkActor;
 class vtkActor2D;
 class vtkCamera;
 class vtkGenericOpenGLRenderWindow;
+class vtkLookupTable;
 class vtkPolyData;
 class vtkProp;
 class vtkSphereSource;
@@ -46,6 +48,9 @@ public:
     void render();
     // What the view shows now, as a PNG file; false if it cannot be written.
     bool saveSnapshot(const QString& path);
+    // What each viewport shows now (a comparison: before, after, ...), with the name of the model
+    // it shows ("" for the single view of every model). For the report.
+    std::vector<std::pair<std::string, QImage>> viewportImages();
     // The marker spheres' radius now (dm): a fixed fraction of the visible height.
     double markerRadiusDm() const;
     double visibleHeightDm() const;  // at the camera's focal point
@@ -66,6 +71,8 @@ public:
     // (the one picked on, else the last shown: the result), never two drawn over each other.
     void singleView();
     bool pickModeActive() const { return !pickCommand_.empty(); }
+    // The module's live preview (view.preview) drawn now: its patch's vertex count, 0 for none.
+    long previewVertexCount() const;
 
 signals:
     // The view wants the module to run `command` with `args` (a pick, a drag end).
@@ -100,6 +107,8 @@ private:
     };
 
     void rebuildModel(const std::string& id);
+    void showPreview(const Json& event);  // view.preview: the moved patch over its model, or "clear"
+    void clearPreview();
     void updateScaleBar();  // before every render: its length in mm at the camera's focal point
     void updateMarkerSize();  // before every render: the spheres a few pixels across
     void rebuildOverlay(const std::string& id);
@@ -126,6 +135,10 @@ private:
     std::map<std::string, ModelActors> actors_;
     std::map<std::string, Overlay> overlays_;
     std::map<std::string, Scalars> scalars_;
+    vtkSmartPointer<vtkActor> preview_;  // the live preview's patch (not a stored model)
+    vtkSmartPointer<vtkLookupTable> previewLut_;
+    std::string previewModel_, previewTitle_;
+    double previewRange_ = 0.0;  // mm: the largest |displacement| of this preview so far
     std::vector<std::string> shownIds_;  // view.show: only these (empty: every visible model)
     bool compare_ = false;
     bool cameraInitialised_ = false;

@@ -121,7 +121,11 @@ void saveSession(const std::string& path, const Session& session) {
                         {"active_module", session.activeModule},
                         {"module_state", session.moduleState},
                         {"view", session.view},
-                        {"mailbox", session.mailbox}};  // compare (issue 13)
+                        {"mailbox", session.mailbox},  // compare (issue 13)
+                        {"patient", {{"name", session.patient.name},
+                                     {"id", session.patient.id},
+                                     {"date_of_birth", session.patient.dateOfBirth},
+                                     {"session_date", session.patient.sessionDate}}}};
     const std::string manifestText = manifest.dump();
 
     std::string bytes;
@@ -202,6 +206,12 @@ Session parseSession(const std::string& bytes, const std::string& path) {
         session.view = manifest.value("view", Json::object());
         session.mailbox = manifest.value("mailbox", Json::object());  // compare (issue 13)
         if (!session.mailbox.is_object()) session.mailbox = Json::object();  // a suggestion is not worth refusing the work
+        if (const Json patient = manifest.value("patient", Json::object()); patient.is_object()) {
+            session.patient.name = patient.value("name", std::string());
+            session.patient.id = patient.value("id", std::string());
+            session.patient.dateOfBirth = patient.value("date_of_birth", std::string());
+            session.patient.sessionDate = patient.value("session_date", std::string());
+        }
         for (const Json& jm : manifest.at("models")) {
             SessionModel m;
             m.id = jm.at("id").get<std::string>();
