@@ -7,9 +7,9 @@
 #include <fstream>
 #include <string>
 
-#include "planner/mesh.h"
-#include "planner/io/mesh_io.h"
 #include "file_bytes.h"
+#include "planner/io/mesh_io.h"
+#include "planner/mesh.h"
 #include "temp_folder.h"
 
 namespace planner::test {

@@ -18,6 +18,9 @@ PLANNER_API const char* unitName(LengthUnit unit);
 // Factor that converts a length in `from` into `to`.
 inline double lengthFactor(LengthUnit from, LengthUnit to) { return metresPer(from) / metresPer(to); }
 
+// Models are stored in decimetres; surgeons read millimetres.
+constexpr double kMmPerDm = 100.0;
+constexpr double kDmPerMm = 0.01;
 constexpr double kCubicMetresPerCm3 = 1e-6;
 constexpr double kSquareMetresPerCm2 = 1e-4;
 

@@ -14,11 +14,11 @@
 #include "planner/geometry/signed_distance_to_surface.h"
 #include "planner/geometry/snap_to_surface.h"
 #include "planner/geometry/volume_between_surfaces.h"
+#include "planner/units.h"
 
 namespace planner::compare {
 namespace {
 
-constexpr double kMmPerDm = 100.0;
 constexpr double kMm3PerCm3 = 1000.0;
 constexpr double kMm2PerCm2 = 100.0;
 constexpr int kHistogramBins = 40;

@@ -4,17 +4,17 @@
 #include <functional>
 
 #include "logic/cli_flags.h"
-#include "planner/io/provenance.h"
 #include "logic/cli_plan.h"
 #include "logic/export_files.h"
 #include "logic/session_result.h"
 #include "planner/geometry/markups.h"
+#include "planner/io/provenance.h"
 #include "planner/sdk/error_boundary.h"
+#include "planner/units.h"
 
 namespace planner::compare {
 namespace {
 
-constexpr double kDmPerMm = 0.01;
 constexpr int kExitNotConverged = 3;
 constexpr int kExitInternal = 4;
 

@@ -6,22 +6,18 @@
 #include <cmath>
 
 #include "bump_scene.h"
+#include "dm_scene.h"
 #include "logic/compare_job.h"
+#include "numbers.h"
 #include "planner/geometry/mirror_plane.h"
 #include "planner/geometry/subdivide_midpoint.h"
-#include "numbers.h"
 
 namespace planner::compare {
 namespace {
 
 using planner::test::kDmPerMm;
 
-TriMesh toDm(const TriMesh& mm) { return TriMesh{mm.V * kDmPerMm, mm.F}; }
-std::vector<Vec3> toDm(const std::vector<Vec3>& mm) {
-    std::vector<Vec3> out;
-    for (const Vec3& p : mm) out.push_back(p * kDmPerMm);
-    return out;
-}
+using test::toDm;
 
 class CompareJob : public ::testing::Test {
 protected:

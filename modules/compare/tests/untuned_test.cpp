@@ -12,7 +12,9 @@
 #include <iostream>
 
 #include "bump_scene.h"
+#include "dm_scene.h"
 #include "logic/compare_job.h"
+#include "numbers.h"
 #include "planner/geometry/edges.h"
 #include "planner/geometry/mirror_plane.h"
 #include "planner/geometry/subdivide_midpoint.h"
@@ -20,14 +22,9 @@
 namespace planner::compare {
 namespace {
 
-constexpr double kDmPerMm = 0.01;
+using planner::test::kDmPerMm;
 
-TriMesh toDm(const TriMesh& mm) { return TriMesh{mm.V * kDmPerMm, mm.F}; }
-std::vector<Vec3> toDm(const std::vector<Vec3>& mm) {
-    std::vector<Vec3> out;
-    for (const Vec3& p : mm) out.push_back(p * kDmPerMm);
-    return out;
-}
+using test::toDm;
 
 struct Case {
     const char* name;

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "planner/files/export_folder.h"
 #include "logic/export_writer.h"
+#include "planner/files/export_folder.h"
 #include "test_scenes.h"
 
 using namespace planner;

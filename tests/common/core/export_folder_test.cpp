@@ -12,10 +12,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_bytes.h"
 #include "planner/files/export_folder.h"
 #include "planner/files/write_file_atomically.h"
 #include "planner/json.h"
-#include "file_bytes.h"
 
 using namespace planner;
 namespace fs = std::filesystem;

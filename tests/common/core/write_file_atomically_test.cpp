@@ -9,9 +9,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "file_bytes.h"
 #include "planner/files/write_file_atomically.h"
 #include "temp_folder.h"
-#include "file_bytes.h"
 
 using namespace planner;
 namespace fs = std::filesystem;

@@ -3,13 +3,13 @@
 
 #include <cmath>
 
+#include "numbers.h"
 #include "planner/geometry/boundary_loops.h"
 #include "planner/geometry/grow_region.h"
 #include "planner/geometry/primitives.h"
 #include "planner/geometry/region.h"
 #include "planner/geometry/snap_to_surface.h"
 #include "region_checks.h"
-#include "numbers.h"
 
 namespace planner::geometry {
 namespace {

@@ -2,13 +2,13 @@
 
 #include <cmath>
 
+#include "numbers.h"
 #include "planner/geometry/area.h"
 #include "planner/geometry/hausdorff.h"
 #include "planner/geometry/primitives.h"
 #include "planner/geometry/subdivide_midpoint.h"
 #include "planner/geometry/volume.h"
 #include "planner/geometry/volume_between.h"
-#include "numbers.h"
 
 namespace planner::geometry {
 namespace {

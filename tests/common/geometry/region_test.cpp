@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "numbers.h"
 #include "planner/geometry/closing.h"
 #include "planner/geometry/primitives.h"
 #include "planner/geometry/refine_region.h"
@@ -9,7 +10,6 @@
 #include "planner/geometry/snap_to_surface.h"
 #include "planner/geometry/subdivide_midpoint.h"
 #include "region_checks.h"
-#include "numbers.h"
 
 namespace planner::geometry {
 namespace {

@@ -10,6 +10,7 @@
 #include <random>
 #include <set>
 
+#include "numbers.h"
 #include "planner/geometry/area.h"
 #include "planner/geometry/boundary_loops.h"
 #include "planner/geometry/bvh.h"
@@ -25,7 +26,6 @@
 #include "read_ply_for_tests.h"
 #include "region_checks.h"
 #include "test_paths.h"
-#include "numbers.h"
 
 namespace planner::geometry {
 namespace {

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
+#include "numbers.h"
 #include "planner/geometry/outline_curve.h"
 #include "planner/geometry/primitives.h"
 #include "planner/geometry/region.h"
 #include "planner/geometry/snap_to_surface.h"
 #include "region_checks.h"
-#include "numbers.h"
 
 namespace planner::geometry {
 namespace {

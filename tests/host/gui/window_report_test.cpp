@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/json.h"
+#include "required.h"
 #include "session_file.h"
 #include "test_paths.h"
 #include "window_steps.h"
@@ -67,13 +68,11 @@ std::string fixed3(double v) {
 }  // namespace
 
 TEST(WindowReport, APdfAndCsvReportWithThePatientAndTheNumbers) {
-    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no X display (run under xvfb-run)";
-    if (!test::haveXdotool()) GTEST_SKIP() << "xdotool is not installed (scripts/install-deps.sh)";
-    if (!std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so")) GTEST_SKIP() << "no fat-grafting module";
+    PLANNER_TEST_NEEDS(std::getenv("DISPLAY"), "no X display (run under xvfb-run)");
+    PLANNER_TEST_NEEDS(test::haveXdotool(), "xdotool is not installed (scripts/install-deps.sh)");
+    PLANNER_TEST_NEEDS(std::filesystem::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so"), "no fat-grafting module");
     const bool havePdftotext = std::system("command -v pdftotext > /dev/null 2>&1") == 0;
-#ifdef PLANNER_REQUIRE_ALL_TESTS
-    ASSERT_TRUE(havePdftotext) << "pdftotext (poppler-utils) is missing: scripts/install-deps.sh installs it";
-#endif
+    PLANNER_TEST_NEEDS(havePdftotext, "pdftotext (poppler-utils) is missing: scripts/install-deps.sh installs it");
     const std::string planner = std::getenv("PLANNER_TEST_PLANNER") ? std::getenv("PLANNER_TEST_PLANNER") : PLANNER_BIN_DIR "/planner";
     const auto dir = test::windowTestDir();
     const auto script = (dir / "report-run.json").string();
@@ -147,7 +146,6 @@ TEST(WindowReport, APdfAndCsvReportWithThePatientAndTheNumbers) {
     EXPECT_FALSE(rows.at("software/Planner").first.empty());
 
     // The PDF parses and says who and how much.
-    if (!havePdftotext) GTEST_SKIP() << "pdftotext is not installed (poppler-utils): the PDF's text is not checked";
     const auto text = (dir / "cheek-report.txt").string();
     ASSERT_EQ(0, std::system(("pdftotext -layout '" + pdf + "' '" + text + "'").c_str())) << "pdftotext cannot read " << pdf;
     const std::string words = readAll(text);
