@@ -494,38 +494,11 @@ std::vector<OutlinePoint> smoothPoints(const TriMesh& surface, const std::vector
     }
 }
 
-}  // namespace
-
-Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
-    RegionOptions options;
-    options.shape = OutlineShape::Polygon;
-    return buildRegion(surface, markers, options);
-}
-
-Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers, const RegionOptions& options) {
-    validateMarkers(surface, markers);
-    const size_t count = markers.size();
-    const bool smooth = options.shape == OutlineShape::Smooth;
-    const double h = outlineEdgeLength(surface, markers);
-    const double spacing = options.spacing > 0 ? options.spacing : h;
-    std::vector<OutlinePoint> points;
-    if (smooth) {
-        points = smoothPoints(surface, markers, spacing, h);
-    } else {
-        for (size_t i = 0; i < count; ++i) points.push_back({markers[i], static_cast<int>(i)});
-    }
-    EditableMesh mesh(surface);
-    CutLoop cut0 = cutLoop(mesh, surface, points, count, smooth, spacing, h);
-    std::vector<int>& loop = cut0.loop;
-    const int edgePathSegments = cut0.edgePathSegments;
-    std::vector<Vec3>& curve = cut0.curve;
-    // Between samples a spacing apart the cut is a plane section across a triangle or two, or the
-    // edge path round them where the section cannot be walked (up to about an edge off): farther
-    // from the curve than that, it has run off round a fold.
-    if (smooth) checkCutFollowsCurve(mesh, cut0, 2.0 * spacing + h, options.mmPerUnit, count);
-
-    // The two sides of the outline: triangles holding an outline edge forwards (left) or
-    // backwards (right), grown over every edge that is not on the outline.
+// The two sides of the outline loop (closed, vertices of mesh): the triangles holding an outline
+// edge forwards (left) or backwards (right) seed a flood fill over every edge not on the
+// outline. Throws when the left fill reaches a right seed: the outline then runs around a handle
+// and has no inside.
+std::pair<Side, Side> outlineSides(const EditableMesh& mesh, const std::vector<int>& loop) {
     std::set<std::pair<int, int>> cut;
     std::vector<int> leftSeeds, rightSeeds;
     for (size_t k = 0; k < loop.size(); ++k) {
@@ -538,7 +511,7 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
             (forwards ? leftSeeds : rightSeeds).push_back(t);
         }
     }
-    std::vector<int> label(mesh.F.size(), 0);
+    std::vector<int> label(mesh.F.size(), 0);  // #F: 1 left, 2 right
     const Side left = floodFill(mesh, leftSeeds, cut, label, 1);
     for (int t : rightSeeds)
         if (label[static_cast<size_t>(t)] == 1)
@@ -546,24 +519,33 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
                 "The outline does not divide the surface into an inside and an outside (it runs around a "
                 "handle or tube of the model); outline a patch that can be cut out.");
     const Side right = floodFill(mesh, rightSeeds, cut, label, 2);
+    return {left, right};
+}
 
+// Whether the left side is the inside: the only non-empty side, else the only one without an
+// open edge (the scan's own border lies outside a patch), else the smaller.
+bool insideIsLeft(const Side& left, const Side& right) {
     bool chooseLeft;
     if (left.triangles.empty() || right.triangles.empty()) chooseLeft = !left.triangles.empty();
     else if (left.touchesOpenBoundary != right.touchesOpenBoundary) chooseLeft = !left.touchesOpenBoundary;
     else chooseLeft = left.area <= right.area;
     if (left.triangles.empty() && right.triangles.empty())
         throw RegionError("The outline encloses no part of the surface.");
-    const Side& inside = chooseLeft ? left : right;
+    return chooseLeft;
+}
 
-    // Plausibility: no hole or fin inside, no leak.
-    const double spanning = spanningFanArea(mesh, loop);
+// Plausibility of the chosen inside: no hole or fin inside, no leak. Throws a RegionError that
+// names the defect and the marker nearest to it (a surgeon fixes the scan or moves markers, so
+// the message says where); spanning is the area of a fan spanning the outline.
+void checkInsidePlausible(const Side& inside, const Side& outside, double spanning,
+                          const std::vector<SurfacePoint>& markers, const RegionOptions& options) {
+    const size_t count = markers.size();
     const auto implausible = [&](const Side& side) {
         return options.maxAreaRatio > 0 && side.area > options.maxAreaRatio * spanning;
     };
     // A hole or a fin (whose free edges are open edges too) inside the outline of a closed head
     // makes the outside the only side without an open edge, and the whole head the region: when
     // that side is implausibly large and the other one is not, the defect is the other side's.
-    const Side& outside = chooseLeft ? right : left;
     const bool defectOutside = implausible(inside) && !inside.touchesOpenBoundary && !inside.hasNonManifoldEdge &&
                                !outside.triangles.empty() && outside.touchesOpenBoundary && !implausible(outside);
     const Side& defective = defectOutside ? outside : inside;
@@ -602,7 +584,12 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
             ". Check that markers 1 to " + std::to_string(count) +
             " go once around the region, on one side of any fold, hole or thin part.");
     }
+}
 
+// The region: the inside's triangles of mesh (as a TriMesh, V #V x 3, F #F x 3), their
+// vertices, and the outline loop as its boundary, turned so the inside is on its left.
+Region assembleBuiltRegion(const EditableMesh& mesh, const Side& inside, bool insideLeft, std::vector<int> loop,
+                           std::vector<Vec3> curve, int edgePathSegments, double spanning) {
     Region region;
     region.surface = mesh.toTriMesh();
     region.edgePathSegments = edgePathSegments;
@@ -616,11 +603,50 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
     std::sort(vertices.begin(), vertices.end());
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
     region.vertices = std::move(vertices);
-    if (!chooseLeft) std::reverse(loop.begin(), loop.end());
+    if (!insideLeft) std::reverse(loop.begin(), loop.end());
     region.boundaryLoop = loop;
     region.fixed = loop;
     std::sort(region.fixed.begin(), region.fixed.end());
     return region;
+}
+
+}  // namespace
+
+Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
+    RegionOptions options;
+    options.shape = OutlineShape::Polygon;
+    return buildRegion(surface, markers, options);
+}
+
+Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers, const RegionOptions& options) {
+    validateMarkers(surface, markers);
+    const size_t count = markers.size();
+    const bool smooth = options.shape == OutlineShape::Smooth;
+    const double h = outlineEdgeLength(surface, markers);
+    const double spacing = options.spacing > 0 ? options.spacing : h;
+    std::vector<OutlinePoint> points;
+    if (smooth) {
+        points = smoothPoints(surface, markers, spacing, h);
+    } else {
+        for (size_t i = 0; i < count; ++i) points.push_back({markers[i], static_cast<int>(i)});
+    }
+    EditableMesh mesh(surface);
+    CutLoop cut0 = cutLoop(mesh, surface, points, count, smooth, spacing, h);
+    std::vector<int>& loop = cut0.loop;
+    const int edgePathSegments = cut0.edgePathSegments;
+    std::vector<Vec3>& curve = cut0.curve;
+    // Between samples a spacing apart the cut is a plane section across a triangle or two, or the
+    // edge path round them where the section cannot be walked (up to about an edge off): farther
+    // from the curve than that, it has run off round a fold.
+    if (smooth) checkCutFollowsCurve(mesh, cut0, 2.0 * spacing + h, options.mmPerUnit, count);
+
+    const auto [left, right] = outlineSides(mesh, loop);
+    const bool chooseLeft = insideIsLeft(left, right);
+    const Side& inside = chooseLeft ? left : right;
+    const Side& outside = chooseLeft ? right : left;
+    const double spanning = spanningFanArea(mesh, loop);
+    checkInsidePlausible(inside, outside, spanning, markers, options);
+    return assembleBuiltRegion(mesh, inside, chooseLeft, std::move(loop), std::move(curve), edgePathSegments, spanning);
 }
 
 }  // namespace planner::geometry
