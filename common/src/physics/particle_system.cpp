@@ -214,29 +214,124 @@ void ParticleSystem::stabilise(int passes) {
         if (predicted_[m].allFinite()) meshes_[m].x = predicted_[m];
 }
 
+namespace {
+
+// Gravity and, when fluidDensity != 0 (a closed mesh holding fluid), the hydrostatic pressure at
+// the start positions x (#V x 3) integrated into the velocities v (#V x 3, in place; a fixed
+// particle, invMass 0, keeps its own); then predicted = x + dt v (#V x 3). areas (#V) and
+// pressure (#V x 3, N) are the pressure's by-products, scratch kept by the caller so a step
+// does not allocate.
+void predictMeshPositions(const Vertices& x, const Triangles& F, const Eigen::VectorXd& invMass, double fluidDensity,
+                          double dt, const Vec3& g, Eigen::VectorXd& areas, Vertices& pressure, Vertices& v,
+                          Vertices& predicted) {
+    const bool pressurised = fluidDensity != 0.0;
+    if (pressurised) {
+        areas = vertexAreas(x, F);
+        hydrostaticForces(x, F, areas, fluidDensity, g, pressure);
+    }
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+        const double w = invMass(i);
+        if (w == 0.0) continue;
+        Vec3 a = g;
+        if (pressurised) a += w * pressure.row(i).transpose();
+        v.row(i) += dt * a.transpose();
+    }
+    predicted = x + dt * v;
+}
+
+// The step's collision constraints, generated once from the predicted positions (particles
+// #P x 3, meshPredicted one #V x 3 per mesh) for the passes the pipeline runs: particle pairs
+// (particle, particle) and particle-triangle contacts (particle, mesh, triangle), each within a
+// margin of half a radius so a contact that closes during the sweeps is not missed.
+void findStepContacts(const std::vector<Pass>& passes, const Vertices& particles, double radius,
+                      const std::vector<ParticleMesh>& meshes, const std::vector<Vertices>& meshPredicted,
+                      std::vector<std::array<int, 2>>& pairs, std::vector<std::array<int, 3>>& triangles) {
+    auto has = [&](Pass p) { return std::find(passes.begin(), passes.end(), p) != passes.end(); };
+    HashGrid grid;
+    pairs.clear();
+    triangles.clear();
+    const double margin = 0.5 * radius;
+    if (has(Pass::CollisionGrid)) grid.build(particles, 2.0 * radius + margin);
+    if (has(Pass::ParticleParticle)) findParticlePairs(particles, radius, margin, grid, pairs);
+    if (has(Pass::ParticleTriangle)) {
+        for (size_t mi = 0; mi < meshes.size(); ++mi)
+            if (meshes[mi].collidesWithParticles)
+                findParticleTriangles(particles, radius, margin, grid, meshPredicted[mi], meshes[mi].F, int(mi),
+                                      triangles);
+    }
+}
+
+// One sweep over the collision constraints, in the source system's order (particle pairs,
+// particle-triangle, then the planes when withPlanes), moving the predicted positions of the
+// particles (#P x 3) and of the meshes (one #V x 3 each) in place. A particle weighs wp = 1/mass.
+void projectStepCollisions(const std::vector<std::array<int, 2>>& pairs,
+                           const std::vector<std::array<int, 3>>& triangles, const std::vector<ParticleMesh>& meshes,
+                           const std::vector<Plane>& planes, bool withPlanes, double radius, double wp,
+                           double collisionStiffness, Vertices& particlePredicted,
+                           std::vector<Vertices>& meshPredicted) {
+    Vec3 d1, d2, d3, d4;
+    for (const auto& pr : pairs)
+        if (projectParticleParticle(particlePredicted.row(pr[0]), particlePredicted.row(pr[1]), wp, wp, 2.0 * radius,
+                                    d1, d2)) {
+            particlePredicted.row(pr[0]) += collisionStiffness * d1.transpose();
+            particlePredicted.row(pr[1]) += collisionStiffness * d2.transpose();
+        }
+    for (const auto& pt : triangles) {
+        const ParticleMesh& m = meshes[size_t(pt[1])];
+        Vertices& X = meshPredicted[size_t(pt[1])];
+        const int a = m.F(pt[2], 0), b = m.F(pt[2], 1), c = m.F(pt[2], 2);
+        if (projectParticleTriangle(particlePredicted.row(pt[0]), X.row(a), X.row(b), X.row(c), wp,
+                                    Vec3(m.invMass(a), m.invMass(b), m.invMass(c)), radius, d1, d2, d3, d4)) {
+            particlePredicted.row(pt[0]) += d1.transpose();
+            X.row(a) += d2.transpose();
+            X.row(b) += d3.transpose();
+            X.row(c) += d4.transpose();
+        }
+    }
+    if (!withPlanes) return;
+    const Eigen::Index np = particlePredicted.rows();
+    for (const Plane& pl : planes) {
+        for (Eigen::Index i = 0; i < np; ++i)
+            if (projectPlane(particlePredicted.row(i), pl.normal, pl.offset, radius, d1))
+                particlePredicted.row(i) += d1.transpose();
+        for (size_t mi = 0; mi < meshes.size(); ++mi) {
+            if (!meshes[mi].collidesWithPlanes) continue;
+            Vertices& X = meshPredicted[mi];
+            for (Eigen::Index i = 0; i < X.rows(); ++i)
+                if (meshes[mi].invMass(i) > 0.0 && projectPlane(X.row(i), pl.normal, pl.offset, 0.0, d1))
+                    X.row(i) += d1.transpose();
+        }
+    }
+}
+
+// The step's end for one mesh: velocities v = keep (predicted - x) / dt, then x = predicted
+// (#V x 3 each). Fixed particles are never written: bitwise constant. positionChange (in/out)
+// accumulates |dx| (L1) particle by particle, in the order the stop rule has always summed it.
+void commitMeshStep(const Vertices& predicted, const Eigen::VectorXd& invMass, double keep, double dt, Vertices& x,
+                    Vertices& v, double& positionChange) {
+    for (Eigen::Index i = 0; i < x.rows(); ++i) {
+        if (invMass(i) == 0.0) continue;
+        const Vec3 dx = predicted.row(i) - x.row(i);
+        positionChange += dx.cwiseAbs().sum();
+        v.row(i) = (keep / dt) * dx.transpose();
+        x.row(i) = predicted.row(i);
+    }
+}
+
+}  // namespace
+
 StepStats ParticleSystem::step() {
     StepStats stats;
     const auto passes = pipeline();
-    auto has = [&](Pass p) { return std::find(passes.begin(), passes.end(), p) != passes.end(); };
     const double dt = settings_.dt;
     const Vec3 g = settings_.gravity;
     const bool xpbd = settings_.model == ConstraintModel::Xpbd;
-    const bool hydro = has(Pass::HydrostaticPressure);
+    const bool hydro = std::find(passes.begin(), passes.end(), Pass::HydrostaticPressure) != passes.end();
     // External forces: gravity for everything that moves, hydrostatic pressure at the start positions.
     for (size_t mi = 0; mi < meshes_.size(); ++mi) {
         ParticleMesh& m = meshes_[mi];
-        if (hydro && m.closed && m.fluidDensity != 0.0) {
-            areas_[mi] = vertexAreas(m.x, m.F);
-            hydrostaticForces(m.x, m.F, areas_[mi], m.fluidDensity, g, hydro_[mi]);
-        }
-        for (Eigen::Index i = 0; i < m.x.rows(); ++i) {
-            const double w = m.invMass(i);
-            if (w == 0.0) continue;
-            Vec3 a = g;
-            if (hydro && m.closed && m.fluidDensity != 0.0) a += w * hydro_[mi].row(i).transpose();
-            m.v.row(i) += dt * a.transpose();
-        }
-        predicted_[mi] = m.x + dt * m.v;
+        predictMeshPositions(m.x, m.F, m.invMass, hydro && m.closed ? m.fluidDensity : 0.0, dt, g, areas_[mi],
+                             hydro_[mi], m.v, predicted_[mi]);
         lambdaEdges_[mi].setZero();
         lambdaBending_[mi].setZero();
         lambdaVolume_[mi] = 0.0;
@@ -247,57 +342,13 @@ StepStats ParticleSystem::step() {
         P.v.rowwise() += (dt * g).transpose();
         particlePredicted_ = P.x + dt * P.v;
     }
-    // Collision constraints, generated once per step from the predicted positions.
-    HashGrid grid;
-    particlePairs_.clear();
-    particleTriangles_.clear();
-    const double margin = 0.5 * P.radius;
-    if (has(Pass::CollisionGrid)) grid.build(particlePredicted_, 2.0 * P.radius + margin);
-    if (has(Pass::ParticleParticle)) findParticlePairs(particlePredicted_, P.radius, margin, grid, particlePairs_);
-    if (has(Pass::ParticleTriangle)) {
-        for (size_t mi = 0; mi < meshes_.size(); ++mi)
-            if (meshes_[mi].collidesWithParticles)
-                findParticleTriangles(particlePredicted_, P.radius, margin, grid, predicted_[mi], meshes_[mi].F,
-                                      int(mi), particleTriangles_);
-    }
+    findStepContacts(passes, particlePredicted_, P.radius, meshes_, predicted_, particlePairs_, particleTriangles_);
     stats.contacts = int(particlePairs_.size() + particleTriangles_.size());
-    const bool planes = has(Pass::Planes);
-    const double wp = 1.0 / P.mass;
-    Vec3 d1, d2, d3, d4;
+    const bool planes = std::find(passes.begin(), passes.end(), Pass::Planes) != passes.end();
     for (int it = 0; it < settings_.iterations; ++it) {
         // Collisions first, then the meshes' own constraints (the source system's order).
-        for (const auto& pr : particlePairs_)
-            if (projectParticleParticle(particlePredicted_.row(pr[0]), particlePredicted_.row(pr[1]), wp, wp,
-                                        2.0 * P.radius, d1, d2)) {
-                particlePredicted_.row(pr[0]) += settings_.collisionStiffness * d1.transpose();
-                particlePredicted_.row(pr[1]) += settings_.collisionStiffness * d2.transpose();
-            }
-        for (const auto& pt : particleTriangles_) {
-            ParticleMesh& m = meshes_[size_t(pt[1])];
-            Vertices& X = predicted_[size_t(pt[1])];
-            const int a = m.F(pt[2], 0), b = m.F(pt[2], 1), c = m.F(pt[2], 2);
-            if (projectParticleTriangle(particlePredicted_.row(pt[0]), X.row(a), X.row(b), X.row(c), wp,
-                                        Vec3(m.invMass(a), m.invMass(b), m.invMass(c)), P.radius, d1, d2, d3, d4)) {
-                particlePredicted_.row(pt[0]) += d1.transpose();
-                X.row(a) += d2.transpose();
-                X.row(b) += d3.transpose();
-                X.row(c) += d4.transpose();
-            }
-        }
-        if (planes) {
-            for (const Plane& pl : planes_) {
-                for (Eigen::Index i = 0; i < np; ++i)
-                    if (projectPlane(particlePredicted_.row(i), pl.normal, pl.offset, P.radius, d1))
-                        particlePredicted_.row(i) += d1.transpose();
-                for (size_t mi = 0; mi < meshes_.size(); ++mi) {
-                    if (!meshes_[mi].collidesWithPlanes) continue;
-                    Vertices& X = predicted_[mi];
-                    for (Eigen::Index i = 0; i < X.rows(); ++i)
-                        if (meshes_[mi].invMass(i) > 0.0 && projectPlane(X.row(i), pl.normal, pl.offset, 0.0, d1))
-                            X.row(i) += d1.transpose();
-                }
-            }
-        }
+        projectStepCollisions(particlePairs_, particleTriangles_, meshes_, planes_, planes, P.radius, 1.0 / P.mass,
+                              settings_.collisionStiffness, particlePredicted_, predicted_);
         for (size_t mi = 0; mi < meshes_.size(); ++mi) projectMeshConstraints(mi, xpbd, dt);
     }
     // Velocity update, damping, commit; a non-finite result is discarded (the guard).
@@ -310,16 +361,9 @@ StepStats ParticleSystem::step() {
         if (np) P.v.setZero();
         return stats;
     }
-    for (size_t mi = 0; mi < meshes_.size(); ++mi) {
-        ParticleMesh& m = meshes_[mi];
-        for (Eigen::Index i = 0; i < m.x.rows(); ++i) {
-            if (m.invMass(i) == 0.0) continue;  // fixed particles are never written: bitwise constant
-            const Vec3 dx = predicted_[mi].row(i) - m.x.row(i);
-            stats.positionChange += dx.cwiseAbs().sum();
-            m.v.row(i) = (keep / dt) * dx.transpose();
-            m.x.row(i) = predicted_[mi].row(i);
-        }
-    }
+    for (size_t mi = 0; mi < meshes_.size(); ++mi)
+        commitMeshStep(predicted_[mi], meshes_[mi].invMass, keep, dt, meshes_[mi].x, meshes_[mi].v,
+                       stats.positionChange);
     if (np) {
         stats.positionChange += (particlePredicted_ - P.x).cwiseAbs().sum();
         P.v = (keep / dt) * (particlePredicted_ - P.x);
