@@ -8,7 +8,9 @@
 
 namespace planner::physics::detail {
 
-SolveResult solvePbd(const InjectionProblem& full, bool xpbd, const SolveOptions& o) {
+namespace {
+
+InjectionProblem pbdModelProblem(const InjectionProblem& full, bool xpbd) {
     // The source system's model (PbdThesis): uniform springs, no bending, no deep layer, the column
     // load (see injection.h). XPBD keeps the skin's bending (a constraint per hinge, compliance 1/D)
     // and the springs' weights, so its equilibrium is the equilibrium solver's for the same energy
@@ -18,11 +20,12 @@ SolveResult solvePbd(const InjectionProblem& full, bool xpbd, const SolveOptions
     if (!xpbd) pb.bendingTriangles.resize(0, 3);
     if (!xpbd) pb.springWeights.resize(0);
     pb.deepLayerNormals.resize(0, 3);
-    const PreparedProblem P = prepare(pb);
-    Watch watch(o);
-    SolveResult res;
-    res.status = SolveStatus::IterationLimit;
+    return pb;
+}
 
+// The closed region as one ParticleSystem mesh: P.freeVertices move (inverse mass 1/m), the rest
+// are fixed; x #V x 3 and F #F x 3 are pb.closed's, the edges and rest lengths P's.
+ParticleMesh pbdParticleMesh(const InjectionProblem& pb, const PreparedProblem& P, const SolveOptions& o) {
     ParticleMesh m;
     m.x = pb.closed.V;
     m.F = pb.closed.F;
@@ -44,7 +47,12 @@ SolveResult solvePbd(const InjectionProblem& full, bool xpbd, const SolveOptions
         m.bendingRest = pb.closed.V;
         m.bendingCompliance = 1.0 / pb.bendingStiffness;
     }
+    return m;
+}
 
+// The time step from the mean free mass and the spring stiffness (half the mass-spring period's
+// stability bound) unless the options give one.
+StepSettings pbdStepSettings(const InjectionProblem& pb, const PreparedProblem& P, bool xpbd, const SolveOptions& o) {
     StepSettings s;
     double meanMass = 0.0;
     for (int i : P.freeVertices) meanMass += pb.masses(i);
@@ -55,8 +63,32 @@ SolveResult solvePbd(const InjectionProblem& full, bool xpbd, const SolveOptions
     s.gravity = pb.gravity;
     s.model = xpbd ? ConstraintModel::Xpbd : ConstraintModel::Pbd;
     s.maxCorrection = 5.0 * P.meanRest;  // one constraint never throws a particle further than a few edges
-    ParticleSystem sys(s);
-    sys.addMesh(std::move(m));
+    return s;
+}
+
+// A few volume-only projections of x (#V x 3, in place) with inverse masses w (#V): the fixed
+// vertices (w = 0) stay bitwise where they are.
+void polishPbdVolume(const InjectionProblem& pb, const PreparedProblem& P, const Eigen::VectorXd& w, Vertices& x) {
+    Vertices grad;
+    for (int k = 0; k < 4; ++k) {
+        const double C = volumeConstraint(x, pb.closed.F, pb.targetVolume, grad, P.origin);
+        double dl;
+        if (!volumeDeltaLambda(C, grad, w, 0.0, 0.0, 1.0, dl)) break;
+        for (int i : P.freeVertices) x.row(i) += (w(i) * dl) * grad.row(i);
+    }
+}
+
+}  // namespace
+
+SolveResult solvePbd(const InjectionProblem& full, bool xpbd, const SolveOptions& o) {
+    const InjectionProblem pb = pbdModelProblem(full, xpbd);
+    const PreparedProblem P = prepare(pb);
+    Watch watch(o);
+    SolveResult res;
+    res.status = SolveStatus::IterationLimit;
+
+    ParticleSystem sys(pbdStepSettings(pb, P, xpbd, o));
+    sys.addMesh(pbdParticleMesh(pb, P, o));
     sys.stabilise(std::max(0, o.stabilisationPasses));
 
     const int checkEvery = 4;
@@ -114,14 +146,7 @@ SolveResult solvePbd(const InjectionProblem& full, bool xpbd, const SolveOptions
     // The loop ends on a linearised volume projection; polish the hard volume target to round-off
     // (a few volume-only projections, the fixed vertices untouched) so every solver delivers it.
     if (res.status != SolveStatus::Cancelled && res.status != SolveStatus::Diverged) {
-        const Eigen::VectorXd& w = sys.mesh(0).invMass;
-        Vertices grad;
-        for (int k = 0; k < 4; ++k) {
-            const double C = volumeConstraint(res.x, pb.closed.F, pb.targetVolume, grad, P.origin);
-            double dl;
-            if (!volumeDeltaLambda(C, grad, w, 0.0, 0.0, 1.0, dl)) break;
-            for (int i : P.freeVertices) res.x.row(i) += (w(i) * dl) * grad.row(i);
-        }
+        polishPbdVolume(pb, P, sys.mesh(0).invMass, res.x);
         if (!res.x.allFinite()) res.x = sys.mesh(0).x;
     }
     r = staticResidual(P, res.x);
