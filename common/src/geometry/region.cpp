@@ -306,11 +306,7 @@ void validateMarkers(const TriMesh& surface, const std::vector<SurfacePoint>& ma
                               " are on different parts of the model; an outline must stay on one connected surface.");
 }
 
-// The outline cut into `mesh` through `points` in order: every point becomes a vertex, each is
-// joined to the next by the plane section (see region.h) with the crossed triangles split, or
-// by the edge path where the section cannot be walked. Smooth samples that land on one vertex
-// are merged (two markers on one vertex are the surgeon's to fix). Throws RegionError for a
-// loop that crosses or touches itself.
+// The length of a walk along the surface (a polyline through its points).
 double walkLength(const std::vector<PathPoint>& walk) {
     double length = 0;
     for (size_t k = 1; k < walk.size(); ++k) length += (walk[k].position - walk[k - 1].position).norm();
@@ -324,14 +320,24 @@ struct CutLoop {
     int edgePathSegments = 0;
 };
 
-CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<OutlinePoint>& points, size_t count,
-                bool smooth, double spacing, double h) {
-
-    // Every outline point becomes a vertex. Smooth samples that land on one vertex are merged;
-    // two markers on one vertex are the surgeon's to fix.
-    std::map<int, std::vector<int>> children;
-    std::vector<int> pointVertex, pointSegment, pointTriangle;
+// The outline's points as vertices of the cut, in order: vertex (a mesh vertex), segment (the
+// marker segment it lies on) and triangle (the surface triangle it was placed on) for each,
+// and curve, every point as given (merged ones included).
+struct OutlineVertices {
+    std::vector<int> vertex, segment, triangle;
     std::vector<Vec3> curve;
+};
+
+// Every outline point becomes a vertex of mesh (in/out). Smooth samples that land on one vertex
+// are merged; two markers on one vertex are the surgeon's to fix (a RegionError naming them).
+OutlineVertices insertOutlineVertices(const std::vector<OutlinePoint>& points, size_t count, bool smooth,
+                                      double spacing, EditableMesh& mesh) {
+    OutlineVertices out;
+    std::map<int, std::vector<int>> children;
+    std::vector<int>& pointVertex = out.vertex;
+    std::vector<int>& pointSegment = out.segment;
+    std::vector<int>& pointTriangle = out.triangle;
+    std::vector<Vec3>& curve = out.curve;
     for (const auto& p : points) {
         // A sample that lands beside a vertex takes the vertex: 0.2 mm along the curve is nothing,
         // a 0.1 mm step in the cut is a sliver the remeshing cannot mend (the outline's vertices
@@ -359,11 +365,17 @@ CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<Ou
     }
     if (pointVertex.size() < 3)
         throw RegionError("The markers are too close together to outline a region; place them farther apart.");
+    return out;
+}
 
-    // Join each point to the next by the plane section (see region.h), cutting the crossed
-    // triangles; fall back to the edge path where the section cannot be walked.
-    Outline outline;
-    int edgePathSegments = 0;
+// Joins each outline vertex to the next by the plane section (see region.h), cutting the
+// crossed triangles of mesh (in/out) and recording the cut in outline; falls back to the edge
+// path where the section cannot be walked, counted in edgePathSegments (in/out).
+void joinOutlineVertices(const TriMesh& surface, const OutlineVertices& points, size_t count, bool smooth, double h,
+                         EditableMesh& mesh, Outline& outline, int& edgePathSegments) {
+    const std::vector<int>& pointVertex = points.vertex;
+    const std::vector<int>& pointSegment = points.segment;
+    const std::vector<int>& pointTriangle = points.triangle;
     const double onPlane = 0.05 * h;
     const size_t pointCount = pointVertex.size();
     for (size_t i = 0; i < pointCount; ++i) {
@@ -397,6 +409,38 @@ CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<Ou
         }
         outline.add(std::move(segment));
     }
+}
+
+// A closed loop must be simple: a vertex met twice means the outline crosses or touches itself
+// (segmentOf names the marker segments of both passes in the RegionError).
+void checkLoopIsSimple(const std::vector<int>& loop, const std::vector<size_t>& segmentOf, size_t count) {
+    std::map<int, size_t> seen;
+    for (size_t k = 0; k < loop.size(); ++k) {
+        const auto [it, fresh] = seen.emplace(loop[k], segmentOf[k]);
+        if (!fresh) {
+            const size_t s = segmentOf[k];
+            throw RegionError("The outline crosses or touches itself: the path from " + markerName(s) + " to " +
+                              markerName((s + 1) % count) + " meets the path from " + markerName(it->second) +
+                              " to " + markerName((it->second + 1) % count) +
+                              ". Place the markers in order around the region.");
+        }
+    }
+}
+
+// The outline cut into `mesh` through `points` in order: every point becomes a vertex, each is
+// joined to the next by the plane section (see region.h) with the crossed triangles split, or
+// by the edge path where the section cannot be walked. Smooth samples that land on one vertex
+// are merged (two markers on one vertex are the surgeon's to fix). Throws RegionError for a
+// loop that crosses or touches itself.
+CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<OutlinePoint>& points, size_t count,
+                bool smooth, double spacing, double h) {
+    OutlineVertices pointsCut = insertOutlineVertices(points, count, smooth, spacing, mesh);
+    // Join each point to the next by the plane section (see region.h), cutting the crossed
+    // triangles; fall back to the edge path where the section cannot be walked.
+    Outline outline;
+    int edgePathSegments = 0;
+    joinOutlineVertices(surface, pointsCut, count, smooth, h, mesh, outline, edgePathSegments);
+    const std::vector<int>& pointSegment = pointsCut.segment;
 
     std::vector<int> loop;
     std::vector<size_t> segmentOf;  // marker segment of every loop vertex
@@ -411,24 +455,12 @@ CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<Ou
         pruneExcursions(mesh, loop, segmentOf, 2.0 * spacing + 2.0 * h);
         pruneKinks(mesh, loop, segmentOf, spacing);
     }
-    {
-        std::map<int, size_t> seen;
-        for (size_t k = 0; k < loop.size(); ++k) {
-            const auto [it, fresh] = seen.emplace(loop[k], segmentOf[k]);
-            if (!fresh) {
-                const size_t s = segmentOf[k];
-                throw RegionError("The outline crosses or touches itself: the path from " + markerName(s) + " to " +
-                                  markerName((s + 1) % count) + " meets the path from " + markerName(it->second) +
-                                  " to " + markerName((it->second + 1) % count) +
-                                  ". Place the markers in order around the region.");
-            }
-        }
-    }
+    checkLoopIsSimple(loop, segmentOf, count);
 
     CutLoop out;
     out.loop = std::move(loop);
     out.segmentOf = std::move(segmentOf);
-    out.curve = std::move(curve);
+    out.curve = std::move(pointsCut.curve);
     out.edgePathSegments = edgePathSegments;
     return out;
 }

@@ -171,114 +171,152 @@ Remesher::Remesher(const Region& region, const RemeshBandOptions& options)
     buildProjection();
 }
 
-void Remesher::buildZone() {
-    const auto& F = m_.F;
-    // The input's edge length beside the outline, outside: the longest edge of each triangle
-    // there (the cut's slivers have one edge of the input's length and two short ones).
+// The input's edge length beside the outline, outside: the mean of the longest edge of each
+// triangle there (the cut's slivers have one edge of the input's length and two short ones);
+// fallback when no triangle is outside.
+double outlineOutsideEdgeLength(const BandMesh& m, const std::vector<int>& boundaryLoop, double fallback) {
+    const auto& F = m.F;
     double sum = 0;
     int count = 0;
-    for (int v : region_.boundaryLoop)
-        for (int t : m_.vt[static_cast<size_t>(v)]) {
-            if (m_.inside[static_cast<size_t>(t)]) continue;
+    for (int v : boundaryLoop)
+        for (int t : m.vt[static_cast<size_t>(v)]) {
+            if (m.inside[static_cast<size_t>(t)]) continue;
             const auto& f = F[static_cast<size_t>(t)];
-            sum += std::max({m_.length(f[0], f[1]), m_.length(f[1], f[2]), m_.length(f[2], f[0])});
+            sum += std::max({m.length(f[0], f[1]), m.length(f[1], f[2]), m.length(f[2], f[0])});
             ++count;
         }
-    const double inputEdge = count > 0 ? sum / count : h_;
-    ringStart_ = o_.ringWidth + 1.5 * h_;
-    zoneRadius_ = o_.ringWidth + 3.0 * h_ + 2.0 * inputEdge;
+    return count > 0 ? sum / count : fallback;
+}
 
-    std::vector<double> d(m_.V.size(), -1.0);
+// The zone: the region's triangles and, grown across vertices, every triangle whose corners are
+// all within radius of the outline (poly). zone (#F of m, in/out, 0 on entry outside the region)
+// is set to 1 for each; returns them in the order reached (the region's first).
+std::vector<int> growRemeshZone(const BandMesh& m, const OutlinePolyline& poly, const std::vector<int>& regionTriangles,
+                                double radius, std::vector<char>& zone) {
+    const auto& F = m.F;
+    std::vector<double> d(m.V.size(), -1.0);
     auto distance = [&](int v) {
         auto& x = d[static_cast<size_t>(v)];
-        if (x < 0) x = poly_.distance(m_.V[static_cast<size_t>(v)]);
+        if (x < 0) x = poly.distance(m.V[static_cast<size_t>(v)]);
         return x;
     };
     std::vector<int> queue;
-    for (int t : region_.triangles) {
-        m_.zone[static_cast<size_t>(t)] = 1;
+    for (int t : regionTriangles) {
+        zone[static_cast<size_t>(t)] = 1;
         queue.push_back(t);
     }
     for (size_t q = 0; q < queue.size(); ++q) {
         const Tri f = F[static_cast<size_t>(queue[q])];
         for (int v : f)
-            for (int t : m_.vt[static_cast<size_t>(v)]) {
-                if (m_.zone[static_cast<size_t>(t)]) continue;
+            for (int t : m.vt[static_cast<size_t>(v)]) {
+                if (zone[static_cast<size_t>(t)]) continue;
                 const auto& g = F[static_cast<size_t>(t)];
-                if (distance(g[0]) <= zoneRadius_ && distance(g[1]) <= zoneRadius_ && distance(g[2]) <= zoneRadius_) {
-                    m_.zone[static_cast<size_t>(t)] = 1;
+                if (distance(g[0]) <= radius && distance(g[1]) <= radius && distance(g[2]) <= radius) {
+                    zone[static_cast<size_t>(t)] = 1;
                     queue.push_back(t);
                 }
             }
     }
+    return queue;
+}
+
+// The mean length of the zone's border edges (an edge with a triangle outside m.zone), which
+// stay as they are; fallback when the zone has no border.
+double zoneBorderEdgeLength(const BandMesh& m, const std::vector<int>& zoneTriangles, double fallback) {
+    const auto& F = m.F;
+    double borderSum = 0;
+    int borderCount = 0;
+    for (int t : zoneTriangles) {
+        const auto& f = F[static_cast<size_t>(t)];
+        for (int k = 0; k < 3; ++k) {
+            bool border = false;
+            for (int u : m.trianglesWithEdge(f[k], f[(k + 1) % 3])) border = border || !m.zone[static_cast<size_t>(u)];
+            if (border) {
+                borderSum += m.length(f[k], f[(k + 1) % 3]);
+                ++borderCount;
+            }
+        }
+    }
+    return borderCount > 0 ? borderSum / borderCount : fallback;
+}
+
+// Pins (fixed = kPinned) both ends of every zone edge that touches a triangle outside the zone,
+// an open or a non-manifold edge, and flags the open edges' ends in openBoundary (#V each).
+void pinZoneBorder(const BandMesh& m, const std::vector<int>& zoneTriangles, std::vector<char>& fixed,
+                   std::vector<char>& openBoundary) {
+    for (int t : zoneTriangles) {
+        const auto& f = m.F[static_cast<size_t>(t)];
+        for (int k = 0; k < 3; ++k) {
+            const int a = f[k], b = f[(k + 1) % 3];
+            const auto tris = m.trianglesWithEdge(a, b);
+            bool ok = tris.size() == 2;
+            for (int u : tris) ok = ok && m.zone[static_cast<size_t>(u)];
+            if (!ok) fixed[static_cast<size_t>(a)] = fixed[static_cast<size_t>(b)] = kPinned;
+            if (tris.size() == 1) openBoundary[static_cast<size_t>(a)] = openBoundary[static_cast<size_t>(b)] = 1;
+        }
+    }
+}
+
+// The input surface's unit normal (area-weighted) at every vertex of the zone, added into refN
+// (#V, zero on entry for those vertices): the reference the remeshing's normal checks compare to.
+void zoneReferenceNormals(const BandMesh& m, const std::vector<int>& zoneTriangles, std::vector<Vec3>& refN) {
+    const auto& F = m.F;
+    for (int t : zoneTriangles)
+        for (int v : F[static_cast<size_t>(t)]) {
+            auto& n = refN[static_cast<size_t>(v)];
+            const Vec3 a = m.V[static_cast<size_t>(F[static_cast<size_t>(t)][0])],
+                       b = m.V[static_cast<size_t>(F[static_cast<size_t>(t)][1])],
+                       c = m.V[static_cast<size_t>(F[static_cast<size_t>(t)][2])];
+            n += (b - a).cross(c - a);  // area-weighted
+        }
+    for (int t : zoneTriangles)
+        for (int v : F[static_cast<size_t>(t)]) {
+            auto& n = refN[static_cast<size_t>(v)];
+            if (n.squaredNorm() > 0 && std::abs(n.squaredNorm() - 1.0) > 1e-12) n.normalize();
+        }
+}
+
+// Holds (fixed = kStill) the zone's scan vertices that moving would fold: where the input's
+// normals disagree by more than 30 degrees with refN (a crease or a crumpled patch), and the ring
+// around a fold of the scan onto itself (neighbouring triangles facing apart), where closest
+// points may land on the other layer. Vertices already fixed keep their kind.
+void holdCreasesAndFolds(const BandMesh& m, const std::vector<int>& zoneTriangles, const std::vector<Vec3>& refN,
+                         std::vector<char>& fixed) {
+    const auto& F = m.F;
+    const double creaseCos = std::cos(30.0 * kPi / 180.0);
+    for (int t : zoneTriangles)
+        for (int v : F[static_cast<size_t>(t)]) {
+            const auto i = static_cast<size_t>(v);
+            if (fixed[i]) continue;
+            for (int u : m.vt[i])
+                if (m.normal(u).dot(refN[i]) < creaseCos) fixed[i] = kStill;
+        }
+    std::vector<int> folded;
+    for (int t : zoneTriangles)
+        for (int v : F[static_cast<size_t>(t)])
+            for (int u : m.vt[static_cast<size_t>(v)])
+                if (m.normal(u).dot(m.normal(t)) < 0) folded.push_back(v);
+    for (int v : folded)
+        for (int x : m.neighbours(v))
+            if (!fixed[static_cast<size_t>(x)]) fixed[static_cast<size_t>(x)] = kStill;
+}
+
+void Remesher::buildZone() {
+    const double inputEdge = outlineOutsideEdgeLength(m_, region_.boundaryLoop, h_);
+    ringStart_ = o_.ringWidth + 1.5 * h_;
+    zoneRadius_ = o_.ringWidth + 3.0 * h_ + 2.0 * inputEdge;
+    const std::vector<int> queue = growRemeshZone(m_, poly_, region_.triangles, zoneRadius_, m_.zone);
     zoneRows_ = queue;
     std::sort(zoneRows_.begin(), zoneRows_.end());
     // The size the zone grades to: its border's edges (they stay), reached a border edge's
     // length before the zone's radius.
-    {
-        double borderSum = 0;
-        int borderCount = 0;
-        for (int t : queue) {
-            const auto& f = F[static_cast<size_t>(t)];
-            for (int k = 0; k < 3; ++k) {
-                bool border = false;
-                for (int u : m_.trianglesWithEdge(f[k], f[(k + 1) % 3])) border = border || !m_.zone[static_cast<size_t>(u)];
-                if (border) {
-                    borderSum += m_.length(f[k], f[(k + 1) % 3]);
-                    ++borderCount;
-                }
-            }
-        }
-        borderEdge_ = std::max(h_, borderCount > 0 ? borderSum / borderCount : inputEdge);
-        gradeEnd_ = std::max(ringStart_ + h_, zoneRadius_ - borderEdge_);
-    }
-    // Fixed: touching a triangle outside the zone, an open or non-manifold edge.
-    for (int t : queue) {
-        const auto& f = F[static_cast<size_t>(t)];
-        for (int k = 0; k < 3; ++k) {
-            const int a = f[k], b = f[(k + 1) % 3];
-            const auto tris = m_.trianglesWithEdge(a, b);
-            bool ok = tris.size() == 2;
-            for (int u : tris) ok = ok && m_.zone[static_cast<size_t>(u)];
-            if (!ok) fixed_[static_cast<size_t>(a)] = fixed_[static_cast<size_t>(b)] = kPinned;
-            if (tris.size() == 1) openBoundary_[static_cast<size_t>(a)] = openBoundary_[static_cast<size_t>(b)] = 1;
-        }
-    }
+    borderEdge_ = std::max(h_, zoneBorderEdgeLength(m_, queue, inputEdge));
+    gradeEnd_ = std::max(ringStart_ + h_, zoneRadius_ - borderEdge_);
+    pinZoneBorder(m_, queue, fixed_, openBoundary_);
+    zoneReferenceNormals(m_, queue, refN_);
+    holdCreasesAndFolds(m_, queue, refN_, fixed_);
     for (int t : queue)
-        for (int v : F[static_cast<size_t>(t)]) {
-            auto& n = refN_[static_cast<size_t>(v)];
-            const Vec3 a = m_.V[static_cast<size_t>(F[static_cast<size_t>(t)][0])],
-                       b = m_.V[static_cast<size_t>(F[static_cast<size_t>(t)][1])],
-                       c = m_.V[static_cast<size_t>(F[static_cast<size_t>(t)][2])];
-            n += (b - a).cross(c - a);  // area-weighted
-        }
-    for (int t : queue)
-        for (int v : F[static_cast<size_t>(t)]) {
-            auto& n = refN_[static_cast<size_t>(v)];
-            if (n.squaredNorm() > 0 && std::abs(n.squaredNorm() - 1.0) > 1e-12) n.normalize();
-        }
-    // A scan vertex where the input's normals disagree by more than 30 degrees sits on a crease
-    // or a crumpled patch of the scan: moving it would fold the surface, so it stays.
-    const double creaseCos = std::cos(30.0 * kPi / 180.0);
-    for (int t : queue)
-        for (int v : F[static_cast<size_t>(t)]) {
-            const auto i = static_cast<size_t>(v);
-            if (fixed_[i]) continue;
-            for (int u : m_.vt[i])
-                if (m_.normal(u).dot(refN_[i]) < creaseCos) fixed_[i] = kStill;
-        }
-    // Where the scan folds onto itself (neighbouring triangles facing apart), the ring around
-    // the fold stays too: closest points there may land on the other layer.
-    std::vector<int> folded;
-    for (int t : queue)
-        for (int v : F[static_cast<size_t>(t)])
-            for (int u : m_.vt[static_cast<size_t>(v)])
-                if (m_.normal(u).dot(m_.normal(t)) < 0) folded.push_back(v);
-    for (int v : folded)
-        for (int x : m_.neighbours(v))
-            if (!fixed_[static_cast<size_t>(x)]) fixed_[static_cast<size_t>(x)] = kStill;
-    for (int t : queue)
-        for (int v : F[static_cast<size_t>(t)]) updateVertex(v);
+        for (int v : m_.F[static_cast<size_t>(t)]) updateVertex(v);
 }
 
 void Remesher::buildProjection() {
