@@ -879,31 +879,89 @@ Region Remesher::run(RemeshBandStats* stats) {
     return out;
 }
 
-Region Remesher::assemble(RemeshBandStats* stats) const {
-    // Vertices: the scan's keep their index, the appended ones still in use are renumbered in order.
-    std::vector<int> index(m_.V.size(), -1);
-    std::vector<char> used(m_.V.size(), 0);
-    for (size_t t = 0; t < m_.F.size(); ++t)
-        if (!m_.dead[t])
-            for (int v : m_.F[t]) used[static_cast<size_t>(v)] = 1;
-    int count = 0;
-    for (size_t v = 0; v < m_.V.size(); ++v)
-        if (static_cast<int>(v) < nIn_ || used[v]) index[v] = count++;
-    // Rows: a dead input row takes a new triangle, so the rows outside the zone keep their index
-    // as long as the zone did not lose triangles.
-    std::vector<int> deadRows, newRows, rows;
-    for (size_t t = 0; t < m_.F.size(); ++t) {
-        if (static_cast<int>(t) < nFIn_ && m_.dead[t]) deadRows.push_back(static_cast<int>(t));
-        if (static_cast<int>(t) >= nFIn_ && !m_.dead[t]) newRows.push_back(static_cast<int>(t));
-    }
+// The output's vertex numbering: the scan's vertices (index < inputVertexCount) keep their
+// index, the appended ones still used by a live triangle of m are renumbered in order; -1 for
+// the rest. index #V of m; count (out) is the output's #V.
+std::vector<int> assembledVertexIndex(const BandMesh& m, int inputVertexCount, int& count) {
+    std::vector<int> index(m.V.size(), -1);
+    std::vector<char> used(m.V.size(), 0);
+    for (size_t t = 0; t < m.F.size(); ++t)
+        if (!m.dead[t])
+            for (int v : m.F[t]) used[static_cast<size_t>(v)] = 1;
+    count = 0;
+    for (size_t v = 0; v < m.V.size(); ++v)
+        if (static_cast<int>(v) < inputVertexCount || used[v]) index[v] = count++;
+    return index;
+}
+
+// The output's triangle rows, as triangles of m in output order: a dead input row (index <
+// inputTriangleCount) takes a new triangle, so the rows outside the zone keep their index as
+// long as the zone did not lose triangles; new triangles left over come last.
+std::vector<int> assembledTriangleRows(const BandMesh& m, int inputTriangleCount) {
+    std::vector<int> newRows, rows;
+    for (size_t t = 0; t < m.F.size(); ++t)
+        if (static_cast<int>(t) >= inputTriangleCount && !m.dead[t]) newRows.push_back(static_cast<int>(t));
     size_t next = 0;
-    for (int t = 0; t < nFIn_; ++t) {
-        if (!m_.dead[static_cast<size_t>(t)])
+    for (int t = 0; t < inputTriangleCount; ++t) {
+        if (!m.dead[static_cast<size_t>(t)])
             rows.push_back(t);
         else if (next < newRows.size())
             rows.push_back(newRows[next++]);
     }
     for (; next < newRows.size(); ++next) rows.push_back(newRows[next]);
+    return rows;
+}
+
+// The remeshed zone's quality: angles and edge lengths over the band (region + ring of
+// o.ringWidth around the outline poly), the grading's angles beyond it, and how far the outline
+// (loop, vertices of m in order; s their arc-length parameters, #V of m) strays from the input's.
+// rows as assembledTriangleRows; h the target edge, for the debug line only.
+RemeshBandStats remeshBandQuality(const BandMesh& m, const OutlinePolyline& poly, const RemeshBandOptions& o,
+                                  const std::vector<int>& rows, const std::vector<int>& loop,
+                                  const std::vector<double>& s, int iterations, double h) {
+    RemeshBandStats st;
+    st.iterations = iterations;
+    st.minAngleDeg = st.transitionMinAngleDeg = st.insideMinAngleDeg = 180.0;
+    st.minEdge = std::numeric_limits<double>::infinity();
+    st.maxEdge = 0.0;
+    const double goal = o.minAngleDeg;
+    for (size_t r = 0; r < rows.size(); ++r) {
+        const auto t = static_cast<size_t>(rows[r]);
+        if (!m.zone[t]) continue;
+        ++st.zoneTriangles;
+        const Tri& f = m.F[t];
+        const Vec3 a = m.V[static_cast<size_t>(f[0])], b = m.V[static_cast<size_t>(f[1])], c = m.V[static_cast<size_t>(f[2])];
+        const double angle = detail::minAngle(a, b, c) * 180.0 / kPi;
+        const bool band = m.inside[t] || poly.distance((a + b + c) / 3.0) <= o.ringWidth;
+        if (!band) {
+            st.transitionMinAngleDeg = std::min(st.transitionMinAngleDeg, angle);
+            continue;
+        }
+        st.minAngleDeg = std::min(st.minAngleDeg, angle);
+        if (m.inside[t]) st.insideMinAngleDeg = std::min(st.insideMinAngleDeg, angle);
+        if (angle < goal) ++st.badTriangles;
+        for (int k = 0; k < 3; ++k) {
+            const double l = m.length(f[k], f[(k + 1) % 3]);
+            st.minEdge = std::min(st.minEdge, l);
+            st.maxEdge = std::max(st.maxEdge, l);
+        }
+    }
+    for (size_t i = 0; i < loop.size(); ++i) {
+        const int a = loop[i], b = loop[(i + 1) % loop.size()];
+        st.outlineDeviation = std::max({st.outlineDeviation, poly.distance(m.V[static_cast<size_t>(a)]),
+                                        poly.chordDeviation(s[static_cast<size_t>(a)], s[static_cast<size_t>(b)])});
+    }
+    if (std::getenv("PLANNER_REMESH_DEBUG") != nullptr)
+        std::fprintf(stderr, "remeshBand stats: min angle %.2f (inside %.2f, grading %.2f), %d below goal, edges %.3f..%.3f h\n",
+                     st.minAngleDeg, st.insideMinAngleDeg, st.transitionMinAngleDeg, st.badTriangles, st.minEdge / h,
+                     st.maxEdge / h);
+    return st;
+}
+
+Region Remesher::assemble(RemeshBandStats* stats) const {
+    int count = 0;
+    const std::vector<int> index = assembledVertexIndex(m_, nIn_, count);
+    const std::vector<int> rows = assembledTriangleRows(m_, nFIn_);
 
     Region out;
     out.edgePathSegments = region_.edgePathSegments;
@@ -913,12 +971,10 @@ Region Remesher::assemble(RemeshBandStats* stats) const {
     for (size_t v = 0; v < m_.V.size(); ++v)
         if (index[v] >= 0) out.surface.V.row(index[v]) = m_.V[v].transpose();
     out.surface.F.resize(static_cast<Eigen::Index>(rows.size()), 3);
-    std::vector<char> rowZone(rows.size(), 0);
     for (size_t r = 0; r < rows.size(); ++r) {
         const auto t = static_cast<size_t>(rows[r]);
         for (int k = 0; k < 3; ++k) out.surface.F(static_cast<Eigen::Index>(r), k) = index[static_cast<size_t>(m_.F[t][k])];
         if (m_.inside[t]) out.triangles.push_back(static_cast<int>(r));
-        rowZone[r] = m_.zone[t];
     }
     std::vector<int> vertices;
     for (int t : out.triangles) {
@@ -946,45 +1002,7 @@ Region Remesher::assemble(RemeshBandStats* stats) const {
     out.fixed = out.boundaryLoop;
     std::sort(out.fixed.begin(), out.fixed.end());
 
-    if (stats != nullptr) {
-        RemeshBandStats st;
-        st.iterations = iterations_;
-        st.minAngleDeg = st.transitionMinAngleDeg = st.insideMinAngleDeg = 180.0;
-        st.minEdge = std::numeric_limits<double>::infinity();
-        st.maxEdge = 0.0;
-        const double goal = o_.minAngleDeg;
-        for (size_t r = 0; r < rows.size(); ++r) {
-            if (!rowZone[r]) continue;
-            ++st.zoneTriangles;
-            const auto t = static_cast<size_t>(rows[r]);
-            const Tri& f = m_.F[t];
-            const Vec3 a = m_.V[static_cast<size_t>(f[0])], b = m_.V[static_cast<size_t>(f[1])], c = m_.V[static_cast<size_t>(f[2])];
-            const double angle = detail::minAngle(a, b, c) * 180.0 / kPi;
-            const bool band = m_.inside[t] || poly_.distance((a + b + c) / 3.0) <= o_.ringWidth;
-            if (!band) {
-                st.transitionMinAngleDeg = std::min(st.transitionMinAngleDeg, angle);
-                continue;
-            }
-            st.minAngleDeg = std::min(st.minAngleDeg, angle);
-            if (m_.inside[t]) st.insideMinAngleDeg = std::min(st.insideMinAngleDeg, angle);
-            if (angle < goal) ++st.badTriangles;
-            for (int k = 0; k < 3; ++k) {
-                const double l = m_.length(f[k], f[(k + 1) % 3]);
-                st.minEdge = std::min(st.minEdge, l);
-                st.maxEdge = std::max(st.maxEdge, l);
-            }
-        }
-        for (size_t i = 0; i < loopOld.size(); ++i) {
-            const int a = loopOld[i], b = loopOld[(i + 1) % loopOld.size()];
-            st.outlineDeviation = std::max({st.outlineDeviation, poly_.distance(m_.V[static_cast<size_t>(a)]),
-                                            poly_.chordDeviation(s_[static_cast<size_t>(a)], s_[static_cast<size_t>(b)])});
-        }
-        if (std::getenv("PLANNER_REMESH_DEBUG") != nullptr)
-            std::fprintf(stderr, "remeshBand stats: min angle %.2f (inside %.2f, grading %.2f), %d below goal, edges %.3f..%.3f h\n",
-                         st.minAngleDeg, st.insideMinAngleDeg, st.transitionMinAngleDeg, st.badTriangles, st.minEdge / h_,
-                         st.maxEdge / h_);
-        *stats = st;
-    }
+    if (stats != nullptr) *stats = remeshBandQuality(m_, poly_, o_, rows, loopOld, s_, iterations_, h_);
     return out;
 }
 
