@@ -306,11 +306,7 @@ void validateMarkers(const TriMesh& surface, const std::vector<SurfacePoint>& ma
                               " are on different parts of the model; an outline must stay on one connected surface.");
 }
 
-// The outline cut into `mesh` through `points` in order: every point becomes a vertex, each is
-// joined to the next by the plane section (see region.h) with the crossed triangles split, or
-// by the edge path where the section cannot be walked. Smooth samples that land on one vertex
-// are merged (two markers on one vertex are the surgeon's to fix). Throws RegionError for a
-// loop that crosses or touches itself.
+// The length of a walk along the surface (a polyline through its points).
 double walkLength(const std::vector<PathPoint>& walk) {
     double length = 0;
     for (size_t k = 1; k < walk.size(); ++k) length += (walk[k].position - walk[k - 1].position).norm();
@@ -324,14 +320,24 @@ struct CutLoop {
     int edgePathSegments = 0;
 };
 
-CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<OutlinePoint>& points, size_t count,
-                bool smooth, double spacing, double h) {
-
-    // Every outline point becomes a vertex. Smooth samples that land on one vertex are merged;
-    // two markers on one vertex are the surgeon's to fix.
-    std::map<int, std::vector<int>> children;
-    std::vector<int> pointVertex, pointSegment, pointTriangle;
+// The outline's points as vertices of the cut, in order: vertex (a mesh vertex), segment (the
+// marker segment it lies on) and triangle (the surface triangle it was placed on) for each,
+// and curve, every point as given (merged ones included).
+struct OutlineVertices {
+    std::vector<int> vertex, segment, triangle;
     std::vector<Vec3> curve;
+};
+
+// Every outline point becomes a vertex of mesh (in/out). Smooth samples that land on one vertex
+// are merged; two markers on one vertex are the surgeon's to fix (a RegionError naming them).
+OutlineVertices insertOutlineVertices(const std::vector<OutlinePoint>& points, size_t count, bool smooth,
+                                      double spacing, EditableMesh& mesh) {
+    OutlineVertices out;
+    std::map<int, std::vector<int>> children;
+    std::vector<int>& pointVertex = out.vertex;
+    std::vector<int>& pointSegment = out.segment;
+    std::vector<int>& pointTriangle = out.triangle;
+    std::vector<Vec3>& curve = out.curve;
     for (const auto& p : points) {
         // A sample that lands beside a vertex takes the vertex: 0.2 mm along the curve is nothing,
         // a 0.1 mm step in the cut is a sliver the remeshing cannot mend (the outline's vertices
@@ -359,11 +365,17 @@ CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<Ou
     }
     if (pointVertex.size() < 3)
         throw RegionError("The markers are too close together to outline a region; place them farther apart.");
+    return out;
+}
 
-    // Join each point to the next by the plane section (see region.h), cutting the crossed
-    // triangles; fall back to the edge path where the section cannot be walked.
-    Outline outline;
-    int edgePathSegments = 0;
+// Joins each outline vertex to the next by the plane section (see region.h), cutting the
+// crossed triangles of mesh (in/out) and recording the cut in outline; falls back to the edge
+// path where the section cannot be walked, counted in edgePathSegments (in/out).
+void joinOutlineVertices(const TriMesh& surface, const OutlineVertices& points, size_t count, bool smooth, double h,
+                         EditableMesh& mesh, Outline& outline, int& edgePathSegments) {
+    const std::vector<int>& pointVertex = points.vertex;
+    const std::vector<int>& pointSegment = points.segment;
+    const std::vector<int>& pointTriangle = points.triangle;
     const double onPlane = 0.05 * h;
     const size_t pointCount = pointVertex.size();
     for (size_t i = 0; i < pointCount; ++i) {
@@ -397,6 +409,38 @@ CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<Ou
         }
         outline.add(std::move(segment));
     }
+}
+
+// A closed loop must be simple: a vertex met twice means the outline crosses or touches itself
+// (segmentOf names the marker segments of both passes in the RegionError).
+void checkLoopIsSimple(const std::vector<int>& loop, const std::vector<size_t>& segmentOf, size_t count) {
+    std::map<int, size_t> seen;
+    for (size_t k = 0; k < loop.size(); ++k) {
+        const auto [it, fresh] = seen.emplace(loop[k], segmentOf[k]);
+        if (!fresh) {
+            const size_t s = segmentOf[k];
+            throw RegionError("The outline crosses or touches itself: the path from " + markerName(s) + " to " +
+                              markerName((s + 1) % count) + " meets the path from " + markerName(it->second) +
+                              " to " + markerName((it->second + 1) % count) +
+                              ". Place the markers in order around the region.");
+        }
+    }
+}
+
+// The outline cut into `mesh` through `points` in order: every point becomes a vertex, each is
+// joined to the next by the plane section (see region.h) with the crossed triangles split, or
+// by the edge path where the section cannot be walked. Smooth samples that land on one vertex
+// are merged (two markers on one vertex are the surgeon's to fix). Throws RegionError for a
+// loop that crosses or touches itself.
+CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<OutlinePoint>& points, size_t count,
+                bool smooth, double spacing, double h) {
+    OutlineVertices pointsCut = insertOutlineVertices(points, count, smooth, spacing, mesh);
+    // Join each point to the next by the plane section (see region.h), cutting the crossed
+    // triangles; fall back to the edge path where the section cannot be walked.
+    Outline outline;
+    int edgePathSegments = 0;
+    joinOutlineVertices(surface, pointsCut, count, smooth, h, mesh, outline, edgePathSegments);
+    const std::vector<int>& pointSegment = pointsCut.segment;
 
     std::vector<int> loop;
     std::vector<size_t> segmentOf;  // marker segment of every loop vertex
@@ -411,24 +455,12 @@ CutLoop cutLoop(EditableMesh& mesh, const TriMesh& surface, const std::vector<Ou
         pruneExcursions(mesh, loop, segmentOf, 2.0 * spacing + 2.0 * h);
         pruneKinks(mesh, loop, segmentOf, spacing);
     }
-    {
-        std::map<int, size_t> seen;
-        for (size_t k = 0; k < loop.size(); ++k) {
-            const auto [it, fresh] = seen.emplace(loop[k], segmentOf[k]);
-            if (!fresh) {
-                const size_t s = segmentOf[k];
-                throw RegionError("The outline crosses or touches itself: the path from " + markerName(s) + " to " +
-                                  markerName((s + 1) % count) + " meets the path from " + markerName(it->second) +
-                                  " to " + markerName((it->second + 1) % count) +
-                                  ". Place the markers in order around the region.");
-            }
-        }
-    }
+    checkLoopIsSimple(loop, segmentOf, count);
 
     CutLoop out;
     out.loop = std::move(loop);
     out.segmentOf = std::move(segmentOf);
-    out.curve = std::move(curve);
+    out.curve = std::move(pointsCut.curve);
     out.edgePathSegments = edgePathSegments;
     return out;
 }
@@ -494,38 +526,11 @@ std::vector<OutlinePoint> smoothPoints(const TriMesh& surface, const std::vector
     }
 }
 
-}  // namespace
-
-Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
-    RegionOptions options;
-    options.shape = OutlineShape::Polygon;
-    return buildRegion(surface, markers, options);
-}
-
-Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers, const RegionOptions& options) {
-    validateMarkers(surface, markers);
-    const size_t count = markers.size();
-    const bool smooth = options.shape == OutlineShape::Smooth;
-    const double h = outlineEdgeLength(surface, markers);
-    const double spacing = options.spacing > 0 ? options.spacing : h;
-    std::vector<OutlinePoint> points;
-    if (smooth) {
-        points = smoothPoints(surface, markers, spacing, h);
-    } else {
-        for (size_t i = 0; i < count; ++i) points.push_back({markers[i], static_cast<int>(i)});
-    }
-    EditableMesh mesh(surface);
-    CutLoop cut0 = cutLoop(mesh, surface, points, count, smooth, spacing, h);
-    std::vector<int>& loop = cut0.loop;
-    const int edgePathSegments = cut0.edgePathSegments;
-    std::vector<Vec3>& curve = cut0.curve;
-    // Between samples a spacing apart the cut is a plane section across a triangle or two, or the
-    // edge path round them where the section cannot be walked (up to about an edge off): farther
-    // from the curve than that, it has run off round a fold.
-    if (smooth) checkCutFollowsCurve(mesh, cut0, 2.0 * spacing + h, options.mmPerUnit, count);
-
-    // The two sides of the outline: triangles holding an outline edge forwards (left) or
-    // backwards (right), grown over every edge that is not on the outline.
+// The two sides of the outline loop (closed, vertices of mesh): the triangles holding an outline
+// edge forwards (left) or backwards (right) seed a flood fill over every edge not on the
+// outline. Throws when the left fill reaches a right seed: the outline then runs around a handle
+// and has no inside.
+std::pair<Side, Side> outlineSides(const EditableMesh& mesh, const std::vector<int>& loop) {
     std::set<std::pair<int, int>> cut;
     std::vector<int> leftSeeds, rightSeeds;
     for (size_t k = 0; k < loop.size(); ++k) {
@@ -538,7 +543,7 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
             (forwards ? leftSeeds : rightSeeds).push_back(t);
         }
     }
-    std::vector<int> label(mesh.F.size(), 0);
+    std::vector<int> label(mesh.F.size(), 0);  // #F: 1 left, 2 right
     const Side left = floodFill(mesh, leftSeeds, cut, label, 1);
     for (int t : rightSeeds)
         if (label[static_cast<size_t>(t)] == 1)
@@ -546,24 +551,33 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
                 "The outline does not divide the surface into an inside and an outside (it runs around a "
                 "handle or tube of the model); outline a patch that can be cut out.");
     const Side right = floodFill(mesh, rightSeeds, cut, label, 2);
+    return {left, right};
+}
 
+// Whether the left side is the inside: the only non-empty side, else the only one without an
+// open edge (the scan's own border lies outside a patch), else the smaller.
+bool insideIsLeft(const Side& left, const Side& right) {
     bool chooseLeft;
     if (left.triangles.empty() || right.triangles.empty()) chooseLeft = !left.triangles.empty();
     else if (left.touchesOpenBoundary != right.touchesOpenBoundary) chooseLeft = !left.touchesOpenBoundary;
     else chooseLeft = left.area <= right.area;
     if (left.triangles.empty() && right.triangles.empty())
         throw RegionError("The outline encloses no part of the surface.");
-    const Side& inside = chooseLeft ? left : right;
+    return chooseLeft;
+}
 
-    // Plausibility: no hole or fin inside, no leak.
-    const double spanning = spanningFanArea(mesh, loop);
+// Plausibility of the chosen inside: no hole or fin inside, no leak. Throws a RegionError that
+// names the defect and the marker nearest to it (a surgeon fixes the scan or moves markers, so
+// the message says where); spanning is the area of a fan spanning the outline.
+void checkInsidePlausible(const Side& inside, const Side& outside, double spanning,
+                          const std::vector<SurfacePoint>& markers, const RegionOptions& options) {
+    const size_t count = markers.size();
     const auto implausible = [&](const Side& side) {
         return options.maxAreaRatio > 0 && side.area > options.maxAreaRatio * spanning;
     };
     // A hole or a fin (whose free edges are open edges too) inside the outline of a closed head
     // makes the outside the only side without an open edge, and the whole head the region: when
     // that side is implausibly large and the other one is not, the defect is the other side's.
-    const Side& outside = chooseLeft ? right : left;
     const bool defectOutside = implausible(inside) && !inside.touchesOpenBoundary && !inside.hasNonManifoldEdge &&
                                !outside.triangles.empty() && outside.touchesOpenBoundary && !implausible(outside);
     const Side& defective = defectOutside ? outside : inside;
@@ -602,7 +616,12 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
             ". Check that markers 1 to " + std::to_string(count) +
             " go once around the region, on one side of any fold, hole or thin part.");
     }
+}
 
+// The region: the inside's triangles of mesh (as a TriMesh, V #V x 3, F #F x 3), their
+// vertices, and the outline loop as its boundary, turned so the inside is on its left.
+Region assembleBuiltRegion(const EditableMesh& mesh, const Side& inside, bool insideLeft, std::vector<int> loop,
+                           std::vector<Vec3> curve, int edgePathSegments, double spanning) {
     Region region;
     region.surface = mesh.toTriMesh();
     region.edgePathSegments = edgePathSegments;
@@ -616,11 +635,50 @@ Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& mark
     std::sort(vertices.begin(), vertices.end());
     vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
     region.vertices = std::move(vertices);
-    if (!chooseLeft) std::reverse(loop.begin(), loop.end());
+    if (!insideLeft) std::reverse(loop.begin(), loop.end());
     region.boundaryLoop = loop;
     region.fixed = loop;
     std::sort(region.fixed.begin(), region.fixed.end());
     return region;
+}
+
+}  // namespace
+
+Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers) {
+    RegionOptions options;
+    options.shape = OutlineShape::Polygon;
+    return buildRegion(surface, markers, options);
+}
+
+Region buildRegion(const TriMesh& surface, const std::vector<SurfacePoint>& markers, const RegionOptions& options) {
+    validateMarkers(surface, markers);
+    const size_t count = markers.size();
+    const bool smooth = options.shape == OutlineShape::Smooth;
+    const double h = outlineEdgeLength(surface, markers);
+    const double spacing = options.spacing > 0 ? options.spacing : h;
+    std::vector<OutlinePoint> points;
+    if (smooth) {
+        points = smoothPoints(surface, markers, spacing, h);
+    } else {
+        for (size_t i = 0; i < count; ++i) points.push_back({markers[i], static_cast<int>(i)});
+    }
+    EditableMesh mesh(surface);
+    CutLoop cut0 = cutLoop(mesh, surface, points, count, smooth, spacing, h);
+    std::vector<int>& loop = cut0.loop;
+    const int edgePathSegments = cut0.edgePathSegments;
+    std::vector<Vec3>& curve = cut0.curve;
+    // Between samples a spacing apart the cut is a plane section across a triangle or two, or the
+    // edge path round them where the section cannot be walked (up to about an edge off): farther
+    // from the curve than that, it has run off round a fold.
+    if (smooth) checkCutFollowsCurve(mesh, cut0, 2.0 * spacing + h, options.mmPerUnit, count);
+
+    const auto [left, right] = outlineSides(mesh, loop);
+    const bool chooseLeft = insideIsLeft(left, right);
+    const Side& inside = chooseLeft ? left : right;
+    const Side& outside = chooseLeft ? right : left;
+    const double spanning = spanningFanArea(mesh, loop);
+    checkInsidePlausible(inside, outside, spanning, markers, options);
+    return assembleBuiltRegion(mesh, inside, chooseLeft, std::move(loop), std::move(curve), edgePathSegments, spanning);
 }
 
 }  // namespace planner::geometry
