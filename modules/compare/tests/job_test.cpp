@@ -8,16 +8,14 @@
 #include "bump_scene.h"
 #include "dm_scene.h"
 #include "logic/compare_job.h"
-#include "numbers.h"
 #include "planner/geometry/mirror_plane.h"
 #include "planner/geometry/subdivide_midpoint.h"
 
 namespace planner::compare {
 namespace {
 
-using planner::test::kDmPerMm;
 
-using test::toDm;
+using planner::test::toDm;
 
 class CompareJob : public ::testing::Test {
 protected:

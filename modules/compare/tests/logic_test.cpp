@@ -10,12 +10,11 @@
 
 #include "bump_scene.h"
 #include "fake_host.h"
-#include "numbers.h"
+#include "planner/units.h"
 
 namespace planner::compare {
 namespace {
 
-using planner::test::kDmPerMm;
 
 Json pointsDm(const std::vector<Vec3>& mm) {
     Json out = Json::array();

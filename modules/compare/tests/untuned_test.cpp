@@ -14,7 +14,6 @@
 #include "bump_scene.h"
 #include "dm_scene.h"
 #include "logic/compare_job.h"
-#include "numbers.h"
 #include "planner/geometry/edges.h"
 #include "planner/geometry/mirror_plane.h"
 #include "planner/geometry/subdivide_midpoint.h"
@@ -22,9 +21,8 @@
 namespace planner::compare {
 namespace {
 
-using planner::test::kDmPerMm;
 
-using test::toDm;
+using planner::test::toDm;
 
 struct Case {
     const char* name;

@@ -91,3 +91,12 @@ if(PLANNER_REQUIRE_ALL_TESTS)
     endif()
   endforeach()
 endif()
+
+# The picking and window tests open the planner namespace for the whole file (`using namespace
+# planner`, after which VTK's own `vtk` namespace is ambiguous with planner::vtk) and each keeps
+# small helpers of the same name (outDir, pump, markersIn): they are compiled one file a unit.
+foreach(_t host_pick_tests host_window_tests)
+  if(TARGET ${_t})
+    set_target_properties(${_t} PROPERTIES UNITY_BUILD OFF)
+  endif()
+endforeach()
