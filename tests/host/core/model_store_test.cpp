@@ -3,26 +3,17 @@
 #include <limits>
 
 #include "planner/host/model_store.h"
+#include "one_triangle.h"
 
 using namespace planner::host;
 
-namespace {
-planner::TriMesh triangle() {
-    planner::TriMesh mesh;
-    mesh.V.resize(3, 3);
-    mesh.V << 0, 0, 0, 1, 0, 0, 0, 1, 0;
-    mesh.F.resize(1, 3);
-    mesh.F << 0, 1, 2;
-    return mesh;
-}
-}  // namespace
 
 TEST(ModelStore, AddsFindsRemovesAndNotifies) {
     ModelStore store;
     std::vector<std::pair<ModelChange, std::string>> seen;
     store.subscribe([&](ModelChange c, const std::string& id) { seen.emplace_back(c, id); });
-    const std::string a = store.add("a", triangle());
-    const std::string b = store.add("b", triangle());
+    const std::string a = store.add("a", planner::test::oneTriangle());
+    const std::string b = store.add("b", planner::test::oneTriangle());
     EXPECT_NE(a, b);
     ASSERT_NE(store.find(a), nullptr);
     EXPECT_EQ(store.find(a)->name, "a");
@@ -35,11 +26,11 @@ TEST(ModelStore, AddsFindsRemovesAndNotifies) {
 
 TEST(ModelStore, RefusesBrokenMeshesAndKeepsWhatItHas) {
     ModelStore store;
-    store.add("good", triangle());
-    planner::TriMesh nan = triangle();
+    store.add("good", planner::test::oneTriangle());
+    planner::TriMesh nan = planner::test::oneTriangle();
     nan.V(1, 2) = std::numeric_limits<double>::quiet_NaN();
     EXPECT_THROW(store.add("nan", nan), std::invalid_argument);
-    planner::TriMesh outOfRange = triangle();
+    planner::TriMesh outOfRange = planner::test::oneTriangle();
     outOfRange.F(0, 2) = 3;
     EXPECT_THROW(store.add("bad index", outOfRange), std::invalid_argument);
     EXPECT_THROW(store.add("empty", planner::TriMesh{}), std::invalid_argument);

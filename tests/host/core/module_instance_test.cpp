@@ -7,6 +7,7 @@
 #include "planner/host/blocking_queue.h"
 #include "planner/host/module_instance.h"
 #include "planner/host/script_runner.h"
+#include "one_triangle.h"
 
 using namespace planner::host;
 using planner::Json;
@@ -18,15 +19,6 @@ std::shared_ptr<ModuleLibrary> echoLibrary() {
     auto library = ModuleLibrary::open(std::string(PLANNER_FIXTURE_MODULE_DIR) + "/libecho.so", error);
     EXPECT_TRUE(library) << error;
     return library;
-}
-
-planner::TriMesh triangle() {
-    planner::TriMesh mesh;
-    mesh.V.resize(3, 3);
-    mesh.V << 0, 0, 0, 1, 0, 0, 0, 1, 0;
-    mesh.F.resize(1, 3);
-    mesh.F << 0, 1, 2;
-    return mesh;
 }
 
 }  // namespace
@@ -65,7 +57,7 @@ TEST(ModuleInstance, TheModuleSeesTheModelStore) {
     BlockingMainThreadQueue queue;
     ModuleInstance module(echoLibrary(), store, queue);
     EXPECT_EQ(module.call("models.count", Json::object()).value["count"], 0);
-    store.add("tri", triangle());
+    store.add("tri", planner::test::oneTriangle());
     EXPECT_EQ(module.call("models.count", Json::object()).value["count"], 1);
 }
 
