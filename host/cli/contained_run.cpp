@@ -1,20 +1,19 @@
 #include "contained_run.h"
 
 #include <fcntl.h>
-#include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <sstream>
 
 #include "cli.h"
+#include "planner/host/child_process.h"
 #include "planner/host/module_call_notes.h"
 
 namespace planner::cli {
@@ -22,17 +21,6 @@ namespace {
 
 // Lines on the pipe, child to parent: "print JSON", "text JSON-STRING", "module ID", and the module-call notes of
 // module_call_notes.h ("enter ID\tWHAT", "leave", "crash TEXT").
-void writeLine(int fd, const std::string& line) {
-    const std::string l = line + "\n";
-    std::size_t done = 0;
-    while (done < l.size()) {
-        const ssize_t n = ::write(fd, l.data() + done, l.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return;
-        done += static_cast<std::size_t>(n);
-    }
-}
-
 const char* signalName(int sig) {
     switch (sig) {
         case SIGSEGV: return "SIGSEGV (a segmentation fault)";
@@ -90,31 +78,13 @@ void hear(const std::string& line, Heard& heard) {
     }
 }
 
-// Reads what is there (non-blocking fd); false at end of file.
-bool drain(int fd, std::string& buffer, Heard& heard) {
-    char chunk[65536];
-    for (;;) {
-        const ssize_t n = ::read(fd, chunk, sizeof chunk);
-        if (n > 0) {
-            buffer.append(chunk, static_cast<std::size_t>(n));
-            for (std::size_t end; (end = buffer.find('\n')) != std::string::npos;) {
-                hear(buffer.substr(0, end), heard);
-                buffer.erase(0, end + 1);
-            }
-            continue;
-        }
-        if (n < 0 && errno == EINTR) continue;
-        return n < 0;  // 0: end of file; EAGAIN: nothing more now
-    }
-}
-
 }  // namespace
 
-void ChildChannel::print(const Json& value) const { writeLine(fd_, "print " + value.dump()); }
+void ChildChannel::print(const Json& value) const { host::writeWholeLine(fd_, "print " + value.dump()); }
 
-void ChildChannel::printText(const std::string& text) const { writeLine(fd_, "text " + Json(text).dump()); }
+void ChildChannel::printText(const std::string& text) const { host::writeWholeLine(fd_, "text " + Json(text).dump()); }
 
-void ChildChannel::moduleOpened(const std::string& id) const { writeLine(fd_, "module " + id); }
+void ChildChannel::moduleOpened(const std::string& id) const { host::writeWholeLine(fd_, "module " + id); }
 
 int runContained(double timeoutSeconds, const std::function<int(const ChildChannel&)>& job) {
     int fds[2];
@@ -153,29 +123,19 @@ int runContained(double timeoutSeconds, const std::function<int(const ChildChann
         if (previous[i].sa_handler != SIG_IGN) sigaction(forwardedSignals[i], &forwarding, nullptr);
     }
 
-    // Until the child exits or the time is up; not until end of file (a process the module
-    // started may hold the pipe open).
+    // Until the child exits or the time is up (child_process.h); whole lines of the pipe are heard as they come.
     Heard heard;
     std::string buffer;
-    bool open = true, timedOut = false;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
-    for (;;) {
-        siginfo_t info{};
-        if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid) break;
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-        if (left.count() <= 0) {
-            timedOut = true;
-            break;
+    auto take = [&](const char* data, std::size_t size) {
+        buffer.append(data, size);
+        for (std::size_t end; (end = buffer.find('\n')) != std::string::npos;) {
+            hear(buffer.substr(0, end), heard);
+            buffer.erase(0, end + 1);
         }
-        pollfd pfd{open ? fds[0] : -1, POLLIN, 0};
-        poll(&pfd, 1, static_cast<int>(std::min<long long>(left.count(), open ? 100 : 10)));
-        if (open) open = drain(fds[0], buffer, heard);
-    }
-    drain(fds[0], buffer, heard);
-    kill(-pid, SIGKILL);  // the child at a timeout, and whatever it left running
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    };
+    const host::ChildEnd end = host::awaitChildGroup(pid, timeoutSeconds, {{fds[0], take}}, 100);
+    const bool timedOut = end.timedOut;
+    const int status = end.status;
     ::close(fds[0]);
     gChildGroup = 0;
     for (int i = 0; i < 3; ++i) sigaction(forwardedSignals[i], &previous[i], nullptr);

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "planner/host/child_process.h"
 #include "probe_protocol.h"
 
 int main(int argc, char** argv) {
@@ -31,5 +32,5 @@ int main(int argc, char** argv) {
     }
     if (fd < 0)
         return planner::host::probeInThisProcess(library, [](const std::string& line) { std::cout << line << std::endl; });
-    return planner::host::probeInThisProcess(library, [fd](const std::string& line) { planner::host::writeVerdictLine(fd, line); });
+    return planner::host::probeInThisProcess(library, [fd](const std::string& line) { planner::host::writeWholeLine(fd, line); });
 }

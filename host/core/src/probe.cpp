@@ -1,6 +1,5 @@
 // Checking a module library without trusting it: the lifecycle runs in a child process.
 #include <fcntl.h>
-#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -10,11 +9,11 @@
 #include <cerrno>
 #include <vector>
 
-#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
 
+#include "planner/host/child_process.h"
 #include "planner/json.h"
 #include "probe_protocol.h"
 
@@ -107,22 +106,6 @@ int probeInThisProcess(const std::string& libraryPath, const std::function<void(
 
 namespace {
 
-// Reads what is there without blocking, at most 64 KB a call (so that a child printing without
-// end cannot keep the caller from its deadline); false at end of file.
-bool drain(int fd, std::string& into, std::size_t cap) {
-    char buffer[4096];
-    for (int reads = 0; reads < 16; ++reads) {
-        const ssize_t n = read(fd, buffer, sizeof buffer);
-        if (n > 0) {
-            if (into.size() < cap) into.append(buffer, std::min<std::size_t>(static_cast<std::size_t>(n), cap - into.size()));
-            continue;
-        }
-        if (n < 0 && errno == EINTR) continue;
-        return n < 0;  // EAGAIN: open, nothing more now; 0: end of file
-    }
-    return true;  // still open, more to come: the caller looks at its clock first
-}
-
 // The last few lines a library printed, for a refusal message.
 std::string tail(const std::string& output) {
     std::string text = output.size() > 300 ? "..." + output.substr(output.size() - 300) : output;
@@ -204,7 +187,7 @@ ProbeResult probeOutOfProcess(const std::string& libraryPath, double timeoutSeco
             dup2(output.write, STDOUT_FILENO);
             dup2(output.write, STDERR_FILENO);
             const int fd = verdict.write;
-            _exit(probeInThisProcess(libraryPath, [fd](const std::string& text) { writeVerdictLine(fd, text); }));
+            _exit(probeInThisProcess(libraryPath, [fd](const std::string& text) { writeWholeLine(fd, text); }));
         }
         setpgid(pid, pid);  // also here, whichever of the two runs first
     }
@@ -213,34 +196,17 @@ ProbeResult probeOutOfProcess(const std::string& libraryPath, double timeoutSeco
     fcntl(verdict.read, F_SETFL, O_NONBLOCK);
     fcntl(output.read, F_SETFL, O_NONBLOCK);
 
-    // Until the probe exits or the time is up. Not until end of file: a process the library
-    // started may hold the pipes open for ever.
+    // The verdict's and the output's caps: a library printing without end is cut, not waited for.
     std::string text, printed;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
-    bool timedOut = false;
-    int status = 0;
-    bool verdictOpen = true, outputOpen = true;
-    for (;;) {
-        // Exited, but not reaped yet (WNOWAIT): its pid, and so its group's id, cannot be reused
-        // before the group is killed below.
-        siginfo_t info{};
-        if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid) break;
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-        if (left.count() <= 0) {
-            timedOut = true;
-            break;
-        }
-        // Both ends closed: the exit is near, poll only for it.
-        pollfd pfds[2] = {{verdictOpen ? verdict.read : -1, POLLIN, 0}, {outputOpen ? output.read : -1, POLLIN, 0}};
-        poll(pfds, 2, static_cast<int>(std::min<long long>(left.count(), verdictOpen || outputOpen ? 50 : 5)));
-        if (verdictOpen) verdictOpen = drain(verdict.read, text, 1 << 20);
-        if (outputOpen) outputOpen = drain(output.read, printed, 64 << 10);
-    }
-    drain(verdict.read, text, 1 << 20);
-    drain(output.read, printed, 64 << 10);
-    // The whole group: the probe on a timeout, and anything the library left running.
-    kill(-pid, SIGKILL);
-    waitpid(pid, &status, 0);
+    auto into = [](std::string& kept, std::size_t cap) {
+        return [&kept, cap](const char* data, std::size_t size) {
+            if (kept.size() < cap) kept.append(data, std::min(size, cap - kept.size()));
+        };
+    };
+    const ChildEnd end =
+        awaitChildGroup(pid, timeoutSeconds, {{verdict.read, into(text, 1 << 20)}, {output.read, into(printed, 64 << 10)}}, 50);
+    const bool timedOut = end.timedOut;
+    const int status = end.status;
     out.output = printed;
 
     std::string stage = "loading";
@@ -283,17 +249,6 @@ ProbeResult probeOutOfProcess(const std::string& libraryPath, double timeoutSeco
     out.message = result.contains("message") && result["message"].is_string() ? result["message"].get<std::string>() : "";
     if (!out.ok && out.message.empty()) out.message = who + " was refused";
     return out;
-}
-
-void writeVerdictLine(int fd, const std::string& text) {
-    const std::string l = text + "\n";
-    std::size_t done = 0;
-    while (done < l.size()) {
-        const ssize_t n = write(fd, l.data() + done, l.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) return;
-        done += static_cast<std::size_t>(n);
-    }
 }
 
 }  // namespace planner::host

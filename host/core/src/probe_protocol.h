@@ -17,9 +17,6 @@ std::string checkEntry(const PlannerModuleEntry* entry, ModuleDescriptor& out);
 // in this process, reporting each stage through `line`. Returns the process exit code to use.
 constexpr int kVerdictFd = 3;
 
-// Writes `text` and a newline to `fd` whole (async-signal-safe enough for a forked child).
-void writeVerdictLine(int fd, const std::string& text);
-
 int probeInThisProcess(const std::string& libraryPath, const std::function<void(const std::string&)>& line);
 
 }  // namespace planner::host
