@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 
+#include "logic/unit_factors.h"
 #include "planner/geometry/bvh.h"
 #include "planner/geometry/graft_retention.h"
 #include "planner/geometry/mirror_plane.h"
@@ -18,7 +19,6 @@
 namespace planner::compare {
 namespace {
 
-constexpr double kMmPerDm = 100.0;
 constexpr double kMm3PerCm3 = 1000.0;
 constexpr double kMm2PerCm2 = 100.0;
 constexpr int kHistogramBins = 40;

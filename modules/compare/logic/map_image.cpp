@@ -8,12 +8,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "logic/unit_factors.h"
 #include "planner/geometry/pseudo_normals.h"
 
 namespace planner::compare {
 namespace {
 
-constexpr double kMmPerDm = 100.0;
 const Vec3 kBackground(82.0 / 255.0, 87.0 / 255.0, 110.0 / 255.0);  // the desktop's blue-grey
 const Vec3 kUncovered(0.55, 0.55, 0.55);
 const Vec3 kInk(1.0, 1.0, 1.0);

@@ -10,18 +10,13 @@
 #include "planner/geometry/mirror_plane.h"
 #include "planner/geometry/subdivide_midpoint.h"
 #include "numbers.h"
+#include "to_dm.h"
 
 namespace planner::compare {
 namespace {
 
 using planner::test::kDmPerMm;
-
-TriMesh toDm(const TriMesh& mm) { return TriMesh{mm.V * kDmPerMm, mm.F}; }
-std::vector<Vec3> toDm(const std::vector<Vec3>& mm) {
-    std::vector<Vec3> out;
-    for (const Vec3& p : mm) out.push_back(p * kDmPerMm);
-    return out;
-}
+using planner::test::toDm;
 
 class CompareJob : public ::testing::Test {
 protected:

@@ -11,12 +11,13 @@
 #include "bump_scene.h"
 #include "logic/compare_job.h"
 #include "logic/map_image.h"
+#include "numbers.h"
 #include "planner/io/png_image.h"
 
 namespace planner::compare {
 namespace {
 
-constexpr double kDmPerMm = 0.01;
+using planner::test::kDmPerMm;
 
 std::uint32_t bigEndian(const std::string& s, size_t at) {
     std::uint32_t v = 0;

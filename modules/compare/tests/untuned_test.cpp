@@ -16,18 +16,13 @@
 #include "planner/geometry/edges.h"
 #include "planner/geometry/mirror_plane.h"
 #include "planner/geometry/subdivide_midpoint.h"
+#include "to_dm.h"
 
 namespace planner::compare {
 namespace {
 
-constexpr double kDmPerMm = 0.01;
-
-TriMesh toDm(const TriMesh& mm) { return TriMesh{mm.V * kDmPerMm, mm.F}; }
-std::vector<Vec3> toDm(const std::vector<Vec3>& mm) {
-    std::vector<Vec3> out;
-    for (const Vec3& p : mm) out.push_back(p * kDmPerMm);
-    return out;
-}
+using planner::test::kDmPerMm;
+using planner::test::toDm;
 
 struct Case {
     const char* name;
