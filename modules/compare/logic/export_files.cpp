@@ -1,6 +1,5 @@
 #include "logic/export_files.h"
 
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -10,37 +9,18 @@
 #include "planner/io/mesh_io.h"
 #include "planner/io/png_image.h"
 #include "planner/io/provenance.h"
+#include "planner/sdk/module_export.h"
 #include "planner/units.h"
 
 namespace planner::compare {
 namespace fs = std::filesystem;
-namespace {
-
-void writeText(const fs::path& path, const std::string& text) { files::writeFileAtomically(path.string(), text); }
-
-void sourceUnit(const Json& source, LengthUnit& unit, double& scale) {
-    unit = LengthUnit::Decimetre;
-    scale = 1.0;
-    if (!source.is_object() || !source.contains("unit") || !source["unit"].is_string()) return;
-    if (auto u = parseLengthUnit(source["unit"].get<std::string>())) {
-        unit = *u;
-        if (source.contains("scale") && source["scale"].is_number()) scale = source["scale"].get<double>();
-        if (!(scale > 0) || !std::isfinite(scale)) scale = 1.0;
-    }
-}
-
-}  // namespace
 
 const files::ExportKind& exportKind() {
     static const files::ExportKind kind{"compare", {"compared.ply", "distances.csv", "report.json", "map.png"}};
     return kind;
 }
 
-Json checkExportTarget(const std::string& text, bool force) {
-    const fs::path dir = files::exportFolderPath(text);
-    const files::ExportInspection found = files::checkExportTarget(dir, exportKind(), force);
-    return Json{{"out", dir.string()}, {"exists", found.exists}, {"own", found.own}, {"foreign", found.foreign}};
-}
+Json checkExportTarget(const std::string& text, bool force) { return sdk::exportCheckJson(text, exportKind(), force); }
 
 Json reportForExport(const Json& resultReport, LengthUnit unit, double scale, const Json& inputs) {
     Json report = resultReport;
@@ -66,9 +46,9 @@ Json writeExport(const std::string& text, const ExportData& data, bool force) {
     const size_t vertices = static_cast<size_t>(data.meshDm.V.rows());
     if (data.distanceMm.size() != vertices || data.covered.size() != vertices || data.inside.size() != vertices)
         throw ExportError("there is no distance map to export (its values do not match the compared surface)");
-    LengthUnit unit;
-    double scale;
-    sourceUnit(data.inputSource, unit, scale);
+    const sdk::FileUnit file = sdk::fileUnitOfSource(data.inputSource);
+    const LengthUnit unit = file.unit;
+    const double scale = file.scale;
     // File coordinates: dm / (dm per file unit).
     const double dmPerFileUnit = lengthFactor(unit, LengthUnit::Decimetre) * scale;
     // In A's file frame too: a model stated in RAS was read into LPS (planner/io/mesh_io.h).
@@ -97,18 +77,16 @@ Json writeExport(const std::string& text, const ExportData& data, bool force) {
                           V(v, 1), V(v, 2), data.distanceMm[i], data.covered[i] ? 1 : 0, data.inside[i] ? 1 : 0);
             csv += line;
         }
-        writeText(tmp / "distances.csv", csv);
+        files::writeFileAtomically((tmp / "distances.csv").string(), csv);
         report = reportForExport(data.report, unit, scale, data.inputs);
-        writeText(tmp / "report.json", report.dump(2) + "\n");
+        files::writeFileAtomically((tmp / "report.json").string(), report.dump(2) + "\n");
         // The picture of the map, drawn without a display (map_image.h), in the report's colour range.
         const Json range = data.report.value("distance", Json()).value("colour_range_mm", Json());
         const double rangeMm = range.is_array() && range.size() == 2 && range[1].is_number() ? range[1].get<double>() : 1.0;
         io::writePng((tmp / "map.png").string(), renderDistanceMap(data.meshDm, data.distanceMm, data.covered, data.inside, rangeMm));
         return std::vector<std::string>{"compared.ply", "distances.csv", "report.json", "map.png"};
     });
-    Json paths = Json::array();
-    for (const auto& f : written) paths.push_back(f.string());
-    return Json{{"out", dir.string()}, {"files", paths}, {"report", report}};
+    return sdk::exportWrittenJson(dir, written, report);
 }
 
 }  // namespace planner::compare

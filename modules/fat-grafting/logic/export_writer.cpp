@@ -1,6 +1,5 @@
 #include "logic/export_writer.h"
 
-#include <cmath>
 #include <filesystem>
 
 #include "logic/unit_conversion.h"
@@ -8,31 +7,12 @@
 #include "planner/geometry/markups.h"
 #include "planner/io/mesh_io.h"
 #include "planner/io/provenance.h"
+#include "planner/sdk/module_export.h"
 #include "planner/units.h"
 
 namespace planner::fat_grafting {
 namespace fs = std::filesystem;
 namespace {
-
-void writeText(const fs::path& path, const std::string& text) { files::writeFileAtomically(path.string(), text); }
-
-void sourceUnit(const Json& source, LengthUnit& unit, double& scale) {
-    unit = LengthUnit::Decimetre;
-    scale = 1.0;
-    if (!source.is_object()) return;
-    if (source.contains("unit") && source["unit"].is_string()) {
-        if (auto u = parseLengthUnit(source["unit"].get<std::string>())) {
-            unit = *u;
-            if (source.contains("scale") && source["scale"].is_number()) scale = source["scale"].get<double>();
-            if (!(scale > 0) || !std::isfinite(scale)) scale = 1.0;
-            return;
-        }
-    }
-    if (source.contains("to_dm") && source["to_dm"].is_number()) {
-        const double toDm = source["to_dm"].get<double>();
-        if (toDm > 0 && std::isfinite(toDm)) scale = toDm;
-    }
-}
 
 TriMesh metresToDm(const TriMesh& m) {
     TriMesh dm = m;
@@ -91,9 +71,7 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
     if (!result.ok || result.meshDm.empty()) throw ExportError("there is no result to export");
     Json report;
     const auto written = files::writeExportFolder(dir, exportKind(), force, [&](const fs::path& tmp) {
-        LengthUnit unit;
-        double scale;
-        sourceUnit(inputSource, unit, scale);
+        const auto [unit, scale] = sdk::fileUnitOfSource(inputSource);
         // result.* in the input's format (or the one asked for), unit and frame, with the signed
         // displacement (mm, + outward) per vertex where the format has room for it, and normals.
         const io::MeshFormat format = resultFormat(extras.format, inputSource);
@@ -112,7 +90,7 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
                       LengthUnit::Metre);
         io::writeMesh((tmp / "region-after.ply").string(), metresToDm(result.closedAfterM), io::MeshFormat::Ply,
                       LengthUnit::Metre);
-        writeText(tmp / "region.json", result.energy.dump(1) + "\n");
+        files::writeFileAtomically((tmp / "region.json").string(), result.energy.dump(1) + "\n");
         geometry::Markups markups;
         markups.name = "fat-grafting outline";
         markups.type = "ClosedCurve";
@@ -124,22 +102,16 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
             markups.measurements.push_back({"area", r["area_cm2"].get<double>(), "cm2"});
         if (r.contains("injected_cm3") && r["injected_cm3"].is_number())
             markups.measurements.push_back({"injected volume", r["injected_cm3"].get<double>(), "cm3"});
-        writeText(tmp / "markers.mrk.json", geometry::markupsToJson(markups));
+        files::writeFileAtomically((tmp / "markers.mrk.json").string(), geometry::markupsToJson(markups));
         report = reportForExport(result.report, unit, scale, extras.inputs);
-        writeText(tmp / "report.json", report.dump(2) + "\n");
+        files::writeFileAtomically((tmp / "report.json").string(), report.dump(2) + "\n");
         // In the order they reach DIR: the report and then the manifest last.
         return std::vector<std::string>{resultName,    "region-before.ply", "region-after.ply",
                                         "region.json", "markers.mrk.json",  "report.json"};
     });
-    Json filesJson = Json::array();
-    for (const auto& f : written) filesJson.push_back(f.string());
-    return Json{{"out", dir.string()}, {"files", filesJson}, {"report", report}};
+    return sdk::exportWrittenJson(dir, written, report);
 }
 
-Json checkExportTarget(const std::string& dirText, bool force) {
-    const fs::path dir = files::exportFolderPath(dirText);
-    const files::ExportInspection found = files::checkExportTarget(dir, exportKind(), force);
-    return Json{{"out", dir.string()}, {"exists", found.exists}, {"own", found.own}, {"foreign", found.foreign}};
-}
+Json checkExportTarget(const std::string& dirText, bool force) { return sdk::exportCheckJson(dirText, exportKind(), force); }
 
 }  // namespace planner::fat_grafting
