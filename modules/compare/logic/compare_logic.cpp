@@ -10,6 +10,7 @@
 #include "logic/session_result.h"
 #include "planner/geometry/markups.h"
 #include "planner/sdk/error_boundary.h"
+#include "planner/sdk/logic_commands.h"
 
 namespace planner::compare {
 namespace {
@@ -17,22 +18,6 @@ namespace {
 constexpr double kDmPerMm = 0.01;
 constexpr int kExitNotConverged = 3;
 constexpr int kExitInternal = 4;
-
-Json cmd(const char* name, const char* description, Json args = Json::object()) {
-    return Json{{"name", name}, {"description", description}, {"args", std::move(args)}};
-}
-
-std::string stringArg(const Json& args, const char* key) {
-    if (!args.contains(key) || !args[key].is_string() || args[key].get<std::string>().empty())
-        throw UserError(std::string("\"") + key + "\" is required (a string)");
-    return args[key].get<std::string>();
-}
-
-bool forceArg(const Json& args) {
-    if (!args.contains("force")) return false;
-    if (!args["force"].is_boolean()) throw UserError("\"force\" must be true or false");
-    return args["force"].get<bool>();
-}
 
 Vec3 positionOf(const Json& p) {
     if (!p.is_array() || p.size() != 3) throw UserError("a position must be [x, y, z] in decimetres");
@@ -73,34 +58,34 @@ CompareLogic::~CompareLogic() {
 
 Json CompareLogic::commands() const {
     return Json::array({
-        cmd("state", "everything the panel needs to redraw: {step, busy, a, b, outline, landmarks_a, landmarks_b, "
-                     "parameters, progress, report, result_model_id, error}"),
-        cmd("cli.plan", "the script planner-cli runs for `planner-cli run compare --flags`",
+        sdk::commandEntry("state", "everything the panel needs to redraw: {step, busy, a, b, outline, landmarks_a, landmarks_b, "
+                                   "parameters, progress, report, result_model_id, error}"),
+        sdk::commandEntry("cli.plan", "the script planner-cli runs for `planner-cli run compare --flags`",
             {{"flags", "{a, b, mirror, units, scale, markers, align, landmarks-a, landmarks-b, injected-cm3, "
                        "keep-fraction, exclude-margin-mm, range-mm, max-iterations, out, force} as strings"}}),
-        cmd("cli.flags", "the flags of `planner-cli run compare` with units, ranges and defaults (for --help, --xml)"),
-        cmd("models.list", "step 1: the models of the store [{id, name, vertex_count, triangle_count}]"),
-        cmd("select", "step 1: the reference model A (pre-op) and the compared model B (post-op; omit it to mirror A)",
+        sdk::commandEntry("cli.flags", "the flags of `planner-cli run compare` with units, ranges and defaults (for --help, --xml)"),
+        sdk::commandEntry("models.list", "step 1: the models of the store [{id, name, vertex_count, triangle_count}]"),
+        sdk::commandEntry("select", "step 1: the reference model A (pre-op) and the compared model B (post-op; omit it to mirror A)",
             {{"a", "model id"}, {"b", "model id, optional"}}),
-        cmd("markers.add", "step 2: add an outline marker on A (a pick)", {{"position", "[x,y,z] dm"}}),
-        cmd("markers.set", "step 2: replace the outline markers", {{"positions", "[[x,y,z] dm, ...]"}}),
-        cmd("markers.load", "step 2: the outline from a 3D Slicer .mrk.json (mm, A's file frame)", {{"path", "file"}}),
-        cmd("markers.clear", "step 2: no outline (compare everywhere)"),
-        cmd("landmarks.set", "step 2: landmark pairs for the alignment", {{"model", "a|b"}, {"positions", "[[x,y,z] dm, ...]"}}),
-        cmd("landmarks.load", "step 2: landmarks from a .mrk.json (mm, that model's file frame)", {{"model", "a|b"}, {"path", "file"}}),
-        cmd("params.get", "step 3: the parameters"),
-        cmd("params.set", "step 3: set parameters (any subset)", parameterSchema()),
-        cmd("compare.start", "leave step 3: the worker aligns and measures; events progress, completed or error"),
-        cmd("compare.cancel", "interrupt the computation; returns at once, nothing is kept"),
-        cmd("step.go", "show another step (one that is enabled)", {{"step", "1..4"}}),
-        cmd("result", "step 4: the report (distances in mm, volumes in cm³, alignment residuals)"),
-        cmd("export", "step 4: write compared.ply (distance as vertex quality), distances.csv, report.json, "
-                      "export-manifest.json", {{"out", "folder"}, {"force", "optional boolean"}}),
-        cmd("export.check", "what export would refuse, checked before any work", {{"out", "folder"}, {"force", "optional boolean"}}),
-        cmd("session.save", "what a saved session needs to continue: the models, the outline, the landmarks, the parameters "
-                            "and the result (its model id, report and per-vertex distances: session_result.h)"),
-        cmd("session.load", "continue a saved session (the output of session.save); a saved result comes back on its model "
-                            "(step 4, view.show, event session.restored {restored, result_model_id, message})",
+        sdk::commandEntry("markers.add", "step 2: add an outline marker on A (a pick)", {{"position", "[x,y,z] dm"}}),
+        sdk::commandEntry("markers.set", "step 2: replace the outline markers", {{"positions", "[[x,y,z] dm, ...]"}}),
+        sdk::commandEntry("markers.load", "step 2: the outline from a 3D Slicer .mrk.json (mm, A's file frame)", {{"path", "file"}}),
+        sdk::commandEntry("markers.clear", "step 2: no outline (compare everywhere)"),
+        sdk::commandEntry("landmarks.set", "step 2: landmark pairs for the alignment", {{"model", "a|b"}, {"positions", "[[x,y,z] dm, ...]"}}),
+        sdk::commandEntry("landmarks.load", "step 2: landmarks from a .mrk.json (mm, that model's file frame)", {{"model", "a|b"}, {"path", "file"}}),
+        sdk::commandEntry("params.get", "step 3: the parameters"),
+        sdk::commandEntry("params.set", "step 3: set parameters (any subset)", parameterSchema()),
+        sdk::commandEntry("compare.start", "leave step 3: the worker aligns and measures; events progress, completed or error"),
+        sdk::commandEntry("compare.cancel", "interrupt the computation; returns at once, nothing is kept"),
+        sdk::commandEntry("step.go", "show another step (one that is enabled)", {{"step", "1..4"}}),
+        sdk::commandEntry("result", "step 4: the report (distances in mm, volumes in cm³, alignment residuals)"),
+        sdk::commandEntry("export", "step 4: write compared.ply (distance as vertex quality), distances.csv, report.json, "
+                                    "export-manifest.json", {{"out", "folder"}, {"force", "optional boolean"}}),
+        sdk::commandEntry("export.check", "what export would refuse, checked before any work", {{"out", "folder"}, {"force", "optional boolean"}}),
+        sdk::commandEntry("session.save", "what a saved session needs to continue: the models, the outline, the landmarks, the parameters "
+                                          "and the result (its model id, report and per-vertex distances: session_result.h)"),
+        sdk::commandEntry("session.load", "continue a saved session (the output of session.save); a saved result comes back on its model "
+                                          "(step 4, view.show, event session.restored {restored, result_model_id, message})",
             {{"version", "1"}, {"a", "model id"}, {"b", "model id or null"}, {"outline", "[[x,y,z] dm]"},
              {"landmarks_a", "[[x,y,z] dm]"}, {"landmarks_b", "[[x,y,z] dm]"}, {"parameters", "object"},
              {"result", "object or null"}}),
@@ -113,12 +98,7 @@ Json CompareLogic::call(const std::string& method, const Json& argsIn) {
         if (method == "state") return stateJson();
         if (method == "cli.plan") return cliPlan(args.contains("flags") ? args["flags"] : Json::object());
         if (method == "cli.flags") return cliFlagsDescription();
-        if (method == "models.list") {
-            Json out = Json::array();
-            for (const auto& m : host_.listModels())
-                out.push_back({{"id", m.id}, {"name", m.name}, {"vertex_count", m.vertexCount}, {"triangle_count", m.triangleCount}});
-            return out;
-        }
+        if (method == "models.list") return sdk::modelListJson(host_);
         if (method == "select") return select(args);
         if (method.rfind("markers.", 0) == 0 || method.rfind("landmarks.", 0) == 0) return pointsCommand(method, args);
         if (method == "params.get") return toJson(params_);
@@ -149,7 +129,7 @@ Json CompareLogic::call(const std::string& method, const Json& argsIn) {
         if (method == "export") return exportResult(args);
         if (method == "session.save") return saveSession();
         if (method == "session.load") return loadSession(args);
-        if (method == "export.check") return checkExportTarget(stringArg(args, "out"), forceArg(args));
+        if (method == "export.check") return checkExportTarget(sdk::requiredStringArg(args, "out"), sdk::optionalBoolArg(args, "force"));
     } catch (const UserError&) {
         throw;
     } catch (const std::exception& e) {
@@ -223,10 +203,10 @@ Json CompareLogic::select(const Json& args) {
             }
         throw UserError("there is no model \"" + id + "\"");
     };
-    const Picked a = find(stringArg(args, "a"));
+    const Picked a = find(sdk::requiredStringArg(args, "a"));
     std::optional<Picked> b;
     if (args.contains("b") && !args["b"].is_null()) {
-        b = find(stringArg(args, "b"));
+        b = find(sdk::requiredStringArg(args, "b"));
         if (b->id == a.id) throw UserError("choose two different models (or leave the second out to mirror the first)");
     }
     if (!a_ || a_->id != a.id) outline_.clear();
@@ -245,7 +225,7 @@ Json CompareLogic::pointsCommand(const std::string& method, const Json& args) {
     requireIdle("edit the points");
     if (!a_) throw UserError("choose the models first (step 1)");
     auto listOf = [&]() -> std::vector<Vec3>& {
-        const std::string which = stringArg(args, "model");
+        const std::string which = sdk::requiredStringArg(args, "model");
         if (which == "a") return landmarksA_;
         if (which == "b") return landmarksB_;
         throw UserError("\"model\" must be \"a\" or \"b\"");
@@ -261,16 +241,16 @@ Json CompareLogic::pointsCommand(const std::string& method, const Json& args) {
     const std::string fileKey = method.rfind("markers.", 0) == 0 ? "markers" : "landmarks_" + args.value("model", std::string());
     inputFiles_.erase(fileKey);
     if (method.size() > 5 && method.compare(method.size() - 5, 5, ".load") == 0) {
-        Json file = io::describeInputFile(stringArg(args, "path"));
+        Json file = io::describeInputFile(sdk::requiredStringArg(args, "path"));
         if (args.contains("markup")) file["markup"] = args["markup"];
         inputFiles_[fileKey] = file;
     }
     if (method == "markers.add") outline_.push_back(positionOf(args.value("position", Json())));
     else if (method == "markers.set") outline_ = positions();
-    else if (method == "markers.load") outline_ = readPointsMm(stringArg(args, "path"), args.value("markup", std::string()), warn);
+    else if (method == "markers.load") outline_ = readPointsMm(sdk::requiredStringArg(args, "path"), args.value("markup", std::string()), warn);
     else if (method == "markers.clear") outline_.clear();
     else if (method == "landmarks.set") listOf() = positions();
-    else if (method == "landmarks.load") listOf() = readPointsMm(stringArg(args, "path"), args.value("markup", std::string()), warn);
+    else if (method == "landmarks.load") listOf() = readPointsMm(sdk::requiredStringArg(args, "path"), args.value("markup", std::string()), warn);
     else throw UserError("unknown command \"" + method + "\"");
     dropResult();
     postOverlay();
@@ -498,7 +478,7 @@ Json CompareLogic::exportResult(const Json& args) {
     if (b_) inputs["b"] = io::describeInputModel(b_->metadata.value("source", Json()));
     ExportData data{result_->bAlignedDm, result_->distanceMm, result_->covered, result_->inside, result_->report,
                     a_ ? a_->metadata.value("source", Json()) : Json(), inputs};
-    Json written = writeExport(stringArg(args, "out"), data, forceArg(args));
+    Json written = writeExport(sdk::requiredStringArg(args, "out"), data, sdk::optionalBoolArg(args, "force"));
     if (!result_->converged) {
         written["exit_code"] = kExitNotConverged;
         written["exit_reason"] = "the alignment did not converge within its iterations (the export is written; report.json says \"converged\": false)";

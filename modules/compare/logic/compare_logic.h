@@ -24,11 +24,8 @@ namespace planner::compare {
 using sdk::LogicHost;
 using sdk::Worker;
 
-// A failure the user reads; the SDK adapter turns it into sdk::CommandError.
-class UserError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+// A failure the user reads: the SDK\'s, whose message the glue replies as the command\'s error.
+using UserError = sdk::CommandError;
 
 class CompareLogic {
 public:

@@ -17,6 +17,7 @@
 #include "planner/geometry/markups.h"
 #include "planner/physics/injection.h"
 #include "planner/sdk/error_boundary.h"
+#include "planner/sdk/logic_commands.h"
 
 namespace planner::fat_grafting {
 namespace {
@@ -41,12 +42,6 @@ std::size_t indexArg(const Json& args) {
     return static_cast<std::size_t>(args["index"].get<long long>());
 }
 
-std::string stringArg(const Json& args, const char* key) {
-    if (!args.contains(key) || !args[key].is_string() || args[key].get<std::string>().empty())
-        throw UserError(std::string("\"") + key + "\" is required (a string)");
-    return args[key].get<std::string>();
-}
-
 // "markup": which markup of a file holding several, by name or by number (1 = the first).
 geometry::MarkupsChoice markupsChoice(const Json& args) {
     if (!args.contains("markup")) return {};
@@ -55,12 +50,6 @@ geometry::MarkupsChoice markupsChoice(const Json& args) {
         return geometry::MarkupsChoice{"", static_cast<int>(m.get<long long>())};
     if (m.is_string() && !m.get<std::string>().empty()) return geometry::markupsChoiceFrom(m.get<std::string>());
     throw UserError("\"markup\" must be a markup's name or number (1 = the first)");
-}
-
-bool forceArg(const Json& args) {
-    if (!args.contains("force")) return false;
-    if (!args["force"].is_boolean()) throw UserError("\"force\" must be true or false");
-    return args["force"].get<bool>();
 }
 
 // planner-cli's exit code for a run that stopped without converging (README, "Exit codes").
@@ -88,10 +77,6 @@ Json resultViewEvent(const std::string& beforeId, const std::string& resultId, c
                              {"values", result.signedDisplacementMm}}}};
 }
 
-Json cmd(const char* name, const char* description, Json args = Json::object()) {
-    return Json{{"name", name}, {"description", description}, {"args", std::move(args)}};
-}
-
 }  // namespace
 
 FatGraftingLogic::FatGraftingLogic(LogicHost& host) : host_(host) {}
@@ -107,54 +92,54 @@ FatGraftingLogic::~FatGraftingLogic() {
 
 Json FatGraftingLogic::commands() const {
     return Json::array({
-        cmd("state", "everything the panel needs to redraw: {state, step, steps_enabled, model, markers, region, "
-                     "parameters, progress, result, error}"),
-        cmd("cli.plan", "the script planner-cli runs for `planner-cli run fat-grafting --flags`",
+        sdk::commandEntry("state", "everything the panel needs to redraw: {state, step, steps_enabled, model, markers, region, "
+                                   "parameters, progress, result, error}"),
+        sdk::commandEntry("cli.plan", "the script planner-cli runs for `planner-cli run fat-grafting --flags`",
             {{"flags", "{model, units, ...} as strings: the names of cli.flags"}}),
-        cmd("cli.flags", "the flags of `planner-cli run fat-grafting` with units, ranges and defaults (for --help, --xml)"),
-        cmd("models.list", "step 1: the models of the store [{id, name, vertex_count, triangle_count}]"),
-        cmd("select_model", "step 1: choose the patient's model; a different model clears the markers",
+        sdk::commandEntry("cli.flags", "the flags of `planner-cli run fat-grafting` with units, ranges and defaults (for --help, --xml)"),
+        sdk::commandEntry("models.list", "step 1: the models of the store [{id, name, vertex_count, triangle_count}]"),
+        sdk::commandEntry("select_model", "step 1: choose the patient's model; a different model clears the markers",
             {{"model_id", "string"}}),
-        cmd("markers.add", "step 2: add a marker (a pick on the model)",
+        sdk::commandEntry("markers.add", "step 2: add a marker (a pick on the model)",
             {{"position", "[x,y,z] dm"}, {"label", "optional"}, {"model_id", "optional"}, {"triangle", "optional"}}),
-        cmd("markers.move", "step 2: move a marker", {{"index", "0-based"}, {"position", "[x,y,z] dm"}}),
-        cmd("markers.delete", "step 2: delete a marker", {{"index", "0-based"}}),
-        cmd("markers.undo", "step 2: undo the last marker edit"),
-        cmd("markers.redo", "step 2: redo"),
-        cmd("markers.clear", "step 2: delete every marker"),
-        cmd("markers.load", "step 2: replace the markers by a 3D Slicer .mrk.json file (model-file frame, "
-                            "its coordinateUnits)",
+        sdk::commandEntry("markers.move", "step 2: move a marker", {{"index", "0-based"}, {"position", "[x,y,z] dm"}}),
+        sdk::commandEntry("markers.delete", "step 2: delete a marker", {{"index", "0-based"}}),
+        sdk::commandEntry("markers.undo", "step 2: undo the last marker edit"),
+        sdk::commandEntry("markers.redo", "step 2: redo"),
+        sdk::commandEntry("markers.clear", "step 2: delete every marker"),
+        sdk::commandEntry("markers.load", "step 2: replace the markers by a 3D Slicer .mrk.json file (model-file frame, "
+                                          "its coordinateUnits)",
             {{"path", "file"}}),
-        cmd("markers.save", "step 2: save the markers as .mrk.json (mm)", {{"path", "file"}}),
-        cmd("region.confirm", "leave step 2: the worker snaps the markers, builds, refines and closes the region; "
-                              "events progress, region.ready or error",
+        sdk::commandEntry("markers.save", "step 2: save the markers as .mrk.json (mm)", {{"path", "file"}}),
+        sdk::commandEntry("region.confirm", "leave step 2: the worker snaps the markers, builds, refines and closes the region; "
+                                            "events progress, region.ready or error",
             {{"target_edge_mm", "optional, default 1.5"}}),
-        cmd("params.get", "step 3: the parameters"),
-        cmd("params.set", "step 3: set parameters (any subset)", parameterSchema()),
-        cmd("simulate.start", "leave step 3: the worker solves; events progress (~every 50 ms), completed or error",
+        sdk::commandEntry("params.get", "step 3: the parameters"),
+        sdk::commandEntry("params.set", "step 3: set parameters (any subset)", parameterSchema()),
+        sdk::commandEntry("simulate.start", "leave step 3: the worker solves; events progress (~every 50 ms), completed or error",
             {{"...", "optional parameters, as params.set"}}),
-        cmd("simulate.cancel", "interrupt (RESET): back to READY, nothing saved; returns at once"),
-        cmd("discard", "cancel and forget the region data (DELETE): back to NULL, nothing saved; returns at once"),
-        cmd("step.go", "show another step (one that is enabled)", {{"step", "1..4"}}),
-        cmd("result", "step 4: the report of the last run (area_cm2, volume_before_cm3, volume_after_cm3, "
-                      "injected_cm3, seconds, iterations, residual, pressure_pa, status, ...)"),
-        cmd("session.save", "what a saved session needs to continue: the chosen model, the markers, the parameters, "
-                            "the result model"),
-        cmd("session.load", "continue a saved session (the output of session.save); with a result, the region is "
-                            "built again (worker) and the result restored on it (event session.restored)", {{"version", "1"}, {"model_id", "string"}, {"markers", "[{label, position dm}]"},
+        sdk::commandEntry("simulate.cancel", "interrupt (RESET): back to READY, nothing saved; returns at once"),
+        sdk::commandEntry("discard", "cancel and forget the region data (DELETE): back to NULL, nothing saved; returns at once"),
+        sdk::commandEntry("step.go", "show another step (one that is enabled)", {{"step", "1..4"}}),
+        sdk::commandEntry("result", "step 4: the report of the last run (area_cm2, volume_before_cm3, volume_after_cm3, "
+                                    "injected_cm3, seconds, iterations, residual, pressure_pa, status, ...)"),
+        sdk::commandEntry("session.save", "what a saved session needs to continue: the chosen model, the markers, the parameters, "
+                                          "the result model"),
+        sdk::commandEntry("session.load", "continue a saved session (the output of session.save); with a result, the region is "
+                                          "built again (worker) and the result restored on it (event session.restored)", {{"version", "1"}, {"model_id", "string"}, {"markers", "[{label, position dm}]"},
                             {"parameters", "object"}}),
-        cmd("export", "step 4: write result.EXT (the input's format, unit and frame, or \"format\"; the signed "
-                      "displacement in mm per vertex in PLY (quality), VTK and VTP; normals), report.json, region-before.ply, region-after.ply "
-                      "(m), region.json (the energy), markers.mrk.json and export-manifest.json (the files written)",
+        sdk::commandEntry("export", "step 4: write result.EXT (the input's format, unit and frame, or \"format\"; the signed "
+                                    "displacement in mm per vertex in PLY (quality), VTK and VTP; normals), report.json, region-before.ply, region-after.ply "
+                                    "(m), region.json (the energy), markers.mrk.json and export-manifest.json (the files written)",
             {{"out", "folder (absent, empty, or a previous export; never a file it did not write is deleted)"},
              {"force", "optional boolean: write into a folder holding other files too, replacing only the export's own"},
              {"format", "optional: ply | stl | obj | vtk | vtp"}}),
-        cmd("host.event", "the host hands over an event another module addressed to this one: "
-                          "volume.suggested (compare's mirror deficit) becomes the state's suggested_volume",
+        sdk::commandEntry("host.event", "the host hands over an event another module addressed to this one: "
+                                        "volume.suggested (compare's mirror deficit) becomes the state's suggested_volume",
             {{"event", "object: {type, for_module, from_module, ...}"}}),
-        cmd("volume.use_suggested", "step 3: set the volume to the suggested one (state's suggested_volume)"),
-        cmd("export.check", "what export would refuse, checked before any work: the folder is not a file, can be "
-                            "written, and holds no files but an earlier export's (unless force)",
+        sdk::commandEntry("volume.use_suggested", "step 3: set the volume to the suggested one (state's suggested_volume)"),
+        sdk::commandEntry("export.check", "what export would refuse, checked before any work: the folder is not a file, can be "
+                                          "written, and holds no files but an earlier export's (unless force)",
             {{"out", "folder"}, {"force", "optional boolean"}}),
     });
 }
@@ -165,13 +150,7 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
         if (method == "state") return stateJson();
         if (method == "cli.plan") return cliPlan(args.contains("flags") ? args["flags"] : Json::object());
         if (method == "cli.flags") return cliFlagsDescription();
-        if (method == "models.list") {
-            Json out = Json::array();
-            for (const auto& m : host_.listModels())
-                out.push_back({{"id", m.id}, {"name", m.name}, {"vertex_count", m.vertexCount},
-                               {"triangle_count", m.triangleCount}});
-            return out;
-        }
+        if (method == "models.list") return sdk::modelListJson(host_);
         if (method == "select_model") return selectModel(args);
         if (method.rfind("markers.", 0) == 0) return markersCommand(method, args);
         if (method == "region.confirm") return confirmRegion(args);
@@ -187,7 +166,7 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
             throw UserError("there is no result yet: run the simulation (step 3) first");
         }
         if (method == "export") return exportResult(args);
-        if (method == "export.check") return checkExportTarget(stringArg(args, "out"), forceArg(args));
+        if (method == "export.check") return checkExportTarget(sdk::requiredStringArg(args, "out"), sdk::optionalBoolArg(args, "force"));
         if (method == "session.save") return saveSession();
         if (method == "session.load") return loadSession(args);
         if (method == "host.event") return hostEvent(args);
@@ -316,7 +295,7 @@ void FatGraftingLogic::dropData() {
 
 Json FatGraftingLogic::selectModel(const Json& args) {
     requireIdle("choose a model");
-    const std::string id = stringArg(args, "model_id");
+    const std::string id = sdk::requiredStringArg(args, "model_id");
     std::string name;
     long long vertices = 0, triangles = 0;
     Json metadata = Json::object();
@@ -377,15 +356,15 @@ Json FatGraftingLogic::markersCommand(const std::string& method, const Json& arg
         } else if (method == "markers.clear") {
             markers_.clear();
         } else if (method == "markers.load") {
-            const geometry::Markups markups = geometry::readMarkups(stringArg(args, "path"), markupsChoice(args));
+            const geometry::Markups markups = geometry::readMarkups(sdk::requiredStringArg(args, "path"), markupsChoice(args));
             std::vector<Marker> loaded;
             for (const auto& p : markups.points)
                 loaded.push_back(Marker{p.label.empty() ? "M" + std::to_string(loaded.size() + 1) : p.label,
                                         Vec3(p.positionMm * units::kDmPerMm)});
             markers_.replaceAll(std::move(loaded));
-            markersFile_ = io::describeInputFile(stringArg(args, "path"));
+            markersFile_ = io::describeInputFile(sdk::requiredStringArg(args, "path"));
             if (!markups.name.empty()) markersFile_["markup"] = markups.name;
-            for (const auto& note : markups.notes) host_.logWarning(stringArg(args, "path") + ": " + note);
+            for (const auto& note : markups.notes) host_.logWarning(sdk::requiredStringArg(args, "path") + ": " + note);
             markersChanged();
             return Json{{"markers", markersJson(markers_.markers())}, {"can_undo", markers_.canUndo()},
                         {"can_redo", markers_.canRedo()}, {"markup", markups.name}, {"notes", markups.notes}};
@@ -393,7 +372,7 @@ Json FatGraftingLogic::markersCommand(const std::string& method, const Json& arg
             geometry::Markups markups;
             for (const auto& m : markers_.markers())
                 markups.points.push_back({m.label, Vec3(m.position / units::kDmPerMm)});
-            geometry::writeMarkups(stringArg(args, "path"), markups);
+            geometry::writeMarkups(sdk::requiredStringArg(args, "path"), markups);
             return Json{{"saved", args["path"]}, {"markers", markersJson(markers_.markers())}};
         } else {
             throw UserError("unknown command \"" + method + "\"");
@@ -797,7 +776,7 @@ Json FatGraftingLogic::goToStep(const Json& args) {
 
 Json FatGraftingLogic::exportResult(const Json& args) {
     if (!result_) throw UserError("there is no result to export: run the simulation first");
-    const std::string out = stringArg(args, "out");
+    const std::string out = sdk::requiredStringArg(args, "out");
     Json source = nullptr;
     for (const auto& m : host_.listModels())
         if (prepared_ && m.id == prepared_->modelId && m.metadata.is_object() && m.metadata.contains("source"))
@@ -809,7 +788,7 @@ Json FatGraftingLogic::exportResult(const Json& args) {
     if (!markersFile_.is_null()) extras.inputs["markers"] = markersFile_;
     if (args.contains("format") && args["format"].is_string()) extras.format = args["format"].get<std::string>();
     Json written = writeExport(out, *result_, prepared_ ? prepared_->markers : markers_.markers(), source,
-                               forceArg(args), extras);
+                               sdk::optionalBoolArg(args, "force"), extras);
     written["result_model_id"] = resultModelId_;
     if (!result_->report.value("converged", true)) {
         // Written, as the surgeon may want to look at it, but the run did not converge.

@@ -24,11 +24,8 @@ namespace planner::fat_grafting {
 using sdk::LogicHost;
 using sdk::Worker;
 
-// A failure the surgeon reads; the SDK adapter turns it into sdk::CommandError.
-class UserError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+// A failure the surgeon reads: the SDK\'s, whose message the glue replies as the command\'s error.
+using UserError = sdk::CommandError;
 
 class FatGraftingLogic {
 public:
