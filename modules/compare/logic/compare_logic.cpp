@@ -94,7 +94,7 @@ Json CompareLogic::commands() const {
 
 Json CompareLogic::call(const std::string& method, const Json& argsIn) {
     const Json args = argsIn.is_object() ? argsIn : Json::object();
-    try {
+    return sdk::callBehindErrorBoundary(kModuleId, method, host_, [&]() -> std::optional<Json> {
         if (method == "state") return stateJson();
         if (method == "cli.plan") return cliPlan(args.contains("flags") ? args["flags"] : Json::object());
         if (method == "cli.flags") return cliFlagsDescription();
@@ -130,15 +130,8 @@ Json CompareLogic::call(const std::string& method, const Json& argsIn) {
         if (method == "session.save") return saveSession();
         if (method == "session.load") return loadSession(args);
         if (method == "export.check") return checkExportTarget(sdk::requiredStringArg(args, "out"), sdk::optionalBoolArg(args, "force"));
-    } catch (const UserError&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw UserError(sdk::userMessageFor(e, "compare " + method, [this](const std::string& d) { host_.logError(d); }));
-    } catch (...) {
-        host_.logError("internal error in compare " + method + ": an unknown exception");
-        throw UserError("internal error in compare " + method + " (the details are in the log)");
-    }
-    throw UserError("unknown command \"" + method + "\" (see the module's commands)");
+        return std::nullopt;
+    });
 }
 
 Json CompareLogic::stateJson() const {

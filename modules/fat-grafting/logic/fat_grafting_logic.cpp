@@ -146,43 +146,37 @@ Json FatGraftingLogic::commands() const {
 
 Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
     const Json args = argsIn.is_object() ? argsIn : Json::object();
-    try {
-        if (method == "state") return stateJson();
-        if (method == "cli.plan") return cliPlan(args.contains("flags") ? args["flags"] : Json::object());
-        if (method == "cli.flags") return cliFlagsDescription();
-        if (method == "models.list") return sdk::modelListJson(host_);
-        if (method == "select_model") return selectModel(args);
-        if (method.rfind("markers.", 0) == 0) return markersCommand(method, args);
-        if (method == "region.confirm") return confirmRegion(args);
-        if (method == "params.get") return toJson(params_);
-        if (method == "params.set") return setParameters(args);
-        if (method == "simulate.start") return startSimulation(args);
-        if (method == "simulate.cancel") return cancel(CancelRequest::Reset);
-        if (method == "discard") return cancel(CancelRequest::Delete);
-        if (method == "step.go") return goToStep(args);
-        if (method == "result") {
-            if (result_) return Json{{"report", result_->report}, {"result_model_id", resultModelId_}};
-            if (!lastFailure_.is_null()) return Json{{"report", lastFailure_}, {"result_model_id", nullptr}};
-            throw UserError("there is no result yet: run the simulation (step 3) first");
+    return sdk::callBehindErrorBoundary(kModuleId, method, host_, [&]() -> std::optional<Json> {
+        try {
+            if (method == "state") return stateJson();
+            if (method == "cli.plan") return cliPlan(args.contains("flags") ? args["flags"] : Json::object());
+            if (method == "cli.flags") return cliFlagsDescription();
+            if (method == "models.list") return sdk::modelListJson(host_);
+            if (method == "select_model") return selectModel(args);
+            if (method.rfind("markers.", 0) == 0) return markersCommand(method, args);
+            if (method == "region.confirm") return confirmRegion(args);
+            if (method == "params.get") return toJson(params_);
+            if (method == "params.set") return setParameters(args);
+            if (method == "simulate.start") return startSimulation(args);
+            if (method == "simulate.cancel") return cancel(CancelRequest::Reset);
+            if (method == "discard") return cancel(CancelRequest::Delete);
+            if (method == "step.go") return goToStep(args);
+            if (method == "result") {
+                if (result_) return Json{{"report", result_->report}, {"result_model_id", resultModelId_}};
+                if (!lastFailure_.is_null()) return Json{{"report", lastFailure_}, {"result_model_id", nullptr}};
+                throw UserError("there is no result yet: run the simulation (step 3) first");
+            }
+            if (method == "export") return exportResult(args);
+            if (method == "export.check") return checkExportTarget(sdk::requiredStringArg(args, "out"), sdk::optionalBoolArg(args, "force"));
+            if (method == "session.save") return saveSession();
+            if (method == "session.load") return loadSession(args);
+            if (method == "host.event") return hostEvent(args);
+            if (method == "volume.use_suggested") return useSuggestedVolume();
+        } catch (const IllegalTransition& e) {
+            throw UserError(std::string("not possible now: ") + e.what());
         }
-        if (method == "export") return exportResult(args);
-        if (method == "export.check") return checkExportTarget(sdk::requiredStringArg(args, "out"), sdk::optionalBoolArg(args, "force"));
-        if (method == "session.save") return saveSession();
-        if (method == "session.load") return loadSession(args);
-        if (method == "host.event") return hostEvent(args);
-        if (method == "volume.use_suggested") return useSuggestedVolume();
-    } catch (const UserError&) {
-        throw;
-    } catch (const IllegalTransition& e) {
-        throw UserError(std::string("not possible now: ") + e.what());
-    } catch (const std::exception& e) {
-        // The module call's error boundary: no library's exception text reaches the user.
-        throw UserError(sdk::userMessageFor(e, "fat-grafting " + method, [this](const std::string& d) { host_.logError(d); }));
-    } catch (...) {
-        host_.logError("internal error in fat-grafting " + method + ": an unknown exception");
-        throw UserError("internal error in fat-grafting " + method + " (the details are in the log)");
-    }
-    throw UserError("unknown command \"" + method + "\" (see the module's commands)");
+        return std::nullopt;
+    });
 }
 
 // ------------------------------------------------------------------ state
