@@ -396,20 +396,28 @@ Json FatGraftingLogic::confirmRegion(const Json& args) {
     const std::string id = modelId_;
     const Parameters params = params_;
     startJob(Job::Region, [this, mesh, markers, id, params](const std::atomic<bool>& cancelFlag) {
-        Outcome o;
-        o.job = Job::Region;
-        try {
-            postProgress({{"job", "region"}, {"stage", "building the region"}, {"fraction", 0.1}});
-            o.region = std::make_shared<PreparedRegion>(prepareRegion(id, *mesh, markers, params, &cancelFlag));
-            postProgress({{"job", "region"}, {"stage", "done"}, {"fraction", 1.0}});
-        } catch (const JobCancelled&) {
-            o.cancelled = true;
-        } catch (const std::exception& e) {
-            o.error = sdk::userMessageFor(e, "the region", [this](const std::string& d) { host_.logError(d); });
-        }
-        finishJob(std::move(o));
+        finishJob(buildRegionOutcome("building the region", id, *mesh, markers, params, cancelFlag, {}));
     });
     return stateJson();
+}
+
+FatGraftingLogic::Outcome FatGraftingLogic::buildRegionOutcome(const char* stage, const std::string& id, const TriMesh& mesh,
+                                                               const std::vector<Marker>& markers, const Parameters& params,
+                                                               const std::atomic<bool>& cancelFlag,
+                                                               const std::function<void(Outcome&)>& more) {
+    Outcome o;
+    o.job = Job::Region;
+    try {
+        postProgress({{"job", "region"}, {"stage", stage}, {"fraction", 0.1}});
+        o.region = std::make_shared<PreparedRegion>(prepareRegion(id, mesh, markers, params, &cancelFlag));
+        if (more) more(o);
+        postProgress({{"job", "region"}, {"stage", "done"}, {"fraction", 1.0}});
+    } catch (const JobCancelled&) {
+        o.cancelled = true;
+    } catch (const std::exception& e) {
+        o.error = sdk::userMessageFor(e, "the region", [this](const std::string& d) { host_.logError(d); });
+    }
+    return o;
 }
 
 // ------------------------------------------------------------------ step 3
@@ -461,24 +469,15 @@ void FatGraftingLogic::restoreResult(const std::string& resultModelId) {
     }
     restoringResultId_ = resultModelId;
     startJob(Job::Region, [this, mesh, resultMesh, report, markers, id, params](const std::atomic<bool>& cancelFlag) {
-        Outcome o;
-        o.job = Job::Region;
-        try {
-            postProgress({{"job", "region"}, {"stage", "restoring the session's result"}, {"fraction", 0.1}});
-            o.region = std::make_shared<PreparedRegion>(prepareRegion(id, *mesh, markers, params, &cancelFlag));
+        auto restore = [&](Outcome& o) {
             try {
                 const InjectionSetup setup = makeInjection(*o.region, params);
                 o.result = std::make_shared<SimulationResult>(restoredResult(*o.region, setup, *resultMesh, report, params));
             } catch (const std::exception& e) {
                 o.restoreNote = e.what();
             }
-            postProgress({{"job", "region"}, {"stage", "done"}, {"fraction", 1.0}});
-        } catch (const JobCancelled&) {
-            o.cancelled = true;
-        } catch (const std::exception& e) {
-            o.error = sdk::userMessageFor(e, "the region", [this](const std::string& d) { host_.logError(d); });
-        }
-        finishJob(std::move(o));
+        };
+        finishJob(buildRegionOutcome("restoring the session's result", id, *mesh, markers, params, cancelFlag, restore));
     });
 }
 

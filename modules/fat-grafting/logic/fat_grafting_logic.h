@@ -4,6 +4,8 @@
 //
 // Threads: every public function is main-thread only. The worker reports back by
 // LogicHost::runOnMainThread; its progress goes out as events from the worker thread.
+#include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -80,6 +82,11 @@ private:
     void markersChanged();
     void startJob(Job job, Worker::Job work);
     void finishJob(Outcome outcome);  // worker thread
+    // A region job's work (worker thread): the region built from `markers` on `mesh`, then
+    // `more` (may be empty: a session's result restored on it); progress says `stage` first.
+    Outcome buildRegionOutcome(const char* stage, const std::string& id, const TriMesh& mesh, const std::vector<Marker>& markers,
+                               const Parameters& params, const std::atomic<bool>& cancelFlag,
+                               const std::function<void(Outcome&)>& more);
     void onJobFinished();             // main thread
     void postState();
     void postOverlay();
