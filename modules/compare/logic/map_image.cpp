@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "logic/unit_factors.h"
 #include "planner/geometry/pseudo_normals.h"
 #include "planner/units.h"
 

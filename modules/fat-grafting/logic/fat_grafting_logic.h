@@ -4,6 +4,8 @@
 //
 // Threads: every public function is main-thread only. The worker reports back by
 // LogicHost::runOnMainThread; its progress goes out as events from the worker thread.
+#include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -26,11 +28,8 @@ namespace planner::fat_grafting {
 using sdk::LogicHost;
 using sdk::Worker;
 
-// A failure the surgeon reads; the SDK adapter turns it into sdk::CommandError.
-class UserError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+// A failure the surgeon reads: the SDK\'s, whose message the glue replies as the command\'s error.
+using UserError = sdk::CommandError;
 
 class FatGraftingLogic {
 public:
@@ -87,6 +86,11 @@ private:
     void markersChanged();
     void startJob(Job job, Worker::Job work);
     void finishJob(Outcome outcome);  // worker thread
+    // A region job's work (worker thread): the region built from `markers` on `mesh`, then
+    // `more` (may be empty: a session's result restored on it); progress says `stage` first.
+    Outcome buildRegionOutcome(const char* stage, const std::string& id, const TriMesh& mesh, const std::vector<Marker>& markers,
+                               const Parameters& params, const std::atomic<bool>& cancelFlag,
+                               const std::function<void(Outcome&)>& more);
     void onJobFinished();             // main thread
     void postState();
     void postOverlay();

@@ -8,6 +8,7 @@
 #include "planner/host/blocking_queue.h"
 #include "planner/host/module_instance.h"
 #include "planner/host/script_runner.h"
+#include "one_triangle.h"
 
 using namespace planner::host;
 using planner::Json;
