@@ -5,7 +5,6 @@
 #include <optional>
 #include <set>
 
-#include "logic/unit_factors.h"
 #include "planner/geometry/bvh.h"
 #include "planner/geometry/graft_retention.h"
 #include "planner/geometry/mirror_plane.h"

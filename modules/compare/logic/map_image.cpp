@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "logic/unit_factors.h"
 #include "planner/geometry/pseudo_normals.h"
 #include "planner/units.h"
 
