@@ -62,9 +62,14 @@
       : s.landmarks_a.length + ' landmarks on A, ' + s.landmarks_b.length + ' on B';
   }
 
+  // Fields the surgeon changed since the last params.set: a state refresh arriving in between
+  // (after a landmark load or a step change) must not put the module's older value back.
+  var edited = {};
+  var parameterFields = ['align', 'mirror', 'mirror-plane', 'keep-fraction', 'exclude-margin-mm', 'injected-cm3', 'range-mm'];
+
   function setIfIdle(id, value) {
     var el = $(id);
-    if (document.activeElement === el) return;
+    if (document.activeElement === el || edited[id]) return;
     if (el.type === 'checkbox') el.checked = !!value; else el.value = value;
   }
 
@@ -195,9 +200,12 @@
       var p;
       try { p = parametersFromForm(); } catch (e) { showError(e.message); return; }
       if (!current.b && !p.mirror) p.mirror = true;  // one model: the only comparison there is
-      call('params.set', p).then(function () { return call('compare.start'); }).then(refresh, shown);
+      call('params.set', p).then(function () { edited = {}; return call('compare.start'); }).then(refresh, shown);
     });
     $('mirror').addEventListener('change', function () { $('mirror-plane').disabled = !$('mirror').checked; });
+    parameterFields.forEach(function (id) {
+      ['input', 'change'].forEach(function (type) { $(id).addEventListener(type, function () { edited[id] = true; }); });
+    });
     $('cancel').addEventListener('click', function () { call('compare.cancel').then(refresh, shown); });
     $('export').addEventListener('click', function () {
       call('export', { out: $('export-dir').value }).then(function (r) {
