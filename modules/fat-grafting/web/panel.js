@@ -76,9 +76,16 @@
     $('confirm-region').disabled = s.markers.length < 3 || s.busy;
   }
 
+  // Fields the surgeon changed since the last params.set: a state refresh arriving in between
+  // (region.ready, a suggestion, a step change) must not put the module's older value back, or
+  // the simulation would run with a volume the surgeon did not see.
+  var edited = {};
+  var parameterFields = ['volume-cm3', 'closing', 'solver', 'gravity', 'gravity-direction', 'density-kg-m3',
+    'stiffness-n-per-m', 'damping', 'tolerance', 'time-budget-s', 'target-edge-mm'];
+
   function setIfIdle(id, value) {
     var el = $(id);
-    if (document.activeElement === el) return;  // do not fight the user's typing
+    if (document.activeElement === el || edited[id]) return;  // do not fight the user's typing
     if (el.type === 'checkbox') el.checked = !!value; else el.value = value;
   }
 
@@ -147,7 +154,7 @@
       $('volume-cm3').value = parseFloat(slider.value);
       var p;
       try { p = parametersFromForm(); } catch (e) { showError(e.message); return; }
-      call('params.set', p).then(function () { return call('simulate.start'); }).then(refresh, shown);
+      call('params.set', p).then(function () { edited = {}; return call('simulate.start'); }).then(refresh, shown);
     });
   }
 
@@ -299,10 +306,16 @@
     $('run').addEventListener('click', function () {
       var p;
       try { p = parametersFromForm(); } catch (e) { showError(e.message); return; }
-      call('params.set', p).then(function () { return call('simulate.start'); }).then(refresh, shown);
+      call('params.set', p).then(function () { edited = {}; return call('simulate.start'); }).then(refresh, shown);
     });
     $('cancel').addEventListener('click', function () { call('simulate.cancel').then(refresh, shown); });
-    $('use-suggested-volume').addEventListener('click', function () { call('volume.use_suggested').then(refresh, shown); });
+    $('use-suggested-volume').addEventListener('click', function () {
+      delete edited['volume-cm3'];  // the surgeon chose the suggestion over what was typed
+      call('volume.use_suggested').then(refresh, shown);
+    });
+    parameterFields.forEach(function (id) {
+      ['input', 'change'].forEach(function (type) { $(id).addEventListener(type, function () { edited[id] = true; }); });
+    });
     $('discard').addEventListener('click', function () { call('discard').then(refresh, shown); });
     $('export').addEventListener('click', function () {
       call('export', { out: $('export-dir').value }).then(function (r) {

@@ -170,7 +170,14 @@ module.exports = async ({ panel, server, check, headScan }) => {
   await page.selectOption('#solver', 'equilibrium');
   await page.fill('#tolerance', '1e-8');
   await page.fill('#time-budget-s', '30');
-  await page.fill('#volume-cm3', '10');
+  await page.fill('#volume-cm3', '9');
+  // The surgeon typed, then looked at the view; a state refresh arrives before Run (here a step
+  // change from another client). It must not put the module's 10 cm³ back into the field.
+  await page.$eval('#volume-cm3', (el) => el.blur());
+  const refreshed = await panel.call('step.go', { step: 3 });
+  check(refreshed.ok, 'step.go: ' + JSON.stringify(refreshed));
+  await page.waitForTimeout(500);
+  check(await page.inputValue('#volume-cm3') === '9', 'a refresh before Run keeps the typed volume: ' + await page.inputValue('#volume-cm3'));
   await page.click('#run');
   await pageShown(4);
   await idle();
@@ -179,8 +186,8 @@ module.exports = async ({ panel, server, check, headScan }) => {
   const rows = [
     /Status ?converged/,
     /Region area ?\d+\.\d\d cm²/,
-    /Requested ?10\.00 cm³/,
-    /Injected ?(9\.99\d|10\.00\d) cm³/,
+    /Requested ?9\.00 cm³/,
+    /Injected ?(8\.99\d|9\.00\d) cm³/,
     /Closed volume before ?\d+\.\d{3} cm³/,
     /Closed volume after ?\d+\.\d{3} cm³/,
     /Largest displacement ?\d+\.\d mm/,
