@@ -10,7 +10,6 @@
 
 namespace planner::python {
 
-constexpr double kDmPerMm = 0.01;  // the modules' own (units::kDmPerMm)
 
 inline Vertices dmFromMm(const Vertices& mm) { return mm * lengthFactor(LengthUnit::Millimetre, LengthUnit::Decimetre); }
 
