@@ -85,15 +85,19 @@ gtest_discover_tests(host_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 3
 # Issue 14's whole surgeon's path in one test (open, outline, preview, two runs, save, reopen, PDF)
 # in the real window; it reads the panel through its DevTools (QWebSocket) and keeps a screenshot
 # of every step in test-artefacts/surgeon-path/. About a minute: it starts early (COST).
-add_executable(host_surgeon_path_tests window_surgeon_path_test.cpp)
-target_link_libraries(host_surgeon_path_tests PRIVATE planner_session planner_test_support Qt5::WebSockets Qt5::Network GTest::gtest)
-target_compile_options(host_surgeon_path_tests PRIVATE ${PLANNER_WARNINGS})
-target_compile_definitions(host_surgeon_path_tests PRIVATE
-  PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
-  PLANNER_TEST_ARTEFACT_DIR="${CMAKE_BINARY_DIR}/test-artefacts")
-add_dependencies(host_surgeon_path_tests planner planner-module-probe module_fat_grafting)
-gtest_discover_tests(host_surgeon_path_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 240 COST 60 RESOURCE_LOCK x_screen)
+if(TARGET module_fat_grafting)
+  add_executable(host_surgeon_path_tests window_surgeon_path_test.cpp)
+  target_link_libraries(host_surgeon_path_tests PRIVATE planner_session planner_test_support Qt5::WebSockets Qt5::Network GTest::gtest)
+  target_compile_options(host_surgeon_path_tests PRIVATE ${PLANNER_WARNINGS})
+  target_compile_definitions(host_surgeon_path_tests PRIVATE
+    PLANNER_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+    PLANNER_TEST_ARTEFACT_DIR="${CMAKE_BINARY_DIR}/test-artefacts")
+  add_dependencies(host_surgeon_path_tests planner planner-module-probe module_fat_grafting)
+  gtest_discover_tests(host_surgeon_path_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 240 COST 60 RESOURCE_LOCK x_screen)
+else()
+  planner_test_unavailable(SurgeonPath.InTheRealWindow "the surgeon's path needs the fat-grafting module")
+endif()
 
 # required.h: with PLANNER_REQUIRE_ALL_TESTS a missing display, xdotool or module fails these tests
 # instead of skipping them.

@@ -11,6 +11,9 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QNetworkAccessManager>
+#include <QNetworkReply>
+#include <QNetworkRequest>
 #include <QTcpServer>
 #include <QTimer>
 #include <QWebSocket>
@@ -43,8 +46,7 @@ public:
     bool connect(const std::string& urlPart, int seconds = 60) {
         const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
         while (std::chrono::steady_clock::now() < end) {
-            const std::string list = shellOutput("curl -s --max-time 2 http://127.0.0.1:" + std::to_string(port_) + "/json/list");
-            const Json pages = Json::parse(list, nullptr, false);
+            const Json pages = Json::parse(httpGet("/json/list"), nullptr, false);
             if (pages.is_array())
                 for (const Json& page : pages)
                     if (page.value("url", "").find(urlPart) != std::string::npos && page.contains("webSocketDebuggerUrl")) {
@@ -124,12 +126,26 @@ public:
         t.start();
         while (t.elapsed() < seconds * 1000) {
             if (evaluate(predicate) == Json(true)) return true;
-            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
         }
         return false;
     }
 
 private:
+    // The body of GET http://127.0.0.1:port/path ("" on any failure).
+    std::string httpGet(const std::string& path) {
+        QNetworkAccessManager http;
+        QNetworkReply* reply = http.get(QNetworkRequest(QUrl(QString("http://127.0.0.1:%1%2").arg(port_).arg(QString::fromStdString(path)))));
+        QEventLoop loop;
+        QObject::connect(reply, &QNetworkReply::finished, &loop, &QEventLoop::quit);
+        QTimer::singleShot(3000, &loop, &QEventLoop::quit);
+        loop.exec();
+        const std::string body = reply->isFinished() && reply->error() == QNetworkReply::NoError ? reply->readAll().toStdString() : "";
+        reply->abort();
+        reply->deleteLater();
+        return body;
+    }
+
     bool open(const std::string& url) {
         QEventLoop loop;
         auto c1 = QObject::connect(&socket_, &QWebSocket::connected, &loop, &QEventLoop::quit);

@@ -96,7 +96,6 @@ protected:
     void SetUp() override {
         PLANNER_TEST_NEEDS(std::getenv("DISPLAY"), "no X display (run under xvfb-run)");
         PLANNER_TEST_NEEDS(test::haveXdotool(), "xdotool is not installed (scripts/install-deps.sh)");
-        PLANNER_TEST_NEEDS(std::system("command -v curl > /dev/null 2>&1") == 0, "curl is missing (the panel's DevTools list)");
         PLANNER_TEST_NEEDS(std::system("command -v pdftotext > /dev/null 2>&1") == 0,
                            "pdftotext (poppler-utils) is missing: scripts/install-deps.sh installs it");
         PLANNER_TEST_NEEDS(fs::exists(PLANNER_BIN_DIR "/modules/libfat-grafting.so"), "no fat-grafting module");
@@ -341,10 +340,22 @@ TEST_F(SurgeonPath, OpenOutlineSimulateTwiceSaveReopenAndReport) {
             std::this_thread::sleep_for(std::chrono::milliseconds(40));
         }
         // Let go exactly at 8: the thumb is nudged a pixel at a time until the slider says 8.
-        for (int i = 0; i < 40 && sliderValue() != 8.0; ++i) {
-            x += sliderValue() < 8.0 ? 1 : -1;
+        // On a busy machine the page lags the pointer: each nudge waits for the slider to settle.
+        auto settledValue = [&] {
+            double last = sliderValue();
+            for (int i = 0; i < 20; ++i) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                const double now = sliderValue();
+                if (now == last) return now;
+                last = now;
+            }
+            return last;
+        };
+        for (int i = 0; i < 60; ++i) {
+            const double v = settledValue();
+            if (v == 8.0) break;
+            x += v < 8.0 ? 1 : -1;
             test::xdo("mousemove " + std::to_string(x) + " " + std::to_string(y));
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
         }
         ASSERT_EQ(8.0, sliderValue()) << "the slider could not be brought back to 8 cm³";
         const int previews = devtools_->evaluate("window.__previews").get<int>();
