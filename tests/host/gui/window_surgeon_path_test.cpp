@@ -230,6 +230,8 @@ TEST_F(SurgeonPath, OpenOutlineSimulateTwiceSaveReopenAndReport) {
         test::xdo("type --delay 50 1");
         shot("01-unit-and-scale");
         test::xdo("key Return");
+        // The model is in: the title marks the new, unsaved work.
+        ASSERT_FALSE(test::waitForWindow("^Surgery Planner.*untitled\\*$", 60).empty()) << "the scan did not open; see " << log_;
 
         // 2. Modules > Fat grafting (its place in the menu: the modules by library name).
         int ahead = 0;
@@ -244,7 +246,7 @@ TEST_F(SurgeonPath, OpenOutlineSimulateTwiceSaveReopenAndReport) {
         ASSERT_TRUE(devtools_->waitFor("!!document.getElementById('model-m1')", 30)) << "the model is not in the panel's list";
         shot("02-opened-at-true-size");
 
-        // The model is at true size: the phantom is about 160 mm tall, not 16 or 1600.
+        // One model, the scan (its size in mm is checked in the saved session).
         const Json models = devtools_->evaluate("window.planner.call('models.list', {})");
         ASSERT_TRUE(models.is_array() && models.size() == 1) << models.dump();
 
