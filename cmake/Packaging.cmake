@@ -19,10 +19,19 @@ if(PLANNER_BUILD_GUI)
 endif()
 foreach(_exe ${_linked})
   file(CREATE_LINK ${PLANNER_PACKAGE_PREFIX}/${CMAKE_INSTALL_BINDIR}/${_exe} ${_links}/${_exe} SYMBOLIC)
-  # EXCLUDE_FROM_ALL: `cmake --install` into a prefix must not write to /usr/bin; only the
-  # package asks for this component.
-  install(FILES ${_links}/${_exe} DESTINATION /usr/bin COMPONENT package-links EXCLUDE_FROM_ALL)
+  # Component package-system (the links, /usr/share/doc's copyright): paths outside the prefix.
+  # EXCLUDE_FROM_ALL: `cmake --install` into a prefix must not write to /usr; only the package
+  # asks for this component.
+  install(FILES ${_links}/${_exe} DESTINATION /usr/bin COMPONENT package-system EXCLUDE_FROM_ALL)
 endforeach()
+
+# Debian's copyright file (cmake/debian/copyright: what the package holds and compiles in, and
+# the project's own licence, not stated yet). Debian wants it in /usr/share/doc/PACKAGE, so it
+# goes there in the package only; `cmake --install` puts it in PREFIX/share/doc/surgery-planner.
+install(FILES ${PROJECT_SOURCE_DIR}/cmake/debian/copyright DESTINATION /usr/share/doc/surgery-planner
+  COMPONENT package-system EXCLUDE_FROM_ALL)
+install(FILES ${PROJECT_SOURCE_DIR}/cmake/debian/copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/surgery-planner
+  COMPONENT runtime)
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME surgery-planner)
@@ -44,13 +53,20 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)   # surgery-planner_VERSION_ARCH.deb
 # Depends from the binaries themselves (dpkg-shlibdeps follows RUNPATH $ORIGIN to our own two
 # libraries, which are in the package).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# CHOLMOD runs on whatever libblas.so.3 the system chose, and Depends alone gives Debian's
+# reference BLAS: on a fresh Debian 12 the phantom's 10 cm³ job then took 1.6x as long
+# (scripts/check-package-on-fresh-debian.sh) and its numbers differed from a build tree on
+# OpenBLAS in the last bits. apt installs Recommends by default.
+if(PLANNER_CHOLMOD_INCLUDE_DIR AND PLANNER_CHOLMOD_LIBRARY)
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libopenblas0")
+endif()
 # Debian ships stripped binaries (a third of the size here); the symbols modules export stay.
 set(CPACK_STRIP_FILES ON)
 
 # One package from the components a clinic needs.
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_GROUPING ALL_COMPONENTS_IN_ONE)
-set(CPACK_COMPONENTS_ALL runtime package-links)
+set(CPACK_COMPONENTS_ALL runtime package-system)
 set(CPACK_DEBIAN_PACKAGE_NAME ${CPACK_PACKAGE_NAME})
 
 set(CPACK_PACKAGE_DIRECTORY ${CMAKE_BINARY_DIR}/package)

@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# check-package-on-fresh-debian.sh [DEB]: installs the Debian package on a fresh Debian 12 (a
+# debootstrap'ed bookworm, minbase, in a chroot) with apt and no recommends, so that its Depends
+# alone must bring everything it needs, and checks there what a clinic would do first:
+#   planner-cli --version, planner-cli modules (every module found, none refused),
+#   the README's main job (10 cm³ into the packaged phantom's left cheek) compared with the build
+#   tree's own run (tests/install/compare_reports.py: every field but input paths, hashes and
+#   seconds; the fields that differ at all are listed), the installed copyright file, and, when the
+#   package has the desktop, `planner --help`, then a headless start under Xvfb (xvfb is installed
+#   after the package, as a test tool, not a dependency) that opens the phantom with the
+#   fat-grafting panel and takes a screenshot.
+# DEB defaults to the newest build/package/surgery-planner_*.deb (scripts/package.sh makes it);
+# the build tree compared against is the one the package came from ($PLANNER_BUILD_DIR, default
+# build/). Needs root, debootstrap and the Debian mirror (apt); not for CI (minutes, network).
+# The pristine bookworm is debootstrap'ed once (~4 min) and kept as a tarball in
+# $PLANNER_FRESH_DEBIAN_CACHE (default /tmp/planner-fresh-debian); every run unpacks a new copy of
+# it, so each install starts from a system that has never seen the package.
+# Measured times are in README, "Package".
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${PLANNER_BUILD_DIR:-$here/build}"
+deb="${1:-$(ls -t "$build"/package/surgery-planner_*.deb 2>/dev/null | head -n 1)}"
+cache="${PLANNER_FRESH_DEBIAN_CACHE:-/tmp/planner-fresh-debian}"
+mirror="${PLANNER_DEBIAN_MIRROR:-http://deb.debian.org/debian}"
+[ "$(id -u)" -eq 0 ] || { echo "check-package-on-fresh-debian.sh: needs root (debootstrap, chroot, mount)" >&2; exit 1; }
+[ -n "$deb" ] && [ -f "$deb" ] || { echo "no package: run scripts/package.sh first, or pass DEB" >&2; exit 1; }
+command -v debootstrap >/dev/null || { echo "needs debootstrap: apt-get install -y debootstrap" >&2; exit 1; }
+[ -x "$build/bin/planner-cli" ] || { echo "no build tree at $build (PLANNER_BUILD_DIR)" >&2; exit 1; }
+start=$(date +%s)
+step() { echo "== [$(( $(date +%s) - start )) s] $*"; }
+
+mkdir -p "$cache"
+pristine="$cache/bookworm-minbase.tar"
+if [ ! -f "$pristine" ]; then
+  step "debootstrap bookworm (minbase) from $mirror, once"
+  rm -rf "$cache/debootstrap"
+  debootstrap --variant=minbase bookworm "$cache/debootstrap" "$mirror" >"$cache/debootstrap.log" 2>&1 ||
+    { tail -n 20 "$cache/debootstrap.log" >&2; exit 1; }
+  tar -C "$cache/debootstrap" -cf "$pristine.part" . && mv "$pristine.part" "$pristine"
+  rm -rf "$cache/debootstrap"
+fi
+
+work="$(mktemp -d /tmp/fresh-debian.XXXXXX)"
+root="$work/root"
+cleanup() {
+  for m in "$root/dev/pts" "$root/dev" "$root/proc" "$root/sys"; do
+    mountpoint -q "$m" 2>/dev/null && umount -l "$m"
+  done
+  rm -rf --one-file-system "$work"
+}
+trap cleanup EXIT
+step "a fresh copy of bookworm in $root"
+mkdir -p "$root" && tar -C "$root" -xf "$pristine"
+mount -t proc proc "$root/proc"
+mount -t sysfs sys "$root/sys"
+mount --bind /dev "$root/dev"
+mount --bind /dev/pts "$root/dev/pts"
+cp /etc/resolv.conf "$root/etc/resolv.conf"
+cp "$deb" "$root/tmp/"
+in_root() { chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 \
+  DEBIAN_FRONTEND=noninteractive "$@"; }
+
+step "apt-get install ./$(basename "$deb") (no recommends: Depends alone)"
+in_root apt-get update -qq
+in_root apt-get install -y -qq --no-install-recommends "/tmp/$(basename "$deb")" >"$work/apt.log" 2>&1 ||
+  { tail -n 30 "$work/apt.log" >&2; exit 1; }
+echo "installed: $(in_root dpkg-query -W -f='${Package} ${Version}, ${Installed-Size} KiB' surgery-planner);" \
+  "$(in_root dpkg-query -W -f='${binary:Package}\n' | wc -l) packages on the system"
+
+step "planner-cli --version, planner-cli modules"
+in_root planner-cli --version
+in_root env PLANNER_PROBE_CACHE=off planner-cli modules | tee "$work/modules.txt"
+for id in fat-grafting compare physics-scenarios; do
+  grep -qP "^$id\t" "$work/modules.txt" || { echo "module $id not found in the package" >&2; exit 1; }
+done
+if grep -qi "refused" "$work/modules.txt"; then echo "a module was refused" >&2; exit 1; fi
+
+m=/opt/surgery-planner/share/surgery-planner/models
+# run_job NAME [LD_LIBRARY_PATH]: the README's main job, in the package (chroot) and in the build tree
+# (with the chroot's BLAS when LD_LIBRARY_PATH is given), into $root/tmp/NAME and $work/NAME-build.
+run_job() {
+  in_root env PLANNER_PROBE_CACHE=off planner-cli run fat-grafting --model $m/phantom-head.ply --units mm \
+    --markers $m/phantom-left-cheek.mrk.json --volume-cm3 10 --out "/tmp/$1" --progress none >/dev/null
+  LD_LIBRARY_PATH="${2:-}" PLANNER_PROBE_CACHE=off "$build/bin/planner-cli" run fat-grafting \
+    --model "$here/resources/models/phantom-head.ply" --units mm \
+    --markers "$here/resources/models/phantom-left-cheek.mrk.json" --volume-cm3 10 \
+    --out "$work/$1-build" --progress none >/dev/null
+  echo "package: $(json_field "$root/tmp/$1/report.json" seconds) s, build tree: $(json_field "$work/$1-build/report.json" seconds) s (report.json seconds)"
+  python3 "$here/tests/install/compare_reports.py" "$work/$1-build/report.json" "$root/tmp/$1/report.json"
+  python3 "$here/tests/install/list_report_differences.py" "$work/$1-build/report.json" "$root/tmp/$1/report.json"
+  for f in result.ply region-before.ply region-after.ply markers.mrk.json; do
+    if cmp -s "$work/$1-build/$f" "$root/tmp/$1/$f"; then echo "  $f: byte-identical"; else echo "  $f: differs"; fi
+  done
+}
+json_field() { python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])' "$1" "$2"; }
+# The BLAS a system runs CHOLMOD on: the target of Debian's libblas.so.3 alternative.
+blas_of() { readlink -f "$1/etc/alternatives/libblas.so.3-x86_64-linux-gnu" 2>/dev/null | sed "s|^$1||"; }
+
+blas="$(blas_of "$root")"
+step "the main job on the packaged phantom (README: 10 cm³, left cheek), Depends alone: BLAS ${blas:-none}"
+# The build tree on the same BLAS, where this machine has it: the same bits are expected then.
+same_blas=""
+if [ -n "$blas" ] && [ -f "$blas" ] && [ "$blas" != "$(blas_of "")" ]; then
+  lapack="$(readlink -f "$root/etc/alternatives/liblapack.so.3-x86_64-linux-gnu" | sed "s|^$root||")"
+  same_blas="$(dirname "$blas"):$(dirname "$lapack")"
+  echo "(the build tree runs on the same BLAS: LD_LIBRARY_PATH=$same_blas)"
+fi
+run_job depends-only "$same_blas"
+
+recommends="$(dpkg-deb -f "$deb" Recommends)"
+if [ -n "$recommends" ]; then
+  # apt brings a package's Recommends on its first install only; here they come after (the first
+  # alternative of each), so that the same system shows both.
+  wanted="$(echo "$recommends" | tr ',' '\n' | sed 's/|.*//; s/(.*)//; s/ //g')"
+  step "apt-get install of the package's Recommends ($(echo $wanted)), as apt does by default"
+  in_root apt-get install -y -qq --no-install-recommends $wanted >"$work/apt-recommends.log" 2>&1 ||
+    { tail -n 30 "$work/apt-recommends.log" >&2; exit 1; }
+  in_root dpkg-query -W -f='  ${binary:Package} ${Version}\n' $wanted
+  step "the main job again, BLAS $(blas_of "$root"); the build tree on this machine's BLAS $(blas_of "")"
+  run_job with-recommends
+fi
+
+if in_root test -x /opt/surgery-planner/bin/planner; then
+  step "the desktop: planner --help (its libraries resolve)"
+  in_root planner --help >/dev/null
+  step "the desktop headless: xvfb (a test tool, installed after the package), the phantom and the fat-grafting panel, a screenshot"
+  in_root apt-get install -y -qq --no-install-recommends xvfb xauth >"$work/apt-xvfb.log" 2>&1 ||
+    { tail -n 30 "$work/apt-xvfb.log" >&2; exit 1; }
+  in_root env QTWEBENGINE_DISABLE_SANDBOX=1 PLANNER_PROBE_CACHE=off xvfb-run -a -s "-screen 0 1280x900x24" \
+    planner --model $m/phantom-head.ply --units mm --module fat-grafting --screenshot /tmp/desktop.png \
+    >"$work/desktop.log" 2>&1 || { cat "$work/desktop.log" >&2; exit 1; }
+  grep -v '^$' "$work/desktop.log" | head -n 20 || true
+  in_root test -s /tmp/desktop.png
+  cp "$root/tmp/desktop.png" "${PLANNER_FRESH_SCREENSHOT:-$cache/desktop.png}"
+  echo "screenshot: ${PLANNER_FRESH_SCREENSHOT:-$cache/desktop.png}"
+fi
+step "the copyright file"
+in_root test -s /usr/share/doc/surgery-planner/copyright ||
+  { echo "no /usr/share/doc/surgery-planner/copyright in the package" >&2; exit 1; }
+step "the package installs and runs on a fresh Debian 12 as the build tree does"
