@@ -14,7 +14,8 @@
 # build/). Needs root, debootstrap and the Debian mirror (apt); not for CI (minutes, network).
 # The pristine bookworm is debootstrap'ed once (~4 min) and kept as a tarball in
 # $PLANNER_FRESH_DEBIAN_CACHE (default /tmp/planner-fresh-debian); every run unpacks a new copy of
-# it, so each install starts from a system that has never seen the package.
+# it, so each install starts from a system that has never seen the package (the .debs apt
+# downloads are kept in the cache folder too).
 # Measured times are in README, "Package".
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -43,7 +44,7 @@ fi
 work="$(mktemp -d /tmp/fresh-debian.XXXXXX)"
 root="$work/root"
 cleanup() {
-  for m in "$root/dev/pts" "$root/dev" "$root/proc" "$root/sys"; do
+  for m in "$root/var/cache/apt/archives" "$root/dev/pts" "$root/dev" "$root/proc" "$root/sys"; do
     mountpoint -q "$m" 2>/dev/null && umount -l "$m"
   done
   rm -rf --one-file-system "$work"
@@ -55,6 +56,9 @@ mount -t proc proc "$root/proc"
 mount -t sysfs sys "$root/sys"
 mount --bind /dev "$root/dev"
 mount --bind /dev/pts "$root/dev/pts"
+# The downloaded .debs are kept between runs (the system stays fresh: nothing is installed yet).
+mkdir -p "$cache/apt-archives/partial"
+mount --bind "$cache/apt-archives" "$root/var/cache/apt/archives"
 cp /etc/resolv.conf "$root/etc/resolv.conf"
 cp "$deb" "$root/tmp/"
 in_root() { chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 \
