@@ -124,16 +124,49 @@ if [ -n "$recommends" ]; then
   run_job with-recommends
 fi
 
+step "the other modules: compare (the result against its mirror image), physics-scenarios (a few steps)"
+in_root env PLANNER_PROBE_CACHE=off planner-cli run compare --a /tmp/with-recommends/result.ply --units mm --mirror \
+  --markers $m/phantom-left-cheek.mrk.json --out /tmp/compare --progress none >/dev/null
+echo "  compare: $(json_field "$root/tmp/compare/report.json" volume_between_cm3) cm³ between the cheek and its mirror; map.png $(stat -c %s "$root/tmp/compare/map.png") bytes"
+in_root env PLANNER_PROBE_CACHE=off planner-cli run physics-scenarios --scenario falling-ball --steps 20 --progress none >"$work/scenario.json"
+echo "  physics-scenarios: falling-ball, $(json_field "$work/scenario.json" steps) steps, finite: $(json_field "$work/scenario.json" finite)"
+
 if in_root test -x /opt/surgery-planner/bin/planner; then
   step "the desktop: planner --help (its libraries resolve)"
   in_root planner --help >/dev/null
-  step "the desktop headless: xvfb (a test tool, installed after the package), the phantom and the fat-grafting panel, a screenshot"
+  step "the desktop headless (xvfb: a test tool, installed after the package): the phantom, the fat-grafting panel, the main job run through the module's commands, a screenshot"
   in_root apt-get install -y -qq --no-install-recommends xvfb xauth >"$work/apt-xvfb.log" 2>&1 ||
     { tail -n 30 "$work/apt-xvfb.log" >&2; exit 1; }
+  cat >"$root/tmp/desktop-job.json" <<EOF
+{"module": "fat-grafting", "steps": [
+  {"call": "select_model", "args": {"model_id": "m1"}},
+  {"call": "markers.load", "args": {"path": "$m/phantom-left-cheek.mrk.json"}},
+  {"call": "region.confirm", "args": {}},
+  {"wait_for": "region.ready", "timeout_s": 120, "fail_on": ["error"]},
+  {"call": "params.set", "args": {"volume_cm3": 10}},
+  {"call": "simulate.start", "args": {}},
+  {"wait_for": "completed", "timeout_s": 300, "fail_on": ["error"]},
+  {"call": "state", "args": {}, "print": true}]}
+EOF
   in_root env QTWEBENGINE_DISABLE_SANDBOX=1 PLANNER_PROBE_CACHE=off xvfb-run -a -s "-screen 0 1280x900x24" \
-    planner --model $m/phantom-head.ply --units mm --module fat-grafting --screenshot /tmp/desktop.png \
-    >"$work/desktop.log" 2>&1 || { cat "$work/desktop.log" >&2; exit 1; }
-  grep -v '^$' "$work/desktop.log" | head -n 20 || true
+    planner --model $m/phantom-head.ply --units mm --module fat-grafting --script /tmp/desktop-job.json \
+    --screenshot /tmp/desktop.png \
+    >"$work/desktop.json" 2>"$work/desktop.log" || { cat "$work/desktop.log" >&2; exit 1; }
+  sed 's/^/  (planner) /' "$work/desktop.log" | head -n 20
+  # The module's state after the run (the script's one printed value) against the CLI's report.
+  python3 - "$work/desktop.json" "$root/tmp/with-recommends/report.json" <<'EOF'
+import json, math, sys
+state = json.loads(open(sys.argv[1]).readline())
+cli = json.load(open(sys.argv[2]))
+result = state["result"]
+keys = ["status", "area_cm2", "injected_cm3", "volume_before_cm3", "volume_after_cm3", "iterations",
+        "max_displacement_mm", "pressure_pa"]
+diff = [k for k in keys if not (result[k] == cli[k] or (isinstance(cli[k], float) and math.isclose(result[k], cli[k], rel_tol=1e-9)))]
+print(f"  desktop: {result['status']}, injected {result['injected_cm3']:.4f} cm³, volume "
+      f"{result['volume_before_cm3']:.4f} -> {result['volume_after_cm3']:.4f} cm³; as planner-cli's report: "
+      + ("yes" if not diff else f"NO, differs in {diff}"))
+sys.exit(1 if diff else 0)
+EOF
   in_root test -s /tmp/desktop.png
   cp "$root/tmp/desktop.png" "${PLANNER_FRESH_SCREENSHOT:-$cache/desktop.png}"
   echo "screenshot: ${PLANNER_FRESH_SCREENSHOT:-$cache/desktop.png}"

@@ -24,6 +24,9 @@ if grep -qiE 'lee-perry|/include/|\.cmake$|libfixture-|libview-demo|libhello' "$
 fi
 dpkg-deb -x "$deb" "$work/root"
 test "$(readlink "$work/root/usr/bin/planner-cli")" = /opt/surgery-planner/bin/planner-cli
+# Debian's copyright file, where Debian looks for it (cmake/debian/copyright).
+grep -q '^Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/' \
+  "$work/root/usr/share/doc/surgery-planner/copyright"
 opt="$work/root/opt/surgery-planner"
 unset LD_LIBRARY_PATH
 if [ -e "$build/bin/planner" ]; then

@@ -23,7 +23,7 @@ if grep -qE $'^(echo|view-demo|hello)\t' <<<"$out" || find "$prefix" -name 'libf
   echo "a test fixture module was installed" >&2; exit 1
 fi
 for f in bin/modules/fat-grafting/web/index.html bin/modules/compare/web/index.html bin/planner-module-probe \
-         bin/slicer-modules/fat-grafting share/surgery-planner/models/README.md; do
+         bin/slicer-modules/fat-grafting share/surgery-planner/models/README.md share/doc/surgery-planner/copyright; do
   test -e "$prefix/$f" || { echo "not installed: $f" >&2; exit 1; }
 done
 # The 3D Slicer wrapper, moved with the tree, still finds its planner-cli.
