@@ -32,18 +32,32 @@ install(FILES ${PROJECT_SOURCE_DIR}/cmake/debian/copyright DESTINATION /usr/shar
   COMPONENT package-system EXCLUDE_FROM_ALL)
 install(FILES ${PROJECT_SOURCE_DIR}/cmake/debian/copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/surgery-planner
   COMPONENT runtime)
+# And its changelog.gz (a native package's; Debian wants it compressed, gzip -n: the same bytes
+# from the same text).
+find_program(PLANNER_GZIP gzip)
+if(PLANNER_GZIP)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/debian/changelog)
+  execute_process(COMMAND ${PLANNER_GZIP} -9nc ${PROJECT_SOURCE_DIR}/cmake/debian/changelog
+    OUTPUT_FILE ${_links}/changelog.gz RESULT_VARIABLE _gzip_failed)
+  if(NOT _gzip_failed)
+    install(FILES ${_links}/changelog.gz DESTINATION /usr/share/doc/surgery-planner
+      COMPONENT package-system EXCLUDE_FROM_ALL)
+  endif()
+endif()
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME surgery-planner)
 set(CPACK_PACKAGE_VENDOR "surgery-planner project")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Surgery planning on 3D scans: fat-grafting simulation in the face")
+# (Lines under 80 characters: lintian.)
 set(CPACK_PACKAGE_DESCRIPTION
-  "A modular surgery-planning platform. A surgeon outlines a region with markers on a 3D scan,
-enters a volume in cm3, and a soft-body solve shows the grafted result. Headless runner
-planner-cli (and the desktop planner when built with the GUI), the fat-grafting, compare and
-physics-scenarios modules with their panels, and a synthetic phantom head to try it on.
-Installed in /opt/surgery-planner.")
+  "A modular surgery-planning platform. A surgeon outlines a region with markers
+on a 3D scan, enters a volume in cm3, and a soft-body solve shows the grafted
+result. The headless runner planner-cli (and the desktop planner when built
+with the GUI), the fat-grafting, compare and physics-scenarios modules with
+their panels, and a synthetic phantom head to try it on. Installed in
+/opt/surgery-planner.")
 set(CPACK_PACKAGING_INSTALL_PREFIX ${PLANNER_PACKAGE_PREFIX})
 set(CPACK_PACKAGE_CONTACT "surgery-planner maintainers <maintainers@users.noreply.surgeryplanner.example>")
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER ${CPACK_PACKAGE_CONTACT})
