@@ -17,6 +17,11 @@ set(_linked planner-cli)
 if(PLANNER_BUILD_GUI)
   list(APPEND _linked planner)
 endif()
+if(PLANNER_BUILD_GUI)
+  # The desktop in the system's application menu (it opens models from its File menu, so no %f).
+  install(FILES ${PROJECT_SOURCE_DIR}/cmake/debian/surgery-planner.desktop DESTINATION /usr/share/applications
+    COMPONENT package-system EXCLUDE_FROM_ALL)
+endif()
 foreach(_exe ${_linked})
   file(CREATE_LINK ${PLANNER_PACKAGE_PREFIX}/${CMAKE_INSTALL_BINDIR}/${_exe} ${_links}/${_exe} SYMBOLIC)
   # Component package-system (the links, /usr/share/doc's copyright): paths outside the prefix.

@@ -30,6 +30,13 @@ command -v debootstrap >/dev/null || { echo "needs debootstrap: apt-get install 
 start=$(date +%s)
 step() { echo "== [$(( $(date +%s) - start )) s] $*"; }
 
+if command -v lintian >/dev/null; then
+  # Debian's package checker, for information: files in /opt are this package's choice (a
+  # local add-on, FHS), an error only for packages of the Debian archive.
+  step "lintian $(basename "$deb") (without its dir-or-file-in-opt lines)"
+  lintian "$deb" 2>/dev/null | grep -v 'dir-or-file-in-opt' | sed 's/^/  /' || true
+fi
+
 mkdir -p "$cache"
 pristine="$cache/bookworm-minbase.tar"
 if [ ! -f "$pristine" ]; then
@@ -171,7 +178,8 @@ EOF
   cp "$root/tmp/desktop.png" "${PLANNER_FRESH_SCREENSHOT:-$cache/desktop.png}"
   echo "screenshot: ${PLANNER_FRESH_SCREENSHOT:-$cache/desktop.png}"
 fi
-step "the copyright file"
-in_root test -s /usr/share/doc/surgery-planner/copyright ||
-  { echo "no /usr/share/doc/surgery-planner/copyright in the package" >&2; exit 1; }
+step "the copyright file and the changelog"
+for f in /usr/share/doc/surgery-planner/copyright /usr/share/doc/surgery-planner/changelog.gz; do
+  in_root test -s "$f" || { echo "no $f in the package" >&2; exit 1; }
+done
 step "the package installs and runs on a fresh Debian 12 as the build tree does"
