@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
 # check-package-on-fresh-debian.sh [DEB]: installs the Debian package on a fresh Debian 12 (a
-# debootstrap'ed bookworm, minbase, in a chroot) with apt and no recommends, so that its Depends
-# alone must bring everything it needs, and checks there what a clinic would do first:
-#   planner-cli --version, planner-cli modules (every module found, none refused),
-#   the README's main job (10 cm³ into the packaged phantom's left cheek) compared with the build
-#   tree's own run (tests/install/compare_reports.py: every field but input paths, hashes and
-#   seconds; the fields that differ at all are listed), the installed copyright file, and, when the
-#   package has the desktop, `planner --help`, then a headless start under Xvfb (xvfb is installed
-#   after the package, as a test tool, not a dependency) that opens the phantom with the
-#   fat-grafting panel and takes a screenshot.
+# debootstrap'ed bookworm, minbase, in a chroot) and checks there what a clinic would do first:
+#   - apt-get install --no-install-recommends ./DEB: its Depends alone must bring everything;
+#   - planner-cli --version, planner-cli modules (all three modules found, none refused);
+#   - the README's main job (10 cm³ into the packaged phantom's left cheek) against the build
+#     tree's own run on the same BLAS (tests/install/compare_reports.py: every field but input
+#     paths, hashes and seconds; then every field that differs at all, and the output files that
+#     are not byte-identical);
+#   - the package's Recommends (OpenBLAS) installed, the same job against the build tree on this
+#     machine's BLAS;
+#   - compare (--mirror on the result) and physics-scenarios run;
+#   - with the desktop: `planner --help`, then under Xvfb (installed after the package, a test
+#     tool) the phantom with the fat-grafting panel, the main job through the module's commands,
+#     its numbers against planner-cli's, and a screenshot;
+#   - the copyright file and the changelog; lintian on the .deb when this machine has it.
 # DEB defaults to the newest build/package/surgery-planner_*.deb (scripts/package.sh makes it);
 # the build tree compared against is the one the package came from ($PLANNER_BUILD_DIR, default
 # build/). Needs root, debootstrap and the Debian mirror (apt); not for CI (minutes, network).
@@ -71,12 +76,13 @@ cp "$deb" "$root/tmp/"
 in_root() { chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/sbin:/usr/bin:/sbin:/bin LANG=C.UTF-8 \
   DEBIAN_FRONTEND=noninteractive "$@"; }
 
-step "apt-get install ./$(basename "$deb") (no recommends: Depends alone)"
+before="$(in_root dpkg-query -W -f='${binary:Package}\n' | wc -l)"
+step "apt-get install ./$(basename "$deb") (no recommends: Depends alone) on a system of $before packages"
 in_root apt-get update -qq
 in_root apt-get install -y -qq --no-install-recommends "/tmp/$(basename "$deb")" >"$work/apt.log" 2>&1 ||
   { tail -n 30 "$work/apt.log" >&2; exit 1; }
 echo "installed: $(in_root dpkg-query -W -f='${Package} ${Version}, ${Installed-Size} KiB' surgery-planner);" \
-  "$(in_root dpkg-query -W -f='${binary:Package}\n' | wc -l) packages on the system"
+  "$(( $(in_root dpkg-query -W -f='${binary:Package}\n' | wc -l) - before )) packages installed with it"
 
 step "planner-cli --version, planner-cli modules"
 in_root planner-cli --version
