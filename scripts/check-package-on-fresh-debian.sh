@@ -9,6 +9,7 @@
 #     are not byte-identical);
 #   - the package's Recommends (OpenBLAS) installed, the same job against the build tree on this
 #     machine's BLAS;
+#   - as a user (not root): planner-cli modules (the probe cache in ~/.cache) and the main job;
 #   - compare (--mirror on the result) and physics-scenarios run;
 #   - with the desktop: `planner --help`, then under Xvfb (installed after the package, a test
 #     tool) the phantom with the fat-grafting panel, the main job through the module's commands,
@@ -136,6 +137,16 @@ if [ -n "$recommends" ]; then
   step "the main job again, BLAS $(blas_of "$root"); the build tree on this machine's BLAS $(blas_of "")"
   run_job with-recommends
 fi
+
+step "as a user, not root: planner-cli modules (the probe cache in ~/.cache) and the main job into ~"
+in_root useradd --create-home surgeon
+as_user() { chroot --userspec=surgeon:surgeon "$root" /usr/bin/env -i HOME=/home/surgeon \
+  PATH=/usr/bin:/bin LANG=C.UTF-8 "$@"; }
+as_user planner-cli modules | grep -c '^' | sed 's/^/  modules found: /'
+in_root test -s /home/surgeon/.cache/planner/module-probes.json && echo "  probe verdicts cached in ~/.cache/planner/module-probes.json"
+as_user planner-cli run fat-grafting --model $m/phantom-head.ply --units mm \
+  --markers $m/phantom-left-cheek.mrk.json --volume-cm3 10 --out /home/surgeon/phantom-left-cheek --progress none >/dev/null
+python3 "$here/tests/install/compare_reports.py" "$root/tmp/with-recommends/report.json" "$root/home/surgeon/phantom-left-cheek/report.json"
 
 step "the other modules: compare (the result against its mirror image), physics-scenarios (a few steps)"
 in_root env PLANNER_PROBE_CACHE=off planner-cli run compare --a /tmp/with-recommends/result.ply --units mm --mirror \
