@@ -92,6 +92,9 @@ int runBatch(const AppOptions& o, MainWindow& window, ActiveModule& module, host
         return 1;
     }
     std::cout << "SCREENSHOT " << o.screenshot << " " << image.width() << "x" << image.height() << std::endl;
+    // What the views showed in that picture (viewports, their models and colour ranges): the
+    // window tests read it back beside the image.
+    std::cout << "VIEW " << window.view()->viewState().dump() << std::endl;
     return 0;
 }
 

@@ -351,9 +351,14 @@ void ModelView::rebuildScene() {
     renderers_.clear();
     labels_.clear();
     const size_t count = compare_ ? std::max<size_t>(1, shownIds_.size()) : 1;
+    // A row of up to three; more runs side by side go into a grid (two rows), in reading order.
+    const size_t rows = count > 3 ? 2 : 1;
+    const size_t columns = (count + rows - 1) / rows;
     for (size_t i = 0; i < count; ++i) {
         auto r = vtkSmartPointer<vtkRenderer>::New();
-        r->SetViewport(double(i) / double(count), 0.0, double(i + 1) / double(count), 1.0);
+        const double row = double(i / columns), column = double(i % columns);
+        r->SetViewport(column / double(columns), 1.0 - (row + 1.0) / double(rows), (column + 1.0) / double(columns),
+                       1.0 - row / double(rows));
         r->GradientBackgroundOn();
         r->SetBackground(0.08, 0.09, 0.12);
         r->SetBackground2(0.25, 0.28, 0.34);
@@ -765,24 +770,12 @@ void ModelView::handleViewEvent(const Json& event) {
         compare_ = event.value("compare", false) && shownIds_.size() > 1;
         const auto previous = scalars_;
         scalars_.clear();
+        // One model's scalars (an object), or one per model (a list: runs side by side, each
+        // with the same "range" so that one colour means one displacement in every view).
         const Json sc = event.value("scalars", Json());
-        if (sc.is_object() && sc.value("model_id", Json()).is_string() && sc.value("values", Json()).is_array()) {
-            Scalars s;
-            s.name = sc.value("name", std::string("value"));
-            // "diverging": true (fat grafting) or "colormap": "diverging" (compare) ask for the signed map.
-            s.diverging = sc.value("diverging", false) || sc.value("colormap", std::string()) == "diverging";
-            s.negative = sc.value("negative", std::string());
-            s.positive = sc.value("positive", std::string());
-            for (const Json& v : sc["values"]) s.values.push_back(v.is_number() ? v.get<double>() : 0.0);
-            const Json range = sc.value("range", Json());
-            if (range.is_array() && range.size() == 2 && range[0].is_number() && range[1].is_number() &&
-                range[0].get<double>() < range[1].get<double>()) {
-                s.hasRange = true;
-                s.low = range[0].get<double>();
-                s.high = range[1].get<double>();
-            }
-            scalars_[sc["model_id"].get<std::string>()] = std::move(s);
-        }
+        if (sc.is_object()) addScalars(sc);
+        if (sc.is_array())
+            for (const Json& one : sc) addScalars(one);
         for (const auto& [id, s] : previous) if (store_.find(id)) rebuildModel(id);
         for (const auto& [id, s] : scalars_) if (store_.find(id)) rebuildModel(id);
         rebuildScene();
@@ -790,6 +783,53 @@ void ModelView::handleViewEvent(const Json& event) {
         focusRegion();  // a result: the region, not the whole bust
         render();
     }
+}
+
+void ModelView::addScalars(const Json& sc) {
+    if (!sc.is_object() || !sc.value("model_id", Json()).is_string() || !sc.value("values", Json()).is_array()) return;
+    Scalars s;
+    s.name = sc.value("name", std::string("value"));
+    // "diverging": true (fat grafting) or "colormap": "diverging" (compare) ask for the signed map.
+    s.diverging = sc.value("diverging", false) || sc.value("colormap", std::string()) == "diverging";
+    s.negative = sc.value("negative", std::string());
+    s.positive = sc.value("positive", std::string());
+    for (const Json& v : sc["values"]) s.values.push_back(v.is_number() ? v.get<double>() : 0.0);
+    const Json range = sc.value("range", Json());
+    if (range.is_array() && range.size() == 2 && range[0].is_number() && range[1].is_number() &&
+        range[0].get<double>() < range[1].get<double>()) {
+        s.hasRange = true;
+        s.low = range[0].get<double>();
+        s.high = range[1].get<double>();
+    }
+    scalars_[sc["model_id"].get<std::string>()] = std::move(s);
+}
+
+Json ModelView::viewState() const {
+    Json viewports = Json::array();
+    bool oneCamera = true;
+    for (size_t i = 0; i < renderers_.size(); ++i) {
+        oneCamera = oneCamera && renderers_[i]->GetActiveCamera() == camera_.GetPointer();
+        double v[4];
+        renderers_[i]->GetViewport(v);
+        Json port{{"viewport", {v[0], v[1], v[2], v[3]}}, {"model_id", nullptr}, {"range", nullptr}};
+        if (compare_ && i < shownIds_.size()) {
+            const std::string& id = shownIds_[i];
+            port["model_id"] = id;
+            if (const host::StoredModel* m = store_.find(id)) port["name"] = m->name;
+            const auto a = actors_.find(id);
+            if (a != actors_.end() && a->second.surface && a->second.surface->GetMapper() &&
+                a->second.surface->GetMapper()->GetScalarVisibility()) {
+                const double* r = a->second.surface->GetMapper()->GetScalarRange();
+                port["range"] = {r[0], r[1]};
+            }
+        }
+        if (i < labels_.size() && labels_[i]->GetInput()) port["label"] = labels_[i]->GetInput();
+        viewports.push_back(port);
+    }
+    return Json{{"compare", compare_}, {"viewports", viewports}, {"one_camera", oneCamera},
+                {"legend", scalarBar_->GetLookupTable() != nullptr && scalarBar_->GetVisibility() != 0 &&
+                               !scalars_.empty()},
+                {"legend_title", scalarBar_->GetTitle() ? scalarBar_->GetTitle() : ""}};
 }
 
 int ModelView::markerNear(const std::string& id, int x, int y) const {

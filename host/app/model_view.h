@@ -62,6 +62,10 @@ public:
     std::vector<std::string> drawnModelIds() const;
     std::vector<Vec3> drawnOutline(const std::string& id) const;
     bool regionFillDrawn(const std::string& id) const;
+    // What the viewports show now, for the tests and the batch mode's VIEW line: {compare,
+    // one_camera, legend, legend_title, viewports: [{viewport [x0,y0,x1,y1], model_id, name, label,
+    // range [low, high] of its colours or null}]}.
+    Json viewState() const;
     // A view.pick / view.overlay / view.show event; other events are ignored.
     void handleViewEvent(const Json& event);
     // Back to one viewport with every visible model, no overlays; no pick mode unless
@@ -107,6 +111,7 @@ private:
     };
 
     void rebuildModel(const std::string& id);
+    void addScalars(const Json& sc);  // one model's "scalars" of a view.show
     void showPreview(const Json& event);  // view.preview: the moved patch over its model, or "clear"
     void clearPreview();
     void updateScaleBar();  // before every render: its length in mm at the camera's focal point

@@ -144,6 +144,14 @@ Json FatGraftingLogic::commands() const {
                                             "waits, replacing older ones. The exact solve is simulate.start",
                           {{"volume_cm3", "number"}}),
         sdk::commandEntry("preview.end", "the preview goes from the view (the slider let go without a simulation)"),
+        sdk::commandEntry("runs.list", "step 4: the runs of the current region [{result_model_id, name, run, parameters, "
+                                       "numbers: {volume_cm3, injected_cm3, preset, solver, stiffness_n_per_m, "
+                                       "max_displacement_mm, volume_before_cm3, volume_after_cm3, converged, iterations, "
+                                       "seconds}, compared}] (also the state's runs)"),
+        sdk::commandEntry("runs.compare", "step 4: show two or more runs side by side (linked views, one shared colour "
+                                          "range: the largest |displacement| of them); event view.show",
+            {{"result_model_ids", "[string, string, ...]: runs of runs.list"}}),
+        sdk::commandEntry("runs.compare_end", "leave the comparison: the last result's view again"),
         sdk::commandEntry("export.check", "what export would refuse, checked before any work: the folder is not a file, can be "
                                           "written, and holds no files but an earlier export's (unless force)",
             {{"out", "folder"}, {"force", "optional boolean"}}),
@@ -180,6 +188,12 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
             if (method == "volume.use_suggested") return useSuggestedVolume();
             if (method == "preview.volume") return previewVolume(args);
             if (method == "preview.end") return previewEnd();
+            if (method == "runs.list") {
+                pruneRuns();
+                return runs_.stateJson();
+            }
+            if (method == "runs.compare") return compareRuns(args);
+            if (method == "runs.compare_end") return endCompare();
         } catch (const IllegalTransition& e) {
             throw UserError(std::string("not possible now: ") + e.what());
         }
@@ -222,6 +236,15 @@ Json FatGraftingLogic::stateJson() const {
         std::lock_guard<std::mutex> lock(jobMutex_);
         out["progress"] = idle ? Json(nullptr) : progress_;
     }
+    // The runs whose model is still in the store (a deleted one is pruned at the next command).
+    RunsList runs = runs_;
+    const std::vector<sdk::ModelInfo> models = host_.listModels();
+    runs.keepOnly([&](const std::string& id) {
+        return std::any_of(models.begin(), models.end(), [&](const sdk::ModelInfo& m) { return m.id == id; });
+    });
+    out["runs"] = runs.stateJson();
+    out["runs_compared"] = runs.compared();
+    out["runs_range_mm"] = runs.compared().empty() ? Json(nullptr) : Json(sharedRangeMm(runs, runs.compared()));
     return out;
 }
 
@@ -323,6 +346,7 @@ Json FatGraftingLogic::selectModel(const Json& args) {
         dropData();
         markers_.reset();
         markersFile_ = nullptr;
+        runs_.clear();  // runs of another model's region
     }
     modelId_ = id;
     modelName_ = name;
@@ -438,9 +462,15 @@ FatGraftingLogic::Outcome FatGraftingLogic::buildRegionOutcome(const char* stage
 // ------------------------------------------------------------------ step 3
 
 Json FatGraftingLogic::saveSession() const {
+    RunsList runs = runs_;
+    const std::vector<sdk::ModelInfo> models = host_.listModels();
+    runs.keepOnly([&](const std::string& id) {
+        return std::any_of(models.begin(), models.end(), [&](const sdk::ModelInfo& m) { return m.id == id; });
+    });
     return Json{{"version", 1}, {"model_id", modelId_.empty() ? Json() : Json(modelId_)},
                 {"markers", markersJson(markers_.markers())}, {"parameters", toJson(params_)},
-                {"result_model_id", resultModelId_.empty() ? Json() : Json(resultModelId_)}};
+                {"result_model_id", resultModelId_.empty() ? Json() : Json(resultModelId_)},
+                {"runs", runs.sessionJson()}};
 }
 
 Json FatGraftingLogic::loadSession(const Json& args) {
@@ -451,12 +481,22 @@ Json FatGraftingLogic::loadSession(const Json& args) {
     std::vector<Marker> markers;
     for (const auto& m : args.value("markers", Json::array()))
         markers.push_back(Marker{m.value("label", "M" + std::to_string(markers.size() + 1)), positionArg(m)});
+    RunsList runs;
+    try {
+        runs = RunsList::fromSessionJson(args.value("runs", Json()));  // absent in older sessions
+    } catch (const std::invalid_argument& e) {
+        throw UserError(std::string("this session's runs cannot be read: ") + e.what());
+    }
     const Json modelId = args.value("model_id", Json());
     if (modelId.is_string()) selectModel(Json{{"model_id", modelId}});
     params_ = params;
     markers_.replaceAll(std::move(markers));
     markersFile_ = nullptr;
     markersChanged();
+    // Their displacements come back with the region (restoreResult); the list is theirs until a
+    // region with other markers is confirmed.
+    runs_ = std::move(runs);
+    pruneRuns();
     const Json resultId = args.value("result_model_id", Json());
     const bool restoring = modelId.is_string() && resultId.is_string() && markers_.size() >= 3;
     if (restoring) restoreResult(resultId.get<std::string>());
@@ -482,14 +522,28 @@ void FatGraftingLogic::restoreResult(const std::string& resultModelId) {
     } catch (const std::exception&) {
         params = params_;
     }
+    // The session's other runs: their models, for their displacements on the region.
+    auto runMeshes = std::make_shared<std::vector<std::pair<std::string, TriMesh>>>();
+    for (const Run& r : runs_.runs())
+        if (r.resultModelId != resultModelId)
+            if (std::optional<sdk::Model> m = host_.getModel(r.resultModelId))
+                runMeshes->emplace_back(r.resultModelId, std::move(m->mesh));
     restoringResultId_ = resultModelId;
-    startJob(Job::Region, [this, mesh, resultMesh, report, markers, id, params](const std::atomic<bool>& cancelFlag) {
+    startJob(Job::Region, [this, mesh, resultMesh, report, markers, id, params, runMeshes](const std::atomic<bool>& cancelFlag) {
         auto restore = [&](Outcome& o) {
             try {
                 const InjectionSetup setup = makeInjection(*o.region, params);
                 o.result = std::make_shared<SimulationResult>(restoredResult(*o.region, setup, *resultMesh, report, params));
             } catch (const std::exception& e) {
                 o.restoreNote = e.what();
+            }
+            for (const auto& [runId, runMesh] : *runMeshes) {
+                try {
+                    o.runDisplacements.emplace_back(
+                        runId, std::make_shared<const std::vector<double>>(signedDisplacementsMm(*o.region, runMesh)));
+                } catch (const std::exception& e) {
+                    host_.logWarning("the run \"" + runId + "\" cannot be compared: " + e.what());
+                }
             }
         };
         finishJob(buildRegionOutcome("restoring the session's result", id, *mesh, markers, params, cancelFlag, restore));
@@ -592,6 +646,49 @@ Json FatGraftingLogic::startSimulation(const Json& args) {
         finishJob(std::move(o));
     });
     return stateJson();
+}
+
+// ------------------------------------------------------------------ step 4: the runs side by side
+
+std::string FatGraftingLogic::currentRegionKey() const {
+    return regionKey(markersJson(markers_.markers()), toJson(params_));
+}
+
+void FatGraftingLogic::pruneRuns() {
+    runs_.keepOnly([this](const std::string& id) { return modelInStore(id); });
+}
+
+Json FatGraftingLogic::compareRuns(const Json& args) {
+    requireIdle("compare runs");
+    const Json ids = args.value("result_model_ids", Json());
+    if (!ids.is_array()) throw UserError("\"result_model_ids\" must be a list of the runs to compare");
+    std::vector<std::string> wanted;
+    for (const Json& id : ids) {
+        if (!id.is_string()) throw UserError("\"result_model_ids\" must be a list of result model ids");
+        wanted.push_back(id.get<std::string>());
+    }
+    pruneRuns();
+    try {
+        runs_.setCompared(wanted);
+    } catch (const std::invalid_argument& e) {
+        throw UserError(e.what());
+    }
+    host_.postEvent(compareViewEvent(runs_));
+    postState();
+    return Json{{"compared", runs_.compared()}, {"range_mm", sharedRangeMm(runs_, runs_.compared())}};
+}
+
+Json FatGraftingLogic::endCompare() {
+    const bool was = !runs_.compared().empty();
+    runs_.endCompare();
+    if (was) {
+        if (result_ && prepared_ && modelInStore(resultModelId_))
+            host_.postEvent(resultViewEvent(prepared_->modelId, resultModelId_, *result_));
+        else if (!modelId_.empty())
+            host_.postEvent(Json{{"type", "view.show"}, {"model_ids", {modelId_}}});
+    }
+    postState();
+    return Json{{"compared", Json::array()}};
 }
 
 // ------------------------------------------------------------------ the live preview
@@ -765,6 +862,13 @@ void FatGraftingLogic::onJobFinished() {  // main thread
             prepared_ = o.region;
             for (const auto& w : prepared_->warnings) host_.logWarning(w);
             step_ = 3;
+            runs_.setRegion(currentRegionKey());  // another region: a new list of runs
+            for (const auto& [id, d] : o.runDisplacements)
+                if (const Run* r = runs_.find(id)) {
+                    Run again = *r;
+                    again.signedDisplacementMm = d;
+                    runs_.add(std::move(again));
+                }
             postOverlay();
             host_.postEvent({{"type", "region.ready"}, {"region", regionStats(*prepared_)}});
             const std::string restoring = std::move(restoringResultId_);
@@ -774,6 +878,11 @@ void FatGraftingLogic::onJobFinished() {  // main thread
                 result_ = o.result;
                 resultModelId_ = restoring;
                 step_ = 4;
+                if (const Run* r = runs_.find(restoring)) {
+                    Run again = *r;
+                    again.signedDisplacementMm = std::make_shared<const std::vector<double>>(result_->signedDisplacementMm);
+                    runs_.add(std::move(again));
+                }
                 host_.postEvent(resultViewEvent(prepared_->modelId, resultModelId_, *result_));
                 host_.postEvent({{"type", "session.restored"}, {"restored", true}, {"result_model_id", resultModelId_}});
             } else if (!restoring.empty()) {
@@ -813,6 +922,10 @@ void FatGraftingLogic::onJobFinished() {  // main thread
                 result_ = o.result;
                 resultModelId_ = id;
                 step_ = 4;
+                runs_.setRegion(currentRegionKey());
+                runs_.endCompare();  // the new result is shown alone
+                runs_.add(Run{id, name, run, toJson(params_), runNumbers(result_->report),
+                              std::make_shared<const std::vector<double>>(result_->signedDisplacementMm)});
                 Json done{{"type", "completed"}, {"result_model_id", id}, {"report", result_->report}};
                 host_.postEvent(done);
                 host_.postEvent(resultViewEvent(prepared_->modelId, id, *result_));

@@ -16,6 +16,7 @@
 #include "logic/parameters.h"
 #include "logic/prepared_region.h"
 #include "logic/result_builder.h"
+#include "logic/runs_list.h"
 #include "logic/state_machine.h"
 #include "planner/json.h"
 #include "planner/sdk/logic_host.h"
@@ -57,6 +58,8 @@ private:
         std::shared_ptr<PreparedRegion> region;
         std::shared_ptr<SimulationResult> result;
         std::string restoreNote;  // a region job restoring a session's result: why it could not
+        // A restored session's other runs: their displacements, computed again on the region.
+        std::vector<std::pair<std::string, std::shared_ptr<const std::vector<double>>>> runDisplacements;
     };
 
     // commands
@@ -74,6 +77,11 @@ private:
     Json useSuggestedVolume();
     Json previewVolume(const Json& args);  // preview.volume: a warm preview frame on the worker
     Json previewEnd();                     // preview.end: the preview goes from the view
+    // runs.compare / runs.compare_end: two or more runs of the region side by side, and back.
+    Json compareRuns(const Json& args);
+    Json endCompare();
+    void pruneRuns();  // the runs whose result model was deleted leave the list
+    std::string currentRegionKey() const;
     // A reopened session's result: the region is built again from the session's markers and
     // parameters (worker), then the stored result model and its report are matched to it.
     void restoreResult(const std::string& resultModelId);
@@ -123,6 +131,7 @@ private:
     Json lastFailure_;  // the report of a run that gave no result
     std::optional<SuggestedVolume> suggested_;  // from another module, through the host
     std::string lastError_;
+    RunsList runs_;  // step 4: the runs of the current region (main thread)
 
     Job job_ = Job::None;
     mutable std::mutex jobMutex_;  // outcome_, cancelRequest_, progress_ and the end of PROCESS

@@ -203,6 +203,16 @@ SimulationResult restoredResult(const PreparedRegion& prepared, const InjectionS
     return r;
 }
 
+std::vector<double> signedDisplacementsMm(const PreparedRegion& prepared, const TriMesh& resultDm) {
+    const TriMesh& surface = prepared.region.surface;
+    if (resultDm.vertexCount() != surface.vertexCount() || resultDm.F.rows() != surface.F.rows() || resultDm.F != surface.F)
+        throw std::runtime_error("the run's model does not belong to this region");
+    SimulationResult r;
+    r.meshDm = resultDm;
+    setDisplacements(prepared, r);
+    return std::move(r.signedDisplacementMm);
+}
+
 SimulationResult identityResult(const PreparedRegion& prepared, const InjectionSetup& setup, const Parameters& params) {
     SimulationResult r;
     r.ok = true;

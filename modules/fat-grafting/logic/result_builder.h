@@ -41,6 +41,11 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
 SimulationResult restoredResult(const PreparedRegion& prepared, const InjectionSetup& setup, const TriMesh& resultDm,
                                 const Json& report, const Parameters& params);
 
+// The signed displacement (mm, + outward) per vertex of `resultDm`, a result model of this
+// region (another run's), as buildResult colours it. Throws std::runtime_error when the mesh
+// is not that region's.
+std::vector<double> signedDisplacementsMm(const PreparedRegion& prepared, const TriMesh& resultDm);
+
 // ΔV = 0: the result is the input itself, without solving.
 SimulationResult identityResult(const PreparedRegion& prepared, const InjectionSetup& setup, const Parameters& params);
 

@@ -197,6 +197,56 @@
     });
   }
 
+  // Step 4's runs: a table the surgeon ticks; the ticks stay in the panel until "Compare".
+  var tickedRuns = {};
+  function tickedIds() {
+    return (current && current.runs ? current.runs : []).filter(function (r) { return tickedRuns[r.result_model_id]; })
+      .map(function (r) { return r.result_model_id; });
+  }
+  function renderRuns(s) {
+    var runs = s.runs || [];
+    var known = {};
+    runs.forEach(function (r) { known[r.result_model_id] = true; if (r.compared) tickedRuns[r.result_model_id] = true; });
+    Object.keys(tickedRuns).forEach(function (id) { if (!known[id]) delete tickedRuns[id]; });  // a deleted run
+    var body = $('runs-body');
+    body.textContent = '';
+    runs.forEach(function (r) {
+      var n = r.numbers || {};
+      var tr = document.createElement('tr');
+      tr.id = 'run-' + r.result_model_id;
+      if (r.compared) tr.className = 'compared';
+      var tick = document.createElement('input');
+      tick.type = 'checkbox';
+      tick.className = 'run-tick';
+      tick.dataset.id = r.result_model_id;
+      tick.checked = !!tickedRuns[r.result_model_id];
+      tick.title = 'Compare this run';
+      tick.addEventListener('change', function () {
+        if (tick.checked) tickedRuns[r.result_model_id] = true; else delete tickedRuns[r.result_model_id];
+        renderRunButtons();
+      });
+      var cells = [tick, r.name, fmt(n.volume_cm3), (n.preset || '–') + ' / ' + (n.solver || '–'), fmt(n.stiffness_n_per_m, 0),
+                   fmt(n.max_displacement_mm, 2),
+                   fmt(n.volume_before_cm3, 2) + ' → ' + fmt(n.volume_after_cm3, 2),
+                   n.converged === true ? 'yes' : n.converged === false ? 'no' : '–', fmt(n.seconds, 2)];
+      cells.forEach(function (c, i) {
+        var td = document.createElement('td');
+        if (typeof c === 'string') td.textContent = c; else td.appendChild(c);
+        if (i >= 2 && i !== 3 && i !== 7) td.className = 'num';
+        tr.appendChild(td);
+      });
+      body.appendChild(tr);
+    });
+    $('runs-status').textContent = s.runs_compared && s.runs_compared.length
+      ? 'Comparing ' + s.runs_compared.length + ' runs; colour range ±' + fmt(s.runs_range_mm, 2) + ' mm in every view.'
+      : runs.length < 2 ? 'Run the simulation again (another volume or stiffness) to compare runs.' : '';
+    renderRunButtons();
+  }
+  function renderRunButtons() {
+    $('runs-compare').disabled = tickedIds().length < 2 || !!(current && current.busy);
+    $('runs-single').disabled = !(current && current.runs_compared && current.runs_compared.length);
+  }
+
   function renderBusy(s) {
     $('busy').hidden = !s.busy;
     $('busy-label').textContent = s.job === 'region' ? 'Building the region…' : 'Simulating…';
@@ -220,6 +270,7 @@
     renderMarkers(s);
     renderParameters(s);
     renderReport(s);
+    renderRuns(s);
     renderBusy(s);
     // The last preview frame (the state keeps it: a panel loaded after it still says it).
     if (s.preview) renderPreview({ preview: s.preview });
@@ -324,6 +375,13 @@
     });
   }
 
+  function wireRuns() {
+    $('runs-compare').addEventListener('click', function () {
+      call('runs.compare', { result_model_ids: tickedIds() }).then(refresh, shown);
+    });
+    $('runs-single').addEventListener('click', function () { call('runs.compare_end').then(refresh, shown); });
+  }
+
   function wireReport() {
     // The host writes the report (its views, the patient from the session): the panel only asks.
     $('report-pdf').addEventListener('click', function () { call('host.report', {}).then(null, shown); });
@@ -338,11 +396,14 @@
     else if (e.type === 'completed' || e.type === 'region.ready' || e.type === 'cancelled') refresh();
     // A model opened (or removed, renamed) in the host after the panel drew its list.
     else if (e.type === 'host.models_changed' && current && current.step === 1) refreshModels();
+    // A run's model deleted: it leaves the runs table.
+    else if (e.type === 'host.models_changed' && current && current.step === 4) refresh();
   }
 
   document.addEventListener('DOMContentLoaded', function () {
     wire();
     wireReport();
+    wireRuns();
     wireSlider();
     window.planner.ready.then(function () {
       window.planner.onEvent(onEvent);

@@ -72,7 +72,8 @@ else()
 endif()
 
 # The real window driven by xdotool (dialogs, clicks, drags); needs a DISPLAY and xdotool (required.h).
-add_executable(host_window_tests window_test.cpp window_session_test.cpp window_edit_test.cpp window_report_test.cpp)
+add_executable(host_window_tests window_test.cpp window_session_test.cpp window_edit_test.cpp window_report_test.cpp
+  window_runs_test.cpp)
 target_link_libraries(host_window_tests PRIVATE planner_session planner_test_support Qt5::Gui GTest::gtest GTest::gtest_main)
 target_compile_options(host_window_tests PRIVATE ${PLANNER_WARNINGS})
 target_compile_definitions(host_window_tests PRIVATE

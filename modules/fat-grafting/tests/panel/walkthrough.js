@@ -233,5 +233,27 @@ module.exports = async ({ panel, server, check, headScan }) => {
   check(await errorText() === '', 'no error after the removal: ' + await errorText());
   check((await text('#export-status')).trim() === '', 'no "Written to" under a result never exported: ' +
     await text('#export-status'));
+
+  // ---- the runs of this region side by side (issue 14, build item 2): both runs (9 cm³ and the
+  // removal) in the table with their numbers; ticked, compared on one range, and back.
+  await waitFor(() => document.querySelectorAll('#runs-body tr').length === 2, null, 10000);
+  const runsTable = (await text('#runs-body')).replace(/\s+/g, ' ');
+  check(/9\.00/.test(runsTable) && /-2\.00/.test(runsTable), 'the runs table lists both volumes: ' + runsTable);
+  check(/equilibrium/.test(runsTable) && /yes/.test(runsTable), 'the runs table has the solver and converged: ' + runsTable);
+  check(await page.isDisabled('#runs-compare'), 'Compare waits for two ticks');
+  const ticks = await page.$$('#runs-body input.run-tick');
+  await ticks[0].check();
+  check(await page.isDisabled('#runs-compare'), 'one tick is no comparison');
+  await ticks[1].check();
+  await page.click('#runs-compare');
+  await waitFor(() => /Comparing 2 runs/.test(document.getElementById('runs-status').textContent), null, 10000);
+  const compared = (await panel.call('state', {})).result;
+  check(compared.runs_compared.length === 2, 'both runs compared: ' + JSON.stringify(compared.runs_compared));
+  const largest = Math.max.apply(null, compared.runs.map((r) => r.numbers.max_displacement_mm));
+  check(Math.abs(compared.runs_range_mm - largest) < 1e-9, 'one range, the largest displacement of both: ' +
+    compared.runs_range_mm + ' vs ' + largest);
+  await page.click('#runs-single');
+  await waitFor(() => !/Comparing/.test(document.getElementById('runs-status').textContent), null, 10000);
+  check((await panel.call('state', {})).result.runs_compared.length === 0, 'Single view leaves the comparison');
   fs.rmSync(scratch, { recursive: true, force: true });
 };
