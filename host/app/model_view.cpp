@@ -448,10 +448,18 @@ void ModelView::viewFrom(double azimuthDeg) {
 }
 
 bool ModelView::focusRegion() {
+    // Runs side by side show results of the model the region was drawn on, not the model itself:
+    // they share its frame, so its region frames them too.
+    auto showsResultOf = [this](const std::string& id) {
+        for (const std::string& shown : shownIds_)
+            if (const host::StoredModel* m = store_.find(shown))
+                if (m->metadata.is_object() && m->metadata.value("derived_from", std::string()) == id) return true;
+        return false;
+    };
     for (const auto& [id, o] : overlays_) {
         const host::StoredModel* model = store_.find(id);
         const bool own = o.regionMesh.F.rows() > 0;
-        if ((!own && o.triangles.empty()) || !model || !rendererOf(id)) continue;
+        if ((!own && o.triangles.empty()) || !model || (!rendererOf(id) && !showsResultOf(id))) continue;
         const auto& V = own ? o.regionMesh.V : model->mesh.V;
         const auto& F = own ? o.regionMesh.F : model->mesh.F;
         std::vector<int> rows = o.triangles;
