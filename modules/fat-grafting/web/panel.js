@@ -208,31 +208,51 @@
     var known = {};
     runs.forEach(function (r) { known[r.result_model_id] = true; if (r.compared) tickedRuns[r.result_model_id] = true; });
     Object.keys(tickedRuns).forEach(function (id) { if (!known[id]) delete tickedRuns[id]; });  // a deleted run
-    var body = $('runs-body');
+    var head = $('runs-head'), body = $('runs-body');
+    head.textContent = '';
     body.textContent = '';
-    runs.forEach(function (r) {
-      var n = r.numbers || {};
-      var tr = document.createElement('tr');
-      tr.id = 'run-' + r.result_model_id;
-      if (r.compared) tr.className = 'compared';
-      var tick = document.createElement('input');
-      tick.type = 'checkbox';
-      tick.className = 'run-tick';
-      tick.dataset.id = r.result_model_id;
-      tick.checked = !!tickedRuns[r.result_model_id];
-      tick.title = 'Compare this run';
-      tick.addEventListener('change', function () {
-        if (tick.checked) tickedRuns[r.result_model_id] = true; else delete tickedRuns[r.result_model_id];
-        renderRunButtons();
+    if (runs.length) {
+      var top = document.createElement('tr');
+      top.appendChild(document.createElement('th'));
+      runs.forEach(function (r) {
+        var th = document.createElement('th');
+        th.className = 'run' + (r.compared ? ' compared' : '');
+        th.title = r.name;  // the whole name; the column says its volume and number
+        var label = document.createElement('label');
+        var tick = document.createElement('input');
+        tick.type = 'checkbox';
+        tick.className = 'run-tick';
+        tick.dataset.id = r.result_model_id;
+        tick.checked = !!tickedRuns[r.result_model_id];
+        tick.addEventListener('change', function () {
+          if (tick.checked) tickedRuns[r.result_model_id] = true; else delete tickedRuns[r.result_model_id];
+          renderRunButtons();
+        });
+        label.appendChild(tick);
+        label.appendChild(document.createTextNode(' run ' + r.run));
+        th.appendChild(label);
+        top.appendChild(th);
       });
-      var cells = [tick, r.name, fmt(n.volume_cm3), (n.preset || '–') + ' / ' + (n.solver || '–'), fmt(n.stiffness_n_per_m, 0),
-                   fmt(n.max_displacement_mm, 2),
-                   fmt(n.volume_before_cm3, 2) + ' → ' + fmt(n.volume_after_cm3, 2),
-                   n.converged === true ? 'yes' : n.converged === false ? 'no' : '–', fmt(n.seconds, 2)];
-      cells.forEach(function (c, i) {
+      head.appendChild(top);
+    }
+    var yesNo = function (v) { return v === true ? 'yes' : v === false ? 'no' : '–'; };
+    [['Volume', 'cm³', function (n) { return fmt(n.volume_cm3); }],
+     ['Preset', '', function (n) { return n.preset || '–'; }],
+     ['Solver', '', function (n) { return n.solver || '–'; }],
+     ['Stiffness', 'N/m', function (n) { return fmt(n.stiffness_n_per_m, 0); }],
+     ['Max displacement', 'mm', function (n) { return fmt(n.max_displacement_mm, 2); }],
+     ['Closed volume before', 'cm³', function (n) { return fmt(n.volume_before_cm3, 3); }],
+     ['Closed volume after', 'cm³', function (n) { return fmt(n.volume_after_cm3, 3); }],
+     ['Converged', '', function (n) { return yesNo(n.converged); }],
+     ['Time', 's', function (n) { return fmt(n.seconds, 2); }]].forEach(function (row) {
+      var tr = document.createElement('tr');
+      var th = document.createElement('th');
+      th.textContent = row[0] + (row[1] ? ' (' + row[1] + ')' : '');
+      tr.appendChild(th);
+      runs.forEach(function (r) {
         var td = document.createElement('td');
-        if (typeof c === 'string') td.textContent = c; else td.appendChild(c);
-        if (i >= 2 && i !== 3 && i !== 7) td.className = 'num';
+        td.className = 'num' + (r.compared ? ' compared' : '');
+        td.textContent = row[2](r.numbers || {});
         tr.appendChild(td);
       });
       body.appendChild(tr);

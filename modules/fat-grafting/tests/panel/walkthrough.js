@@ -236,12 +236,12 @@ module.exports = async ({ panel, server, check, headScan }) => {
 
   // ---- the runs of this region side by side (issue 14, build item 2): both runs (9 cm³ and the
   // removal) in the table with their numbers; ticked, compared on one range, and back.
-  await waitFor(() => document.querySelectorAll('#runs-body tr').length === 2, null, 10000);
+  await waitFor(() => document.querySelectorAll('#runs-head input.run-tick').length === 2, null, 10000);
   const runsTable = (await text('#runs-body')).replace(/\s+/g, ' ');
   check(/9\.00/.test(runsTable) && /-2\.00/.test(runsTable), 'the runs table lists both volumes: ' + runsTable);
   check(/equilibrium/.test(runsTable) && /yes/.test(runsTable), 'the runs table has the solver and converged: ' + runsTable);
   check(await page.isDisabled('#runs-compare'), 'Compare waits for two ticks');
-  const ticks = await page.$$('#runs-body input.run-tick');
+  const ticks = await page.$$('#runs-head input.run-tick');
   await ticks[0].check();
   check(await page.isDisabled('#runs-compare'), 'one tick is no comparison');
   await ticks[1].check();
