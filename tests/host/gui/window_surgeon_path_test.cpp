@@ -8,7 +8,7 @@
 // The path: File > Open model… (a scan that names no unit) → unit mm, scale 1 → Modules > Fat
 // grafting → choose the model → click markers around the left cheek → Confirm region → type
 // 8 cm³, drag the volume slider (preview frames) and let go at 8 (the exact run) → a second run
-// at 6 cm³ → [compare the two runs: compareTwoRuns()] → Ctrl+S → quit → start again → File >
+// at 6 cm³ → compare the two runs side by side → Ctrl+S → quit → start again → File >
 // Open session… → both results and their numbers are back → Ctrl+R: the PDF report, read back
 // with pdftotext.
 #include <algorithm>
@@ -180,15 +180,22 @@ protected:
         return std::nullopt;
     }
 
-    // The step issue 14 asks between the runs and the save: "compare two runs" (side-by-side
-    // runs with linked views, one colour range and a table of their numbers) is being built
-    // by another branch. This is where it goes: the two runs of one region are in the session
-    // (8 and 6 cm³, their result models `first` and `second`); drive the runs list here, show
-    // both side by side, check the table's numbers against `first` and `second`, and shot().
+    // "Compare two runs": tick both runs of the region in the result step's table, Compare, and
+    // the desktop shows them side by side on one camera and one colour range; Single view ends it.
     void compareTwoRuns(const RunNumbers& first, const RunNumbers& second) {
-        EXPECT_NE(first.resultModelId, second.resultModelId) << "the two runs share one result model";
-        std::cout << "[ todo ] compare two runs: not in the desktop yet (runs " << first.resultModelId << " and "
-                  << second.resultModelId << ")" << std::endl;
+        ASSERT_NE(first.resultModelId, second.resultModelId) << "the two runs share one result model";
+        ASSERT_TRUE(panelShows("document.querySelectorAll('#runs-head input.run-tick').length === 2")) << state().dump();
+        for (const std::string& id : {first.resultModelId, second.resultModelId})
+            clickPanel("#runs-head input.run-tick[data-id='" + id + "']");
+        ASSERT_TRUE(panelShows("!$('runs-compare').disabled")) << "two ticks do not enable Compare";
+        clickPanel("#runs-compare");
+        ASSERT_TRUE(waitState("s.runs_compared.length === 2", 30)) << state().dump();
+        // One colour range for both views: the larger run's largest displacement.
+        EXPECT_NEAR(std::max(first.maxDisplacementMm, second.maxDisplacementMm), state()["runs_range_mm"].get<double>(), 1e-9);
+        ASSERT_TRUE(panelShows("/Comparing 2 runs/.test($('runs-status').textContent)"));
+        shot("07b-two-runs-side-by-side");
+        clickPanel("#runs-single");
+        ASSERT_TRUE(waitState("s.runs_compared.length === 0", 30)) << "Single view does not end the comparison";
     }
 
     const std::string planner_ = std::getenv("PLANNER_TEST_PLANNER") ? std::getenv("PLANNER_TEST_PLANNER") : PLANNER_BIN_DIR "/planner";
@@ -387,6 +394,7 @@ TEST_F(SurgeonPath, OpenOutlineSimulateTwiceSaveReopenAndReport) {
         shot("07-result-6-cm3");
 
         compareTwoRuns(run8, run6);
+        if (HasFatalFailure()) return;
 
         // 4. Save (Ctrl+S: a new session asks where), then quit: nothing unsaved, no question.
         test::focus(window);
