@@ -170,6 +170,8 @@ ModelView::ModelView(const host::ModelStore& store, QWidget* parent)
     beforeRender->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
         static_cast<ModelView*>(self)->updateScaleBar();
         static_cast<ModelView*>(self)->updateMarkerSize();
+        auto* view = static_cast<ModelView*>(self);
+        if (view->scene_.active() && !view->renderers_.empty()) view->scene_.updatePointSize(view->renderers_.front());
     });
     window_->AddObserver(vtkCommand::StartEvent, beforeRender);
     rebuildScene();
@@ -364,10 +366,11 @@ void ModelView::rebuildScene() {
     renderers_.front()->AddActor2D(scaleBar_);
     renderers_.front()->AddActor2D(scaleBarText_);
     std::string scalarModel;
+    if (scene_.active()) scene_.addTo(renderers_.front());
     for (const std::string& id : store_.ids()) {
         const auto a = actors_.find(id);
         if (a == actors_.end()) continue;
-        vtkRenderer* r = rendererOf(id);
+        vtkRenderer* r = scene_.active() ? nullptr : rendererOf(id);
         a->second.surface->SetPickable(r != nullptr);
         if (!r) continue;
         r->AddActor(a->second.surface);
@@ -672,7 +675,21 @@ void ModelView::render() {
     widget_->update();
 }
 
+void ModelView::showScene(const Json& event) {
+    switch (scene_.apply(event)) {
+        case SceneAnimation::Change::None: return;
+        case SceneAnimation::Change::Positions: break;
+        case SceneAnimation::Change::Topology:
+        case SceneAnimation::Change::Cleared:
+            rebuildScene();
+            resetCamera();
+            break;
+    }
+    render();
+}
+
 void ModelView::resetViewState(bool keepPickMode) {
+    scene_.clear();
     if (preview_) {
         for (auto& r : renderers_) r->RemoveActor(preview_);
         preview_ = nullptr;
@@ -753,6 +770,10 @@ void ModelView::handleViewEvent(const Json& event) {
     }
     if (type == "view.preview") {
         showPreview(event);
+        return;
+    }
+    if (type == "view.scene") {
+        showScene(event);
         return;
     }
     if (type == "view.show") {

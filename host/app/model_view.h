@@ -13,6 +13,7 @@
 #include "planner/host/model_store.h"
 #include "planner/json.h"
 #include "planner/vtk/surface_picker.h"
+#include "scene_animation.h"
 #include "view_interaction.h"
 
 class QVTKOpenGLNativeWidget;
@@ -73,6 +74,9 @@ public:
     bool pickModeActive() const { return !pickCommand_.empty(); }
     // The module's live preview (view.preview) drawn now: its patch's vertex count, 0 for none.
     long previewVertexCount() const;
+    // A module's animated scene (view.scene): what is drawn of it now. While one is drawn it
+    // takes the view (the stored models are not drawn); its "clear" gives the view back.
+    const SceneAnimation& sceneAnimation() const { return scene_; }
 
 signals:
     // The view wants the module to run `command` with `args` (a pick, a drag end).
@@ -135,6 +139,8 @@ private:
     std::map<std::string, ModelActors> actors_;
     std::map<std::string, Overlay> overlays_;
     std::map<std::string, Scalars> scalars_;
+    void showScene(const Json& event);  // view.scene
+    SceneAnimation scene_;
     vtkSmartPointer<vtkActor> preview_;  // the live preview's patch (not a stored model)
     vtkSmartPointer<vtkLookupTable> previewLut_;
     std::string previewModel_, previewTitle_;

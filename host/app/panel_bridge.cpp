@@ -10,7 +10,11 @@ QString toQString(const Json& value) {
 
 PanelBridge::PanelBridge(ActiveModule& module, host::ModelStore& store, QObject* parent)
     : QObject(parent), module_(module), store_(store) {
-    token_ = module_.subscribe([this](const Json& e) { emit event(toQString(e)); });
+    // An animated scene's frames (view.scene, tens a second, thousands of positions) are for the
+    // view alone: written out for the panel they would cost the UI thread more than drawing them.
+    token_ = module_.subscribe([this](const Json& e) {
+        if (e.value("type", "") != "view.scene") emit event(toQString(e));
+    });
     storeToken_ = store_.subscribe([this](host::ModelChange change, const std::string& id) {
         const char* name = change == host::ModelChange::Added ? "added" : change == host::ModelChange::Removed ? "removed" : "changed";
         emit event(toQString(Json{{"type", "host.models_changed"}, {"change", name}, {"model_id", id}}));

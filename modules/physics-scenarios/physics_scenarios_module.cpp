@@ -1,10 +1,13 @@
 // The "physics-scenarios" module: the source system's example scenes through the module ABI.
+#include <memory>
 #include <string>
 
 #include "planner/parse_number.h"
 #include "planner/sdk/module.h"
 #include "scenario_models.h"
 #include "scenario_runner.h"
+#include "scene_player.h"
+#include "scene_view_events.h"
 
 namespace {
 
@@ -17,7 +20,10 @@ class PhysicsScenariosModule final : public planner::sdk::Module {
 public:
     static constexpr const char* kId = "physics-scenarios";
     explicit PhysicsScenariosModule(planner::sdk::Host host) : Module(std::move(host)) {}
-    ~PhysicsScenariosModule() override { runner_.cancel(); }
+    ~PhysicsScenariosModule() override {
+        runner_.cancel();
+        player_.reset();  // joins its worker before the host goes
+    }
 
     Json commands() const override {
         return Json::array({
@@ -29,12 +35,28 @@ public:
                        {"add_models", "add the final state to the model store (default true)"}}}},
             {{"name", "scenario.cancel"}, {"description", "stops the running scene at once"}},
             {{"name", "result"}, {"description", "the last report"}},
+            {{"name", "scene.select"},
+             {"description", "plays a scene live in the view (paused at time 0): view.scene events, the triangles once, "
+                             "then positions per frame the view drew"},
+             {"args", {{"scenario", "particle-box | falling-ball | cloths-and-balls"}}}},
+            {{"name", "scene.play"}, {"description", "plays in real time times the speed"},
+             {"args", {{"for_s", "optional: pauses after this many seconds (event 'scene.paused')"}}}},
+            {{"name", "scene.pause"}, {"description", "stops the clock"}},
+            {{"name", "scene.step"}, {"description", "pauses and advances one time step"}},
+            {{"name", "scene.reset"}, {"description", "the scene built again, paused at time 0"}},
+            {{"name", "scene.speed"}, {"description", "simulated seconds per wall second"},
+             {"args", {{"factor", "0.05 to 4"}}}},
+            {{"name", "scene.state"}, {"description", "the live scene's clock, rates (steps/s, frames drawn/s) and counts"}},
+            {{"name", "scene.close"}, {"description", "stops the live scene and gives the view back"}},
             {{"name", "cli.plan"}, {"description", "planner-cli run physics-scenarios --scenario NAME [--steps N]"}},
         });
     }
 
     Json call(const std::string& method, const Json& args) override {
-        if (method == "state") return Json{{"state", runner_.running() ? "PROCESS" : "READY"}, {"last", last_}};
+        if (method == "state")
+            return Json{{"state", runner_.running() ? "PROCESS" : "READY"},
+                        {"last", last_},
+                        {"scene", player_ ? scenarios::statusJson(player_->status()) : Json()}};
         if (method == "scenarios.list") return Json::array({"particle-box", "falling-ball", "cloths-and-balls"});
         if (method == "scenario.run") return run(args);
         if (method == "scenario.cancel") {
@@ -43,10 +65,77 @@ public:
         }
         if (method == "result") return last_;
         if (method == "cli.plan") return plan(args.value("flags", Json::object()));
+        if (method.rfind("scene.", 0) == 0) return scene(method, args);
         throw CommandError("unknown command '" + method + "'");
     }
 
 private:
+    static physics::ScenarioKind kindFrom(const Json& args) {
+        physics::ScenarioKind kind{};
+        const Json name = args.value("scenario", Json());
+        if (!name.is_string() || !physics::parseScenarioKind(name.get<std::string>(), kind))
+            throw CommandError("unknown scenario '" + (name.is_string() ? name.get<std::string>() : name.dump()) +
+                               "' (particle-box, falling-ball or cloths-and-balls)");
+        return kind;
+    }
+
+    // The live scene: the player steps on its own worker; each frame goes to the view from
+    // there, and the next one only after the host ran the view's handler (the acknowledgement
+    // is queued for the main thread behind the frame's event).
+    Json scene(const std::string& method, const Json& args) {
+        if (method == "scene.select") {
+            const physics::ScenarioKind kind = kindFrom(args);
+            if (player_) player_->select(kind);
+            else
+                player_ = std::make_unique<scenarios::ScenePlayer>(
+                    kind,
+                    [this](const scenarios::SceneFrame& frame) {
+                        host().postEvent(scenarios::sceneFrameEvent(frame));
+                        runOnMainThread([this] {
+                            if (player_) player_->frameDrawn();
+                        });
+                    },
+                    [this](const scenarios::PlayerStatus& status) {
+                        host().postEvent({{"type", "scene.paused"}, {"status", scenarios::statusJson(status)}});
+                    });
+            return settled();
+        }
+        if (method == "scene.state") return player_ ? settled() : Json{{"scene", nullptr}};
+        if (method == "scene.close") {
+            if (player_) {
+                player_.reset();
+                host().postEvent(scenarios::sceneClearEvent());
+            }
+            return Json{{"scene", nullptr}};
+        }
+        if (!player_) throw CommandError("no scene is shown: choose one first (scene.select)");
+        if (method == "scene.play") {
+            const double forS = args.value("for_s", 0.0);
+            if (!(forS >= 0 && forS <= 3600)) throw CommandError("for_s must be between 0 and 3600 s");
+            player_->play(forS);
+        } else if (method == "scene.pause") {
+            player_->pause();
+        } else if (method == "scene.step") {
+            player_->step();
+        } else if (method == "scene.reset") {
+            player_->reset();
+        } else if (method == "scene.speed") {
+            const Json factor = args.value("factor", Json());
+            if (!factor.is_number() || !(factor.get<double>() > 0))
+                throw CommandError("factor must be a positive number (" + std::to_string(scenarios::ScenePlayer::kMinSpeed) +
+                                   " to " + std::to_string(scenarios::ScenePlayer::kMaxSpeed) + ")");
+            player_->setSpeed(factor.get<double>());
+        } else {
+            throw CommandError("unknown command '" + method + "'");
+        }
+        return settled();
+    }
+
+    Json settled() const {
+        player_->settle();
+        return scenarios::statusJson(player_->status());
+    }
+
     Json run(const Json& args) {
         physics::ScenarioKind kind{};
         const std::string name = args.value("scenario", "");
@@ -117,10 +206,12 @@ private:
     }
 
     scenarios::ScenarioRunner runner_;
+    std::unique_ptr<scenarios::ScenePlayer> player_;  // the live scene, once one was chosen
     Json last_ = Json::object();
 };
 
 }  // namespace
 
 PLANNER_MODULE(PhysicsScenariosModule, "Physics scenarios", "1.0.0",
-               "The source system's example scenes: particles in a box, a falling ball, cloths with balls", nullptr)
+               "The source system's example scenes: particles in a box, a falling ball, cloths with balls",
+               "physics-scenarios/web")

@@ -55,7 +55,8 @@ find_package(VTK QUIET COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle
   RenderingFreeType FiltersSources FiltersCore FiltersModeling)
 if(TARGET Qt5::Test AND TARGET module_fat_grafting AND TARGET VTK::GUISupportQt)
   add_executable(host_pick_tests pick_test.cpp view_overlay_test.cpp
-    ${PROJECT_SOURCE_DIR}/host/app/model_view.cpp ${PROJECT_SOURCE_DIR}/host/app/view_interaction.cpp
+    ${PROJECT_SOURCE_DIR}/host/app/model_view.cpp ${PROJECT_SOURCE_DIR}/host/app/scene_animation.cpp
+    ${PROJECT_SOURCE_DIR}/host/app/view_interaction.cpp
     ${PROJECT_SOURCE_DIR}/host/app/draped_outline.cpp)
   set_target_properties(host_pick_tests PROPERTIES AUTOMOC ON)
   target_link_libraries(host_pick_tests PRIVATE planner_app_bridge planner_vtk planner_test_support
@@ -72,7 +73,8 @@ else()
 endif()
 
 # The real window driven by xdotool (dialogs, clicks, drags); needs a DISPLAY and xdotool (required.h).
-add_executable(host_window_tests window_test.cpp window_session_test.cpp window_edit_test.cpp window_report_test.cpp)
+add_executable(host_window_tests window_test.cpp window_session_test.cpp window_edit_test.cpp window_report_test.cpp
+  window_scenes_test.cpp)
 target_link_libraries(host_window_tests PRIVATE planner_session planner_test_support Qt5::Gui GTest::gtest GTest::gtest_main)
 target_compile_options(host_window_tests PRIVATE ${PLANNER_WARNINGS})
 target_compile_definitions(host_window_tests PRIVATE
@@ -80,6 +82,9 @@ target_compile_definitions(host_window_tests PRIVATE
   PLANNER_GUI_FIXTURE_MODULE_DIR="${PLANNER_GUI_FIXTURE_MODULE_DIR}"
   PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(host_window_tests planner planner-module-probe fixture_view_demo)
+if(TARGET module_physics_scenarios)
+  add_dependencies(host_window_tests module_physics_scenarios)
+endif()
 gtest_discover_tests(host_window_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_screen)
 
 # required.h: with PLANNER_REQUIRE_ALL_TESTS a missing display, xdotool or module fails these tests

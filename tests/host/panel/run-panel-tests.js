@@ -77,6 +77,22 @@ test('compare: the real panel walks through its steps', async () => {
   }
 });
 
+// The physics scenes panel, walked through by modules/physics-scenarios/tests/panel/walkthrough.js.
+test('physics-scenarios: the real panel walks through play, pause, step, reset', async () => {
+  const lib = path.join(buildDir, 'bin/modules/libphysics-scenarios.so');
+  const index = path.join(buildDir, 'bin/modules/physics-scenarios/web/index.html');
+  if (!fs.existsSync(lib) || !fs.existsSync(index)) throw new Skip('physics-scenarios module or panel not built');
+  const server = await startPanelServer(buildDir, { module: 'physics-scenarios' });
+  const panel = await openPanel(server.url);
+  try {
+    await require(path.join(sourceDir, 'modules/physics-scenarios/tests/panel/walkthrough.js'))({ panel, server, check });
+    check(panel.errors.length === 0, 'page errors: ' + panel.errors.join('; '));
+  } finally {
+    await panel.close();
+    await server.stop();
+  }
+});
+
 (async () => {
   let failed = 0;
   for (const t of tests) {

@@ -1,0 +1,54 @@
+#pragma once
+// A module's animated scene in the view (view.scene events, e.g. the physics scenes): the
+// triangles come once, then positions every frame, written into the same VTK arrays in place.
+// Free particles are drawn as points rendered as spheres, sized to their radius on screen.
+//
+//   {"type": "view.scene", "topology": true, "frame", "step", "time_s", "scene": name,
+//    "meshes": [{"vertices": [[x, y, z], ...] (dm), "triangles": [[a, b, c], ...]}, ...],
+//    "particles": {"positions": [[x, y, z], ...] (dm), "radius_dm": r}}
+//   the same without "topology" and "triangles": a frame (positions only, same counts)
+//   {"type": "view.scene", "clear": true}: the scene is gone
+#include <string>
+#include <vector>
+
+#include <vtkSmartPointer.h>
+
+#include "planner/json.h"
+
+class vtkActor;
+class vtkPolyData;
+class vtkRenderer;
+
+namespace planner::app {
+
+class SceneAnimation {
+public:
+    enum class Change { None, Positions, Topology, Cleared };
+    // Applies a view.scene event. Topology: new actors (add them again); Positions: the arrays
+    // were updated in place (render); None: the event did not fit (a frame without its topology).
+    Change apply(const Json& event);
+    bool active() const { return !actors_.empty(); }
+    void addTo(vtkRenderer* renderer) const;
+    void removeFrom(vtkRenderer* renderer) const;
+    void clear();
+    // The particles' point size: their radius in pixels at the renderer's camera (before a render).
+    void updatePointSize(vtkRenderer* renderer);
+    // For the tests and the status bar: frames applied, the last frame's number, first particle.
+    long framesApplied() const { return framesApplied_; }
+    long lastFrame() const { return lastFrame_; }
+    long particleCount() const;
+    std::string sceneName() const { return scene_; }
+
+private:
+    bool setPositions(vtkPolyData* poly, const Json& vertices) const;
+
+    std::vector<vtkSmartPointer<vtkPolyData>> meshes_;
+    vtkSmartPointer<vtkPolyData> particles_;
+    std::vector<vtkSmartPointer<vtkActor>> actors_;
+    vtkSmartPointer<vtkActor> particleActor_;
+    double radiusDm_ = 0.0;
+    long framesApplied_ = 0, lastFrame_ = 0;
+    std::string scene_;
+};
+
+}  // namespace planner::app

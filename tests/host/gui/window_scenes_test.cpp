@@ -1,0 +1,90 @@
+// The physics scenes in the real window (issue 14, "Build what" 5): the module's panel open, the
+// 8000-particle box played for a second in the host's view. What the module printed says how many
+// frames the view drew (each one acknowledged after the view's handler ran) and where the
+// particles went; the screenshot shows them. A few seconds.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <QColor>
+#include <QImage>
+#include <gtest/gtest.h>
+
+#include "planner/json.h"
+#include "required.h"
+#include "window_steps.h"
+#include "xdo_window.h"
+
+using namespace planner;
+
+namespace {
+
+// The JSON objects the planner printed (one a line), in order.
+std::vector<Json> printedObjects(const std::string& log) {
+    std::vector<Json> out;
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] != '{') continue;
+        Json j = Json::parse(line, nullptr, false);
+        if (j.is_object()) out.push_back(std::move(j));
+    }
+    return out;
+}
+
+// Pixels of `image` inside the fractions [x0, x1) x [y0, y1) for which `pred` holds.
+template <class Pred>
+int scenePixels(const QImage& image, double x0, double x1, double y0, double y1, Pred pred) {
+    int n = 0;
+    for (int y = int(y0 * image.height()); y < int(y1 * image.height()); ++y)
+        for (int x = int(x0 * image.width()); x < int(x1 * image.width()); ++x)
+            if (pred(QColor(image.pixel(x, y)))) ++n;
+    return n;
+}
+
+class Scenes : public ::testing::Test {
+protected:
+    void SetUp() override { PLANNER_TEST_NEEDS(std::getenv("DISPLAY"), "no X display (run under xvfb-run)"); }
+    const std::string planner = std::getenv("PLANNER_TEST_PLANNER") ? std::getenv("PLANNER_TEST_PLANNER")
+                                                                   : PLANNER_BIN_DIR "/planner";
+};
+
+}  // namespace
+
+TEST_F(Scenes, TheParticleBoxPlaysInTheView) {
+    const auto dir = test::windowTestDir();
+    const auto script = (dir / "scene-box.json").string();
+    std::ofstream(script) << R"({"module": "physics-scenarios", "steps": [
+        {"call": "scene.select", "args": {"scenario": "particle-box"}, "print": true},
+        {"call": "scene.play", "args": {"for_s": 1.0}},
+        {"wait_for": "scene.paused", "timeout_s": 60},
+        {"call": "scene.state", "print": true}]})";
+    const auto shot = (dir / "scene-box.png").string();
+    const auto log = (dir / "scene-box.log").string();
+    test::PlannerProcess p(planner, {"--script", script, "--screenshot", shot}, dir / "config", log);
+    ASSERT_TRUE(p.started());
+    ASSERT_EQ(0, p.waitExit(120)) << "see " << log;
+
+    const std::vector<Json> printed = printedObjects(log);
+    ASSERT_EQ(2u, printed.size()) << "see " << log;
+    const Json& before = printed[0];
+    const Json& after = printed[1];
+    EXPECT_EQ("particle-box", after.value("scene", ""));
+    EXPECT_EQ(8000, after.value("particles", 0));
+    EXPECT_FALSE(after.value("playing", true));
+    EXPECT_GT(after.value("step", 0), 0) << "the box stepped";
+    // Frames arrived: the view drew several during the second (not timed: one is enough to fail
+    // a queue that never drains; the rate is in BENCHMARKS.md).
+    EXPECT_GE(after.value("frames_drawn", 0), 3) << after.dump();
+    EXPECT_LE(after.value("frames_drawn", 0), after.value("frames_sent", 0));
+    // The particles moved: the pile's centre fell.
+    const double y0 = before["centroid_m"][1].get<double>(), y1 = after["centroid_m"][1].get<double>();
+    EXPECT_LT(y1, y0 - 0.01) << "the particles fell " << (y0 - y1) << " m";
+
+    // The screenshot: the particles (warm yellow spheres) fill part of the view, left of the panel.
+    const QImage image(QString::fromStdString(shot));
+    ASSERT_FALSE(image.isNull()) << shot;
+    auto particle = [](QColor c) { return c.red() > 120 && c.red() > c.blue() + 60 && c.green() > c.blue() + 30; };
+    EXPECT_GT(scenePixels(image, 0.2, 0.7, 0.05, 0.95, particle), 2000) << "no particles drawn in " << shot;
+}
