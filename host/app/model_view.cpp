@@ -680,6 +680,13 @@ void ModelView::showScene(const Json& event) {
         case SceneAnimation::Change::None: return;
         case SceneAnimation::Change::Positions: break;
         case SceneAnimation::Change::Topology:
+            rebuildScene();
+            resetCamera();
+            // From above and aside: a pile of particles seen straight from the front is a wall.
+            camera_->Azimuth(30.0);
+            camera_->Elevation(25.0);
+            camera_->OrthogonalizeViewUp();
+            break;
         case SceneAnimation::Change::Cleared:
             rebuildScene();
             resetCamera();

@@ -68,6 +68,18 @@ if(TARGET Qt5::Test AND TARGET module_fat_grafting AND TARGET VTK::GUISupportQt)
   vtk_module_autoinit(TARGETS host_pick_tests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
   add_dependencies(host_pick_tests module_fat_grafting planner-module-probe)
   gtest_discover_tests(host_pick_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 RESOURCE_LOCK x_screen)
+  # Where a physics scene's frame spends its time (a printed table for BENCHMARKS.md, not a test).
+  if(TARGET physics_scenarios_logic)
+    add_executable(bench_scene_view bench_scene_view.cpp
+      ${PROJECT_SOURCE_DIR}/host/app/model_view.cpp ${PROJECT_SOURCE_DIR}/host/app/scene_animation.cpp
+      ${PROJECT_SOURCE_DIR}/host/app/view_interaction.cpp ${PROJECT_SOURCE_DIR}/host/app/draped_outline.cpp)
+    set_target_properties(bench_scene_view PROPERTIES AUTOMOC ON UNITY_BUILD OFF)
+    target_link_libraries(bench_scene_view PRIVATE planner_app_bridge planner_vtk physics_scenarios_logic Qt5::Widgets
+      VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingAnnotation
+      VTK::RenderingFreeType VTK::FiltersSources VTK::FiltersCore VTK::FiltersModeling)
+    target_compile_options(bench_scene_view PRIVATE ${PLANNER_WARNINGS})
+    vtk_module_autoinit(TARGETS bench_scene_view MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+  endif()
 else()
   planner_test_unavailable(Pick.InTheRealView "the picking tests need Qt5Test and VTK's GUISupportQt")
 endif()
