@@ -46,7 +46,7 @@ scenarios::SceneFrame frameOf(physics::Scenario& scene, bool topology, int frame
 }
 
 struct Row {
-    double step = 0, build = 0, wire = 0, viewCpu = 0, viewWall = 0;
+    double step = 0, build = 0, wire = 0, viewCpu = 0, viewWall = 0, paintCpu = 0;
 };
 
 }  // namespace
@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
     view.show();
     QApplication::processEvents();
 
-    std::printf("| scene | step (cpu) | event built | written + read (the ABI) | view: apply + render (cpu, all threads) | view (wall) | frames/s on idle cores, step and view in parallel |\n");
-    std::printf("|---|---|---|---|---|---|---|\n");
+    std::printf("| scene | step (cpu) | event built | written + read (the ABI) | view: apply + render + paint (cpu, all threads) | of which the paint | view (wall) | frames/s on idle cores, step and view in parallel |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
     for (auto kind : {physics::ScenarioKind::ParticleBox, physics::ScenarioKind::FallingBall, physics::ScenarioKind::ClothsAndBalls}) {
         auto scene = physics::makeScenario(kind);
         view.handleViewEvent(scenarios::sceneFrameEvent(frameOf(*scene, true, 1)));
@@ -83,14 +83,18 @@ int main(int argc, char** argv) {
             wall.start();
             const double p0 = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
             view.handleViewEvent(parsed);
-            QApplication::processEvents();  // the widget's paint (the blit)
-            sum.viewCpu += cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - p0;
+            const double p1 = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
+            QApplication::processEvents();  // the widget's paint (the blit into the window)
+            const double p2 = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
+            sum.viewCpu += p2 - p0;
+            sum.paintCpu += p2 - p1;
             sum.viewWall += 1e-9 * double(wall.nsecsElapsed());
         }
         const double n = frames;
         const double worker = (sum.step + sum.build + sum.wire) / n, drawer = sum.viewCpu / n;
-        std::printf("| %s | %.1f ms | %.1f ms | %.1f ms | %.1f ms | %.1f ms | %.0f |\n", physics::scenarioName(kind),
-                    1e3 * sum.step / n, 1e3 * sum.build / n, 1e3 * sum.wire / n, 1e3 * drawer, 1e3 * sum.viewWall / n,
+        std::printf("| %s | %.1f ms | %.1f ms | %.1f ms | %.1f ms | %.1f ms | %.1f ms | %.0f |\n", physics::scenarioName(kind),
+                    1e3 * sum.step / n, 1e3 * sum.build / n, 1e3 * sum.wire / n, 1e3 * drawer, 1e3 * sum.paintCpu / n,
+                    1e3 * sum.viewWall / n,
                     1.0 / std::max(worker, drawer));
         std::fflush(stdout);
     }
