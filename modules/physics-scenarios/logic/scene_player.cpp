@@ -35,7 +35,9 @@ Json statusJson(const PlayerStatus& s) {
                 {"particles", s.particleCount},
                 {"mesh_vertices", s.meshVertexCount},
                 {"centroid_m", Json::array({s.centroid.x(), s.centroid.y(), s.centroid.z()})},
-                {"play_for_s", s.playForS}};
+                {"play_for_s", s.playForS},
+                {"last_play", {{"seconds", s.lastPlayS}, {"steps_per_second", s.lastPlayStepsPerSecond},
+                               {"frames_per_second", s.lastPlayFramesPerSecond}}}};
 }
 
 namespace {
@@ -132,8 +134,7 @@ void ScenePlayer::run() {
         }
         applied_.notify_all();
         if (status_.playing && stopAtWall_ > 0 && now >= stopAtWall_) {
-            status_.playing = false;
-            stopAtWall_ = 0.0;
+            stopPlaying(now);
             const PlayerStatus snapshot = status_;
             lock.unlock();
             if (stopped_) stopped_(snapshot);
@@ -179,8 +180,8 @@ void ScenePlayer::apply(const Order& order) {
             int meshVertices = 0;
             for (int m = 0; m < system.meshCount(); ++m) meshVertices += int(system.mesh(m).x.rows());
             std::lock_guard<std::mutex> lock(mutex_);
+            stopPlaying(now);
             status_.kind = kind;
-            status_.playing = false;
             status_.step = 0;
             status_.simulatedS = 0.0;
             status_.dt = system.settings().dt;
@@ -197,6 +198,11 @@ void ScenePlayer::apply(const Order& order) {
         }
         case Command::Play: {
             std::lock_guard<std::mutex> lock(mutex_);
+            if (!status_.playing) {
+                playStartWall_ = now;
+                playStartSteps_ = stepsTotal_;
+                playStartFrames_ = status_.framesDrawn;
+            }
             status_.playing = status_.finite;  // a scene that blew up stays paused until reset
             status_.playForS = order.value > 0 ? order.value : 0.0;
             stopAtWall_ = order.value > 0 ? now + order.value : 0.0;
@@ -206,15 +212,13 @@ void ScenePlayer::apply(const Order& order) {
         }
         case Command::Pause: {
             std::lock_guard<std::mutex> lock(mutex_);
-            status_.playing = false;
-            stopAtWall_ = 0.0;
+            stopPlaying(now);
             return;
         }
         case Command::Step: {
             {
                 std::lock_guard<std::mutex> lock(mutex_);
-                status_.playing = false;
-                stopAtWall_ = 0.0;
+                stopPlaying(now);
             }
             stepOnce();
             return;
@@ -246,8 +250,7 @@ void ScenePlayer::stepOnce() {
     status_.energy = stats.energy;
     dirty_ = true;
     if (!stats.finite && status_.playing) {
-        status_.playing = false;
-        stopAtWall_ = 0.0;
+        stopPlaying(wallSeconds());
         const PlayerStatus snapshot = status_;
         lock.unlock();
         if (stopped_) stopped_(snapshot);
@@ -273,6 +276,16 @@ void ScenePlayer::sendFrame() {
     f.particles = system.particles().x;
     f.particleRadius = system.particles().radius;
     if (sink_) sink_(f);
+}
+
+void ScenePlayer::stopPlaying(double nowS) {
+    stopAtWall_ = 0.0;
+    if (!status_.playing) return;
+    status_.playing = false;
+    const double s = nowS - playStartWall_;
+    status_.lastPlayS = s;
+    status_.lastPlayStepsPerSecond = s > 0 ? (stepsTotal_ - playStartSteps_) / s : 0.0;
+    status_.lastPlayFramesPerSecond = s > 0 ? (status_.framesDrawn - playStartFrames_) / s : 0.0;
 }
 
 void ScenePlayer::measure(double nowS) {

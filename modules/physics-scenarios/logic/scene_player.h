@@ -51,6 +51,8 @@ struct PlayerStatus {
     int particleCount = 0, meshVertexCount = 0;
     Vec3 centroid = Vec3::Zero();  // m: the mean of every particle and mesh vertex (it falls)
     double playForS = 0.0;         // playing for this long (wall), then paused; 0: until paused
+    // The last play from Play to its pause, averaged (what the panel shows once paused).
+    double lastPlayS = 0.0, lastPlayStepsPerSecond = 0.0, lastPlayFramesPerSecond = 0.0;
 };
 
 // {"scene", "playing", "speed", "step", "time_s", "dt_s", "steps_per_second", "frames_per_second",
@@ -98,6 +100,7 @@ private:
     void stepOnce();                       // worker, lock not held
     void sendFrame();                      // worker, lock not held
     void measure(double nowS);             // worker, lock held
+    void stopPlaying(double nowS);         // worker, lock held: playing -> paused, the play's averages
 
     FrameSink sink_;
     Stopped stopped_;
@@ -118,6 +121,8 @@ private:
     double windowStart_ = 0.0;
     int windowSteps_ = 0, windowFrames_ = 0, stepsTotal_ = 0;
     int framesMade_ = 0;
+    double playStartWall_ = 0.0;  // worker: the current play's start and counts then
+    int playStartSteps_ = 0, playStartFrames_ = 0;
     std::thread worker_;
 };
 

@@ -202,8 +202,12 @@ TEST(ScenePlayer, PlayForAWhilePausesByItself) {
         std::lock_guard<std::mutex> lock(m);
         return stops == 1;
     }));
-    EXPECT_FALSE(player.status().playing);
-    EXPECT_GT(player.status().step, 0);
+    const auto s = player.status();
+    EXPECT_FALSE(s.playing);
+    EXPECT_GT(s.step, 0);
+    // The play's averages, for the panel once paused: over the whole play, not the last window.
+    EXPECT_GE(s.lastPlayS, 0.2);
+    EXPECT_NEAR(s.step / s.lastPlayS, s.lastPlayStepsPerSecond, 1e-9);
 }
 
 TEST(SceneViewEvents, AFrameIsInDecimetresWithTrianglesOnlyInTheFirst) {

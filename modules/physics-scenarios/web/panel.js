@@ -24,8 +24,11 @@
       : (s.finite ? 'paused' : 'stopped: the simulation diverged (reset)');
     $('time-text').textContent = fmt(s.time_s, 2) + ' s';
     $('steps-text').textContent = String(s.step) + ' (dt ' + fmt(s.dt_s * 1000, 1) + ' ms)';
-    $('fps-text').textContent = fmt(s.frames_per_second, 1);
-    $('sps-text').textContent = fmt(s.steps_per_second, 1);
+    // Paused after a play: that play's averages (the live rates are 0 once the clock stops).
+    var last = !s.playing && s.last_play && s.last_play.seconds > 0 ? s.last_play : null;
+    var suffix = last ? ' (last play, ' + fmt(last.seconds, 1) + ' s)' : '';
+    $('fps-text').textContent = fmt(last ? last.frames_per_second : s.frames_per_second, 1) + suffix;
+    $('sps-text').textContent = fmt(last ? last.steps_per_second : s.steps_per_second, 1) + suffix;
     $('step-ms-text').textContent = fmt(s.step_ms, 1) + ' ms';
     $('energy-text').textContent = fmt(s.energy_j, 1) + ' J';
     var parts = [];
