@@ -181,6 +181,7 @@ void ScenePlayer::apply(const Order& order) {
             for (int m = 0; m < system.meshCount(); ++m) meshVertices += int(system.mesh(m).x.rows());
             std::lock_guard<std::mutex> lock(mutex_);
             stopPlaying(now);
+            status_.lastPlayS = status_.lastPlayStepsPerSecond = status_.lastPlayFramesPerSecond = 0.0;  // a new start
             status_.kind = kind;
             status_.step = 0;
             status_.simulatedS = 0.0;

@@ -208,6 +208,9 @@ TEST(ScenePlayer, PlayForAWhilePausesByItself) {
     // The play's averages, for the panel once paused: over the whole play, not the last window.
     EXPECT_GE(s.lastPlayS, 0.2);
     EXPECT_NEAR(s.step / s.lastPlayS, s.lastPlayStepsPerSecond, 1e-9);
+    player.reset();
+    player.settle();
+    EXPECT_EQ(0.0, player.status().lastPlayS) << "a reset scene was not played yet";
 }
 
 TEST(SceneViewEvents, AFrameIsInDecimetresWithTrianglesOnlyInTheFirst) {

@@ -36,6 +36,8 @@ module.exports = async ({ panel, check }) => {
   await page.waitForTimeout(600);
   check(await stepsShown() === paused, 'no step while paused: ' + paused + ' then ' + await stepsShown());
 
+  check(/last play/.test(await text('#sps-text')), 'paused after a play: its average: ' + await text('#sps-text'));
+
   // ---- Reset: back to 0 s.
   await page.click('#reset');
   await waitFor(() => /^0 /.test(document.getElementById('steps-text').textContent));
@@ -55,6 +57,7 @@ module.exports = async ({ panel, check }) => {
   await page.selectOption('#scene', 'falling-ball');
   await waitFor(() => /642 mesh vertices/.test(document.getElementById('count-text').textContent));
   check(/^0 /.test(await text('#steps-text')), 'a new scene starts at step 0');
+  check(!/last play/.test(await text('#sps-text')), 'a new scene shows no earlier play: ' + await text('#sps-text'));
 
   // ---- A bad speed is refused with a readable message (the panel's own slider cannot send one).
   const bad = await panel.call('scene.speed', { factor: 'fast' });
