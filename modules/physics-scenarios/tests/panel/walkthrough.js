@@ -1,6 +1,6 @@
 // The physics scenes panel in headless Chromium against the real module (planner --panel-server,
-// the WebSocket bridge): the box shown on opening, a step, play, pause, reset, the speed, another
-// scene, a bad speed refused. Loaded by tests/host/panel/run-panel-tests.js:
+// the WebSocket bridge): the box shown on opening and stepped; the falling ball played, paused,
+// reset, its speed changed; the cloths chosen; a bad speed refused. Loaded by tests/host/panel/run-panel-tests.js:
 //   module.exports = async ({ panel, check }) => { ... }
 'use strict';
 
@@ -21,6 +21,11 @@ module.exports = async ({ panel, check }) => {
   await page.click('#step');
   await waitFor(() => /^1 /.test(document.getElementById('steps-text').textContent));
   check(await text('#time-text') === '0.02 s', 'one step is 1/60 s: ' + await text('#time-text'));
+
+  // ---- The rest on the falling ball (a step of ~2 ms: the walk stays short on a loaded machine).
+  await page.selectOption('#scene', 'falling-ball');
+  await waitFor(() => /642 mesh vertices/.test(document.getElementById('count-text').textContent));
+  check(/^0 /.test(await text('#steps-text')), 'a new scene starts at step 0');
 
   // ---- Play: the clock runs and the rates show.
   await page.click('#play');
@@ -53,9 +58,9 @@ module.exports = async ({ panel, check }) => {
   const state = await panel.call('scene.state', {});
   check(state.ok && state.result.speed === 2, 'the module plays at 2x: ' + JSON.stringify(state.result && state.result.speed));
 
-  // ---- Another scene: the falling ball, a mesh.
-  await page.selectOption('#scene', 'falling-ball');
-  await waitFor(() => /642 mesh vertices/.test(document.getElementById('count-text').textContent));
+  // ---- Another scene: the cloths and their balls.
+  await page.selectOption('#scene', 'cloths-and-balls');
+  await waitFor(() => /4 particles, 2936 mesh vertices/.test(document.getElementById('count-text').textContent));
   check(/^0 /.test(await text('#steps-text')), 'a new scene starts at step 0');
   check(!/last play/.test(await text('#sps-text')), 'a new scene shows no earlier play: ' + await text('#sps-text'));
 
