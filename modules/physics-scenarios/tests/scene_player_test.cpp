@@ -181,10 +181,10 @@ TEST(ScenePlayer, FramesAreNotQueuedWhileTheViewDraws) {
     player.frameDrawn();
     ASSERT_TRUE(eventually([&] { return view.count() == 2; }));
     EXPECT_EQ(20, view.last().step) << "the newest state, not the one after the first step";
+    // The sink acknowledges after it stored the frame: wait for that, not only for the frame.
+    ASSERT_TRUE(eventually([&] { return player.status().framesDrawn == 2; }));
     player.settle();
-    const auto s = player.status();
-    EXPECT_EQ(2, s.framesSent);
-    EXPECT_EQ(2, s.framesDrawn);
+    EXPECT_EQ(2, player.status().framesSent) << "nothing else was made meanwhile";
 }
 
 TEST(ScenePlayer, PlayForAWhilePausesByItself) {
