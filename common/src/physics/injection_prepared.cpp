@@ -89,9 +89,7 @@ PreparedProblem prepare(const InjectionProblem& pb) {
     for (int i : P.freeVertices) P.gravityLoad.row(i) = pb.masses(i) * pb.gravity.transpose();
     P.origin = X.colwise().mean().transpose();
     P.V0 = closedVolume(X, pb.closed.F, P.origin);
-    P.dV = pb.targetVolume - P.V0;
-    const double tiny = std::max(1e-9 * std::abs(pb.targetVolume), 1e-3 * std::pow(P.meanRest, 3));
-    P.volumeScale = std::max(std::abs(P.dV), tiny);
+    setTargetVolume(P, pb.targetVolume);
     P.hydrostatic = pb.density > 0.0 && pb.gravity.squaredNorm() > 0.0;
     P.potential = P.hydrostatic && pb.hydrostaticModel == HydrostaticModel::Potential;
     if (pb.bendingStiffness > 0.0 && pb.bendingTriangles.rows()) {
@@ -112,6 +110,12 @@ PreparedProblem prepare(const InjectionProblem& pb) {
         P.deepWeight = Eigen::Map<Eigen::VectorXd>(w.data(), Eigen::Index(w.size()));
     }
     return P;
+}
+
+void setTargetVolume(PreparedProblem& P, double targetVolume) {
+    P.dV = targetVolume - P.V0;
+    const double tiny = std::max(1e-9 * std::abs(targetVolume), 1e-3 * std::pow(P.meanRest, 3));
+    P.volumeScale = std::max(std::abs(P.dV), tiny);
 }
 
 DeepPenalty deepPenalty(double s, double eps) {

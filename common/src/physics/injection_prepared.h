@@ -3,6 +3,7 @@
 // solvers share (springs, free/fixed numbering, loads, the static residual).
 #include <array>
 #include <chrono>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ DeepPenalty deepPenalty(double s, double eps);
 // Empty string when the problem is well-formed; otherwise a readable reason.
 std::string validate(const InjectionProblem& problem);
 PreparedProblem prepare(const InjectionProblem& problem);  // throws std::invalid_argument
+// What of P depends on the target volume (dV, volumeScale), set as prepare sets it; the problem's
+// own targetVolume is the caller's to set.
+void setTargetVolume(PreparedProblem& P, double targetVolume);
 
 // gravity + hydrostatic load at x (#V x 3), zero rows for fixed vertices.
 void externalLoad(const PreparedProblem& P, const Vertices& x, Vertices& fext);
@@ -89,5 +93,25 @@ std::string infeasibleMessage(const PreparedProblem& P, double strain);
 
 SolveResult solvePbd(const InjectionProblem& problem, bool xpbd, const SolveOptions& options);
 SolveResult solveEquilibrium(const InjectionProblem& problem, const SolveOptions& options);
+
+// The equilibrium solver's state that depends on the problem's structure only (its preparation,
+// the Hessian's pattern, the symbolic factorisation, the predictor's factor), kept for solves of
+// the same problem at other target volumes: solve(t, o, false) gives what solveEquilibrium gives
+// for the problem with targetVolume t (bit for bit: the solve factorises afresh); carryFactor =
+// true lets its first step use the last solve's numeric factorisation (see Newton::begin).
+// Not thread-safe: one solve at a time.
+class EquilibriumStructure {
+public:
+    EquilibriumStructure(InjectionProblem problem, bool supernodal);  // throws std::invalid_argument
+    ~EquilibriumStructure();
+    EquilibriumStructure(const EquilibriumStructure&) = delete;
+    EquilibriumStructure& operator=(const EquilibriumStructure&) = delete;
+    SolveResult solve(double targetVolume, const SolveOptions& options, bool carryFactor);
+    const InjectionProblem& problem() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace planner::physics::detail

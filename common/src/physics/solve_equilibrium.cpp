@@ -28,7 +28,8 @@
 #include "sparse_cholesky.h"
 
 namespace planner::physics::detail {
-namespace {
+// Named, not anonymous: EquilibriumStructure (declared in a header) holds a Newton.
+namespace equilibrium {
 
 using SpMat = Eigen::SparseMatrix<double>;
 using Mat3 = Eigen::Matrix3d;
@@ -110,11 +111,14 @@ private:
     std::unordered_map<long long, int> slot_;
 };
 
+// Everything here but the per-solve bookkeeping (counters, the watch) depends on the problem's
+// structure only, not on its target volume: an EquilibriumSession keeps one Newton across solves
+// (the sparsity pattern and its slots, CHOLMOD's symbolic analysis, the predictor's factor).
 struct Newton {
     const PreparedProblem& P;
     const InjectionProblem& pb;
-    const SolveOptions& o;
-    Watch& watch;
+    Watch* watch_ = nullptr;  // the running solve's (begin())
+    Watch& watch() const { return *watch_; }
     int nf;
     BlockPattern H;
     std::vector<int> edgeSlot;                 // per spring, -1 if not both free
@@ -125,8 +129,8 @@ struct Newton {
     int factorisations = 0;
     std::vector<double> energies;
 
-    Newton(const PreparedProblem& p, const SolveOptions& opt, Watch& w)
-        : P(p), pb(*p.problem), o(opt), watch(w), nf(int(p.freeVertices.size())), factor(opt.supernodal) {
+    Newton(const PreparedProblem& p, bool supernodal)
+        : P(p), pb(*p.problem), nf(int(p.freeVertices.size())), factor(supernodal) {
         std::vector<std::array<int, 2>> pairs;
         auto addPair = [&](int a, int b) {
             const int I = P.freeIndex[size_t(a)], J = P.freeIndex[size_t(b)];
@@ -271,9 +275,8 @@ struct Newton {
     }
 
     // Predictor: a k-weighted graph Laplacian (+ the bending Hessian) pushed by grad V, scaled to
-    // reach the target.
-    void predict(Vertices& x, double target) const {
-        if (nf == 0) return;
+    // reach the target. The Laplacian depends on the structure only: factorised on first use.
+    void factorPredictor() {
         std::vector<Eigen::Triplet<double>> t;
         const double k = pb.stiffness;
         for (size_t e = 0; e < P.edges.size(); ++e) {
@@ -298,8 +301,14 @@ struct Newton {
         for (int I = 0; I < nf; ++I) t.emplace_back(I, I, 1e-9 * k);  // free-floating parts stay solvable
         SpMat L(nf, nf);
         L.setFromTriplets(t.begin(), t.end());
-        Eigen::SimplicialLDLT<SpMat> solver(L);
-        if (solver.info() != Eigen::Success) return;
+        predictor_.compute(L);
+        predictorOk_ = predictor_.info() == Eigen::Success;
+    }
+    void predict(Vertices& x, double target) {
+        if (nf == 0) return;
+        if (!predictorFactored_) factorPredictor(), predictorFactored_ = true;  // constant: once per Newton
+        if (!predictorOk_) return;
+        const Eigen::SimplicialLDLT<SpMat>& solver = predictor_;
         Vertices gV;
         const double V = closedVolumeGradient(x, pb.closed.F, gV, P.origin);
         Eigen::MatrixXd G(nf, 3);
@@ -369,7 +378,7 @@ struct Newton {
         d_ = -z_;
         for (; its < maxIts; ++its) {
             if (rz <= eta * eta * ref) return Pcg::Converged;
-            if (watch.cancelled()) return Pcg::Truncated;
+            if (watch().cancelled()) return Pcg::Truncated;
             Hd_ = Hs * d_;
             const double dHd = d_.dot(Hd_);
             if (!(dHd > 0.0)) return Pcg::Truncated;  // H is not positive on the tangent space here
@@ -413,12 +422,13 @@ struct Newton {
         Vertices fext, gE, gV, xTry;
         Eigen::VectorXd r, g, dx;
         gCur = &g;
-        bool haveFactor = false;
+        bool haveFactor = carryFactor && factorValid;  // an earlier solve's factorisation, as a preconditioner
+        reuseOk = haveFactor;
         int level = 0;  // 0 exact Hessian; >= 1 projected springs + mu = k * 10^(2 level - 10)
         double res0 = -1.0;
         for (int iter = 0; iter < maxIter; ++iter, ++totalIterations) {
-            if (watch.cancelled()) return Outcome::Cancelled;
-            if (watch.outOfTime()) return Outcome::TimeLimit;
+            if (watch().cancelled()) return Outcome::Cancelled;
+            if (watch().outOfTime()) return Outcome::TimeLimit;
             externalLoad(P, x, fext);
             const double E = energyAndGradient(P, x, fext, gE);
             const double V = closedVolumeGradient(x, pb.closed.F, gV, P.origin);
@@ -436,7 +446,7 @@ struct Newton {
             if (!std::isfinite(res) || !std::isfinite(E)) return Outcome::Stalled;
             if (res0 < 0) res0 = res;
             energies.push_back(E);
-            watch.progress({progressFraction(res0, res, tol), totalIterations, res, V});
+            watch().progress({progressFraction(res0, res, tol), totalIterations, res, V});
             if (res <= tol && std::abs(c) <= volTol * P.volumeScale) return Outcome::Converged;
             if (maxStrain(P, x) > 10.0 * pb.maxStrain && iter > 3) return Outcome::Infeasible;
 
@@ -447,7 +457,7 @@ struct Newton {
             // iterate's Hessian (projected early, exact in the endgame); the factorisation is
             // ~90 % of a direct iteration's cost and a CG iteration is one solve (~1/30 of it).
             if (haveFactor && reuseOk) {
-                if (watch.cancelled()) return Outcome::Cancelled;
+                if (watch().cancelled()) return Outcome::Cancelled;
                 Eigen::VectorXd step;
                 int its = 0;
                 Pcg st = Pcg::Failed;
@@ -466,10 +476,10 @@ struct Newton {
             // Newton step is recovered by CG on the exact Hessian. If the factorisation is
             // unusable: a growing diagonal shift.
             for (; !accepted && level <= 8; ++level) {
-                if (watch.cancelled()) return Outcome::Cancelled;
+                if (watch().cancelled()) return Outcome::Cancelled;
                 const double mu = level == 0 ? 0.0 : k * std::pow(10.0, 2.0 * level - 10.0);
                 assemble(x, p, true, mu);
-                haveFactor = factor.factorize(H.M);
+                haveFactor = factorValid = factor.factorize(H.M);
                 ++factorisations;
                 reuseOk = true;
                 if (level > 0) ++shiftedFactorisations;
@@ -508,15 +518,32 @@ struct Newton {
     bool reuseOk = false;  // the current factorisation may precondition the next iterate's step
     int pcgIterations = 0;
     int shiftedFactorisations = 0;  // fallbacks with a diagonal shift (level >= 1)
+    Eigen::SimplicialLDLT<SpMat> predictor_;  // the predictor's Laplacian, factorised once
+    bool predictorFactored_ = false, predictorOk_ = false;
+
+    bool factorValid = false;  // `factor` holds a successful numeric factorisation (of this or an earlier solve)
+    bool carryFactor = false;  // this solve's first step may use an earlier solve's factorisation
+
+    // A new solve on this structure: its watch, and counters from zero. carry = false: the
+    // numeric factorisation of an earlier solve is not used (run() factorises first), so the
+    // solve's arithmetic is the same whether this Newton is new or not. carry = true: the first
+    // step is the earlier factorisation's, refined by CG on this iterate's Hessian (the path
+    // run() takes between its own iterates), and a fresh one only if that step is refused.
+    void begin(Watch& w, bool carry) {
+        watch_ = &w;
+        totalIterations = factorisations = pcgIterations = shiftedFactorisations = 0;
+        energies.clear();
+        reuseOk = false;
+        carryFactor = carry;
+    }
 };
 
-}  // namespace
-
-SolveResult solveEquilibrium(const InjectionProblem& pb, const SolveOptions& o) {
-    const PreparedProblem P = prepare(pb);
+// One solve of P's problem (at P's target volume) with a Newton built on P's structure.
+SolveResult solvePrepared(const PreparedProblem& P, Newton& newton, const SolveOptions& o, bool carryFactor) {
+    const InjectionProblem& pb = *P.problem;
     Watch watch(o);
     SolveResult res;
-    Newton newton(P, o, watch);
+    newton.begin(watch, carryFactor);
     Vertices x = pb.closed.V;
     if (o.initialPositions && o.initialPositions->rows() == x.rows() && o.initialPositions->cols() == 3 &&
         o.initialPositions->allFinite()) {
@@ -589,6 +616,39 @@ SolveResult solveEquilibrium(const InjectionProblem& pb, const SolveOptions& o) 
     res.seconds = watch.seconds();
     watch.finalProgress({1.0, res.iterations, res.residual, res.volume});
     return res;
+}
+
+}  // namespace equilibrium
+
+using equilibrium::Newton;
+using equilibrium::solvePrepared;
+
+SolveResult solveEquilibrium(const InjectionProblem& pb, const SolveOptions& o) {
+    const PreparedProblem P = prepare(pb);
+    Newton newton(P, o.supernodal);
+    return solvePrepared(P, newton, o, false);
+}
+
+struct EquilibriumStructure::Impl {
+    InjectionProblem problem;  // owned: P points into it
+    PreparedProblem P;
+    std::unique_ptr<Newton> newton;  // built on P
+};
+
+EquilibriumStructure::EquilibriumStructure(InjectionProblem problem, bool supernodal) : impl_(std::make_unique<Impl>()) {
+    impl_->problem = std::move(problem);
+    impl_->P = prepare(impl_->problem);
+    impl_->newton = std::make_unique<Newton>(impl_->P, supernodal);
+}
+
+EquilibriumStructure::~EquilibriumStructure() = default;
+
+const InjectionProblem& EquilibriumStructure::problem() const { return impl_->problem; }
+
+SolveResult EquilibriumStructure::solve(double targetVolume, const SolveOptions& o, bool carryFactor) {
+    impl_->problem.targetVolume = targetVolume;
+    setTargetVolume(impl_->P, targetVolume);
+    return solvePrepared(impl_->P, *impl_->newton, o, carryFactor);
 }
 
 }  // namespace planner::physics::detail

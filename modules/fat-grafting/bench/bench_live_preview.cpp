@@ -1,10 +1,13 @@
 // The live preview's rate on the phantom's left cheek (resources/models): the exact cold solve,
 // then a slider drag 8 → 12 → 4 → 8 cm³ in 0.25 cm³ steps, each step a preview solve
 // warm-started from the one before (what the module's worker does while the slider moves), and
-// a cold preview for comparison. Prints a table; no pass or fail (speed is no unit test).
-//   bench_live_preview [SOURCE_DIR] [target_edge_mm]
+// a cold preview for comparison; twice: with a numeric factorisation per frame and with the
+// last frame's reused (PreviewLimits::reuseFactorisation). At the drag's turning points the frame
+// is compared with the exact solve. Prints a table; no pass or fail (speed is no unit test).
+//   bench_live_preview [SOURCE_DIR] [target_edge_mm] [both|fresh|reuse]
 #include <chrono>
 #include <ctime>
+#include <map>
 #include <memory>
 #include <cstdio>
 #include <string>
@@ -66,47 +69,83 @@ int main(int argc, char** argv) {
     for (double v = 11.75; v >= 4.0 - 1e-9; v -= 0.25) volumes.push_back(v);
     for (double v = 4.25; v <= 8.0 + 1e-9; v += 0.25) volumes.push_back(v);
 
+    // The exact solves at the drag's turning points: how far a preview frame is from what
+    // release shows (max vertex distance, mm).
+    std::map<double, Vertices> exactAt;
+    for (double v : {12.0, 4.0, 8.0}) {
+        Parameters q = params;
+        q.volumeCm3 = v;
+        const InjectionSetup setup = makeInjection(prepared, q);
+        physics::SolveOptions o;
+        o.tolerance = params.tolerance;
+        exactAt[v] = physics::solveInjection(setup.problem, params.solver, o).x;
+    }
+
     auto shared = std::make_shared<const PreparedRegion>(prepared);
-    t = now();
-    const PreviewSession session(shared, params);  // on the slider's grab
-    std::printf("preview session (the problem set up once): %.1f ms\n", 1000 * (now() - t));
-    std::printf("\n%-6s %-8s %9s %9s %9s %5s %8s\n", "start", "cm³", "wall ms", "cpu ms", "solve ms", "its", "max mm");
-    Vertices warm;
-    double wallTotal = 0, cpuTotal = 0, worstWall = 0, worstCpu = 0;
-    int frames = 0, failed = 0;
-    for (double v : volumes) {
+    const std::string mode = argc > 3 ? argv[3] : "both";
+    for (const bool reuse : {false, true}) {
+        if ((reuse && mode == "fresh") || (!reuse && mode == "reuse")) continue;
+        PreviewLimits limits;
+        limits.reuseFactorisation = reuse;
+        std::printf("\n== %s ==\n", reuse ? "the last frame's factorisation reused (the default)"
+                                           : "a numeric factorisation per frame (reuseFactorisation = false)");
         t = now();
-        const double c = cpu();
-        const PreviewFrame f = session.solve(v, warm.rows() ? &warm : nullptr, nullptr);
-        const double ms = 1000 * (now() - t), cms = 1000 * (cpu() - c);
-        if (f.ok) warm = f.closedX;
-        else ++failed;
-        if (frames > 0) {  // the first is the slider's grab, from rest
-            wallTotal += ms;
-            cpuTotal += cms;
-            worstWall = std::max(worstWall, ms);
-            worstCpu = std::max(worstCpu, cms);
+        const PreviewSession session(shared, params);  // on the slider's grab
+        std::printf("preview session (the problem and the solver's structure set up once): %.1f ms\n", 1000 * (now() - t));
+        std::printf("%-6s %-8s %9s %9s %9s %5s %8s\n", "start", "cm³", "wall ms", "cpu ms", "solve ms", "its", "max mm");
+        Vertices warm;
+        double wallTotal = 0, cpuTotal = 0, worstWall = 0, worstCpu = 0, eventMs = 0, worstOffMm = 0;
+        int frames = 0, failed = 0;
+        for (double v : volumes) {
+            t = now();
+            const double c = cpu();
+            const PreviewFrame f = session.solve(v, warm.rows() ? &warm : nullptr, nullptr, limits);
+            const double ms = 1000 * (now() - t), cms = 1000 * (cpu() - c);
+            if (f.ok) warm = f.closedX;
+            else ++failed;
+            if (frames > 0) {  // the first is the slider's grab, from rest
+                wallTotal += ms;
+                cpuTotal += cms;
+                worstWall = std::max(worstWall, ms);
+                worstCpu = std::max(worstCpu, cms);
+            }
+            // The event's way to the view: dumped by the module, parsed by the host (sdk/host.cpp,
+            // host/core/module_instance.cpp), on the main thread, not the worker.
+            const double e0 = cpu();
+            const Json back = Json::parse(f.event.dump());
+            eventMs += 1000 * (cpu() - e0);
+            if (!back.is_object()) ++failed;
+            const auto exact = exactAt.find(v);
+            const bool turning = exact != exactAt.end() && frames > 0;
+            double offMm = 0;
+            if (turning && f.ok) {
+                offMm = 1000.0 * (f.closedX - exact->second).rowwise().norm().maxCoeff();
+                worstOffMm = std::max(worstOffMm, offMm);
+            }
+            ++frames;
+            if (frames <= 3 || frames % 8 == 0 || !f.ok || turning)
+                std::printf("%-6s %-8.2f %9.1f %9.1f %9.1f %5d %8.2f%s%s\n", frames == 1 ? "rest" : "warm", v, ms, cms,
+                            1000 * f.solveSeconds, f.iterations, f.maxDisplacementMm, f.ok ? "" : ("  " + f.message).c_str(),
+                            turning ? ("   off the exact solve by " + std::to_string(offMm) + " mm").c_str() : "");
         }
-        ++frames;
-        if (frames <= 3 || frames % 8 == 0 || !f.ok)
-            std::printf("%-6s %-8.2f %9.1f %9.1f %9.1f %5d %8.2f%s\n", frames == 1 ? "rest" : "warm", v, ms, cms,
-                        1000 * f.solveSeconds, f.iterations, f.maxDisplacementMm, f.ok ? "" : ("  " + f.message).c_str());
+        double coldWall = 0, coldCpu = 0;
+        for (double v : {6.0, 10.0, 12.0}) {
+            t = now();
+            const double c = cpu();
+            const PreviewFrame f = session.solve(v, nullptr, nullptr, limits);
+            coldWall += 1000 * (now() - t);
+            coldCpu += 1000 * (cpu() - c);
+            std::printf("%-6s %-8.2f %9.1f %9.1f %9.1f %5d %8.2f\n", "rest", v, 1000 * (now() - t), 1000 * (cpu() - c),
+                        1000 * f.solveSeconds, f.iterations, f.maxDisplacementMm);
+        }
+        const int n = frames - 1;
+        std::printf("warm-started preview, %d frames: wall mean %.1f ms (%.1f updates/s), worst %.1f ms; "
+                    "cpu mean %.1f ms (%.1f updates/s on an idle core), worst %.1f ms; %d not shown\n",
+                    n, wallTotal / n, 1000.0 * n / wallTotal, worstWall, cpuTotal / n, 1000.0 * n / cpuTotal, worstCpu, failed);
+        std::printf("preview from rest, 3 frames: wall mean %.1f ms, cpu mean %.1f ms (%.1f updates/s)\n", coldWall / 3,
+                    coldCpu / 3, 3000.0 / coldCpu);
+        std::printf("event dump + parse (main thread): cpu mean %.1f ms per frame; worst turning-point frame off the "
+                    "exact solve by %.3f mm\n", eventMs / frames, worstOffMm);
     }
-    double coldWall = 0, coldCpu = 0;
-    for (double v : {6.0, 10.0, 12.0}) {
-        t = now();
-        const double c = cpu();
-        const PreviewFrame f = session.solve(v, nullptr, nullptr);
-        coldWall += 1000 * (now() - t);
-        coldCpu += 1000 * (cpu() - c);
-        std::printf("%-6s %-8.2f %9.1f %9.1f %9.1f %5d %8.2f\n", "rest", v, 1000 * (now() - t), 1000 * (cpu() - c),
-                    1000 * f.solveSeconds, f.iterations, f.maxDisplacementMm);
-    }
-    const int n = frames - 1;
-    std::printf("\nwarm-started preview, %d frames: wall mean %.1f ms (%.1f updates/s), worst %.1f ms; "
-                "cpu mean %.1f ms (%.1f updates/s on an idle core), worst %.1f ms; %d not shown\n",
-                n, wallTotal / n, 1000.0 * n / wallTotal, worstWall, cpuTotal / n, 1000.0 * n / cpuTotal, worstCpu, failed);
-    std::printf("preview from rest, 3 frames: wall mean %.1f ms, cpu mean %.1f ms (%.1f updates/s)\n", coldWall / 3,
-                coldCpu / 3, 3000.0 / coldCpu);
     return 0;
 }

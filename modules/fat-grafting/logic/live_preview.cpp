@@ -1,6 +1,7 @@
 #include "logic/live_preview.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "logic/result_builder.h"
@@ -52,6 +53,13 @@ PreviewSession::PreviewSession(std::shared_ptr<const PreparedRegion> prepared, c
         normals_.row(i) = N.row(v);
         closedOf_[static_cast<std::size_t>(i)] = local[static_cast<std::size_t>(v)];
     }
+    if (params_.solver == physics::SolverKind::Equilibrium) {
+        try {
+            solver_ = std::make_unique<physics::EquilibriumSession>(setup_.problem, physics::SolveOptions{}.supernodal);
+        } catch (const std::invalid_argument&) {
+            // A malformed problem: each frame's solveInjection says why, as before.
+        }
+    }
 }
 
 bool PreviewSession::fits(const PreparedRegion* prepared, const Parameters& params) const {
@@ -77,7 +85,14 @@ PreviewFrame PreviewSession::solve(double volumeCm3, const Vertices* warm, const
     options.damping = params_.damping;
     options.cancel = cancel;
     options.initialPositions = warm;
-    const physics::SolveResult solve = physics::solveInjection(setup.problem, params_.solver, options);
+    physics::SolveResult solve;
+    if (solver_) {
+        const std::lock_guard<std::mutex> lock(solverMutex_);
+        solve = solver_->solve(setup.problem.targetVolume, options,
+                               limits.reuseFactorisation ? physics::FactorReuse::LastSolve : physics::FactorReuse::None);
+    } else {
+        solve = physics::solveInjection(setup.problem, params_.solver, options);
+    }
     f.iterations = solve.iterations;
     f.solveSeconds = solve.seconds;
     if (solve.status == physics::SolveStatus::Cancelled || (cancel && cancel->load())) {

@@ -5,10 +5,13 @@
 // let go (simulate.start). What the view draws is the moved patch only, not the whole model.
 //
 // A PreviewSession holds what does not change while the slider moves (the physics problem but
-// its target volume, the patch's triangles, the normals before the run), so a frame costs one
-// warm solve and the patch's positions.
+// its target volume, the patch's triangles, the normals before the run) and, for the
+// equilibrium solver, the solver's own structure (physics::EquilibriumSession: the prepared
+// problem, the Hessian's pattern, the symbolic factorisation), so a frame costs one warm solve
+// (assembly and numeric factorisation per Newton step) and the patch's positions.
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -17,6 +20,7 @@
 #include "logic/prepared_region.h"
 #include "planner/json.h"
 #include "planner/mesh.h"
+#include "planner/physics/equilibrium_session.h"
 
 namespace planner::fat_grafting {
 
@@ -25,6 +29,10 @@ struct PreviewLimits {
     double tolerance = 1e-5;
     int maxIterations = 3;
     double timeBudgetS = 0.25;
+    // Equilibrium solver: the frame's first Newton step from the last frame's numeric
+    // factorisation (CG-refined on this frame's Hessian; physics::FactorReuse::LastSolve) instead
+    // of a new one. Same frame to the tolerance, and most of a warm frame's time saved.
+    bool reuseFactorisation = true;
 };
 
 struct PreviewFrame {
@@ -62,6 +70,10 @@ private:
     std::vector<int> closedOf_;       // per patch vertex: its local index in the closed region, or -1
     Vertices before_;                 // per patch vertex: the position the displacement is measured from (dm)
     Vertices normals_;                // per patch vertex: the surface normal before the run (unnormalised)
+    // The equilibrium solver's structure, kept across frames (null for the PBD solvers). solve()
+    // is const for the module (a shared, immutable session) but this is state: one frame at a time.
+    mutable std::mutex solverMutex_;
+    mutable std::unique_ptr<physics::EquilibriumSession> solver_;
 };
 
 // {"type": "view.preview", "model_id", "clear": true}: the view drops the preview.

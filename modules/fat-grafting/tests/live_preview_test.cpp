@@ -3,11 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
 
 #include "fake_host.h"
 #include "logic/fat_grafting_logic.h"
 #include "logic/injection_setup.h"
 #include "logic/live_preview.h"
+#include "logic/unit_conversion.h"
+#include "planner/physics/equilibrium_session.h"
 #include "planner/physics/injection.h"
 #include "test_scenes.h"
 
@@ -141,4 +146,126 @@ TEST(WarmStart, FromTheSolutionTheSolverStaysAtIt) {
     o.initialPositions = &wrong;
     const physics::SolveResult ignored = physics::solveInjection(setup.problem, params.solver, o);
     EXPECT_EQ(cold.iterations, ignored.iterations);
+}
+
+// ------------------------------------------------------------- what a preview session keeps
+namespace {
+
+struct SessionScene {
+    std::shared_ptr<const PreparedRegion> prepared;
+    Parameters params;
+    SessionScene() {
+        std::vector<Marker> markers;
+        for (const auto& p : capRing(25.0)) markers.push_back(Marker{"", p});
+        params.targetEdgeMm = 6.0;
+        params.gravity = false;
+        params.volumeCm3 = 5.0;
+        prepared = std::make_shared<const PreparedRegion>(prepareRegion("m", sphereDm(3), markers, params));
+    }
+};
+
+double maxDistanceMm(const Vertices& a, const Vertices& b) { return 1000.0 * (a - b).rowwise().norm().maxCoeff(); }
+
+PreviewLimits freshFactor() {
+    PreviewLimits l;
+    l.reuseFactorisation = false;
+    return l;
+}
+
+}  // namespace
+
+// The solver's kept structure (pattern, symbolic analysis, predictor) changes no number: a
+// session's solves, one after another at other volumes, are solveInjection's bit for bit.
+TEST(EquilibriumSession, SolvesAsSolveInjectionDoesBitForBit) {
+    const SessionScene scene;
+    const InjectionSetup setup = makeInjection(*scene.prepared, scene.params);
+    physics::EquilibriumSession session(setup.problem);
+    physics::SolveOptions o;
+    const Vertices* warm = nullptr;
+    physics::SolveResult last;
+    for (double cm3 : {5.0, 6.5, 3.0, 3.25}) {
+        physics::InjectionProblem pb = setup.problem;
+        pb.targetVolume = setup.v0M3 + units::cm3ToM3(cm3 - scene.prepared->refinementVolumeCm3);
+        o.initialPositions = warm;
+        const physics::SolveResult a = session.solve(pb.targetVolume, o);
+        const physics::SolveResult b = physics::solveInjection(pb, physics::SolverKind::Equilibrium, o);
+        ASSERT_EQ(physics::SolveStatus::Converged, a.status) << cm3 << " cm³";
+        EXPECT_EQ(b.status, a.status);
+        EXPECT_EQ(b.iterations, a.iterations) << cm3 << " cm³";
+        EXPECT_TRUE(a.x == b.x) << cm3 << " cm³: " << maxDistanceMm(a.x, b.x) << " mm apart";
+        EXPECT_EQ(b.residual, a.residual);
+        last = a;
+        warm = &last.x;
+    }
+    EXPECT_THROW(physics::EquilibriumSession(physics::InjectionProblem{}), std::invalid_argument);
+}
+
+// A frame from the last frame's factorisation (the default) is the frame a fresh session gives
+// (a new factorisation) to well under what the eye sees; with reuse off a used session's frame is
+// a fresh session's bit for bit.
+TEST(PreviewSessionReuse, TheReusedFactorisationGivesTheFreshSessionsFrame) {
+    const SessionScene scene;
+    const PreviewSession used(scene.prepared, scene.params);
+    const PreviewFrame f1 = used.solve(5.0, nullptr, nullptr);
+    ASSERT_TRUE(f1.ok) << f1.message;
+    const PreviewFrame f2 = used.solve(5.5, &f1.closedX, nullptr);
+    ASSERT_TRUE(f2.ok) << f2.message;
+    const PreviewFrame reused = used.solve(6.0, &f2.closedX, nullptr);
+    ASSERT_TRUE(reused.ok) << reused.message;
+
+    const PreviewSession fresh(scene.prepared, scene.params);
+    const PreviewFrame exact = fresh.solve(6.0, &f2.closedX, nullptr, freshFactor());
+    ASSERT_TRUE(exact.ok) << exact.message;
+    EXPECT_LT(maxDistanceMm(reused.closedX, exact.closedX), 1e-3 * exact.maxDisplacementMm)
+        << "max displacement " << exact.maxDisplacementMm << " mm";
+    EXPECT_EQ(exact.event["mesh"]["triangles"], reused.event["mesh"]["triangles"]);
+    EXPECT_EQ(exact.event["values"].size(), reused.event["values"].size());
+    EXPECT_NEAR(exact.maxDisplacementMm, reused.maxDisplacementMm, 1e-3 * exact.maxDisplacementMm);
+
+    const PreviewFrame again = used.solve(6.0, &f2.closedX, nullptr, freshFactor());
+    EXPECT_TRUE(again.closedX == exact.closedX) << maxDistanceMm(again.closedX, exact.closedX) << " mm apart";
+    EXPECT_EQ(exact.event["values"], again.event["values"]);
+}
+
+TEST(PreviewSessionReuse, FitsTheSameRegionAndParametersOnly) {
+    const SessionScene scene;
+    const PreviewSession session(scene.prepared, scene.params);
+    Parameters p = scene.params;
+    p.volumeCm3 = 9.0;
+    EXPECT_TRUE(session.fits(scene.prepared.get(), p));
+    p.volumeCm3 = -2.0;  // a liposuction: another deep layer
+    EXPECT_FALSE(session.fits(scene.prepared.get(), p));
+    p = scene.params;
+    p.stiffnessNPerM *= 2.0;
+    EXPECT_FALSE(session.fits(scene.prepared.get(), p));
+    const SessionScene other;
+    EXPECT_FALSE(session.fits(other.prepared.get(), scene.params)) << "another region (even an equal one)";
+}
+
+// A parameter changed between two frames: the module's next frame comes from a new session with
+// the new parameters (from rest), not from the old session's kept solver and warm start.
+TEST_F(Preview, AChangedParameterBuildsANewSession) {
+    std::size_t from = host.events.size();
+    call("preview.volume", {{"volume_cm3", 5.0}});
+    ASSERT_TRUE(waitForPreviewOf(5.0, from).is_object());
+    call("params.set", {{"bending_stiffness_n_m", 1e-3}});
+    from = host.events.size();
+    call("preview.volume", {{"volume_cm3", 5.0}});
+    ASSERT_TRUE(waitForPreviewOf(5.0, from).is_object());
+    Json shown;
+    for (const Json& e : eventsOf("view.preview", from))
+        if (!e.value("clear", false)) shown = e;
+    ASSERT_TRUE(shown.is_object());
+
+    SessionScene scene;
+    Parameters p = scene.params;
+    p.bendingStiffnessNm = 1e-3;
+    const PreviewSession expected(scene.prepared, p);
+    const PreviewFrame f = expected.solve(5.0, nullptr, nullptr);
+    ASSERT_TRUE(f.ok) << f.message;
+    ASSERT_EQ(f.event["values"].size(), shown["values"].size());
+    double worst = 0;
+    for (std::size_t i = 0; i < f.event["values"].size(); ++i)
+        worst = std::max(worst, std::abs(f.event["values"][i].get<double>() - shown["values"][i].get<double>()));
+    EXPECT_LT(worst, 1e-9) << "mm";
 }
