@@ -2,8 +2,10 @@
 // (the thesis's 2375-vertex region), rings 53 -> 8587 (its 8417-vertex subdivision).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "planner/physics/equilibrium_session.h"
 #include "planner/physics/injection.h"
 #include "planner/physics/membrane_spring_weights.h"
 #include "planner/physics/mesh_edges.h"
@@ -79,6 +81,38 @@ void equilibriumToAccuracy(benchmark::State& state, bool supernodal, bool weight
 
 void BM_Equilibrium(benchmark::State& state) { equilibriumToAccuracy(state, state.range(1) != 0, false); }
 BENCHMARK(BM_Equilibrium)->ArgsProduct({{28, 53}, {0, 1}})->ArgNames({"rings", "supernodal"})->Unit(benchmark::kMillisecond);
+
+// One frame of the desktop's live preview (issue 14): the volume slider moves in steps of 1/32 of
+// the disc's 2 cm³ (back and forth), each frame warm-started from the last with the preview's stop
+// (tolerance 1e-5, at most 3 Newton steps). mode 0: solveInjection per frame (everything set up
+// again, as the preview did before the session); 1: an EquilibriumSession (structure kept, a
+// numeric factorisation per frame; the same answer bit for bit); 2: the session reusing the last
+// frame's factorisation (FactorReuse::LastSolve, the preview's default).
+void BM_PreviewFrame(benchmark::State& state) {
+    InjectionProblem p = disc(int(state.range(0)));
+    const int mode = int(state.range(1));
+    SolveOptions o;
+    o.tolerance = 1e-5;
+    o.maxIterations = 3;
+    const double target = p.targetVolume, step = 2e-6 / 32;
+    Vertices warm = solveInjection(p, SolverKind::Equilibrium, SolveOptions{}).x;
+    EquilibriumSession session(p);
+    SolveResult r;
+    long frame = 0, its = 0;
+    for (auto _ : state) {
+        const long k = frame++ % 8;
+        p.targetVolume = target + step * double(k < 4 ? k : 8 - k);
+        o.initialPositions = &warm;
+        r = mode == 0 ? solveInjection(p, SolverKind::Equilibrium, o)
+                      : session.solve(p.targetVolume, o, mode == 2 ? FactorReuse::LastSolve : FactorReuse::None);
+        warm = r.x;
+        its += r.iterations;
+    }
+    state.counters["vertices"] = double(p.closed.V.rows());
+    state.counters["newton_iterations"] = double(its) / double(std::max(1L, frame));
+    state.counters["residual"] = r.residual;
+}
+BENCHMARK(BM_PreviewFrame)->ArgsProduct({{28, 53}, {0, 1, 2}})->ArgNames({"rings", "mode"})->Unit(benchmark::kMillisecond);
 
 // The membrane's spring weights: their cost once per run, and the weighted disc's equilibrium
 // against the uniform one's (BM_Equilibrium/supernodal:1) at the same accuracy target.
