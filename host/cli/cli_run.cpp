@@ -15,6 +15,7 @@
 #include "planner/host/module_library.h"
 #include "planner/host/script_file.h"
 #include "planner/host/script_runner.h"
+#include "planner/sdk/parameter_table.h"
 
 namespace planner::cli {
 namespace {
@@ -126,6 +127,16 @@ int run(const Args& args, const ChildChannel& out, const RunOptions& options) {
         const bool help = std::find(flagArgs.begin(), flagArgs.end(), "--help") != flagArgs.end() ||
                           std::find(flagArgs.begin(), flagArgs.end(), "-h") != flagArgs.end();
         const bool xml = std::find(flagArgs.begin(), flagArgs.end(), "--xml") != flagArgs.end();
+        if (std::find(flagArgs.begin(), flagArgs.end(), "--parameters-md") != flagArgs.end()) {
+            // The module's parameter table as docs/PARAMETERS.md gives it (its params.table).
+            const host::CallResult table = module.call("params.table", Json::object());
+            if (!table.ok || !table.value.is_object() || !table.value.contains("parameters")) {
+                std::cerr << "planner-cli: module '" << id << "' has no parameter table (no params.table)\n";
+                return kExitUsage;
+            }
+            out.printText(sdk::parameterTableMarkdown(table.value));
+            return kExitOk;
+        }
         if (help || xml || !options.returnParameterFile.empty()) {
             const host::CallResult flags = module.call("cli.flags", Json::object());
             if (!flags.ok || !flags.value.is_object() || !flags.value.contains("flags")) {

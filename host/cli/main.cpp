@@ -22,6 +22,7 @@ void usage(std::ostream& out) {
                  "  planner-cli run MODULE --flag value   run a module's own headless job (e.g. fat-grafting)\n"
                  "  planner-cli run MODULE --help         the module's flags with units, ranges and defaults\n"
                  "  planner-cli run MODULE --xml          its 3D Slicer Execution Model description (a Slicer CLI module)\n"
+                 "  planner-cli run MODULE --parameters-md  its parameters in Markdown (docs/PARAMETERS.md)\n"
                  "    run ... --timeout-s S                stop a run that takes longer (default 7200 s)\n"
                  "    run ... --progress text|slicer|none  progress on stderr (default), as Slicer's <filter-progress>\n"
                  "                                         lines on stdout, or none\n"

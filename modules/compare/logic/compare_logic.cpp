@@ -6,6 +6,7 @@
 #include "logic/cli_flags.h"
 #include "logic/cli_plan.h"
 #include "logic/export_files.h"
+#include "logic/parameter_table.h"
 #include "logic/session_result.h"
 #include "planner/geometry/markups.h"
 #include "planner/io/provenance.h"
@@ -74,6 +75,8 @@ Json CompareLogic::commands() const {
         sdk::commandEntry("landmarks.set", "step 2: landmark pairs for the alignment", {{"model", "a|b"}, {"positions", "[[x,y,z] dm, ...]"}}),
         sdk::commandEntry("landmarks.load", "step 2: landmarks from a .mrk.json (mm, that model's file frame)", {{"model", "a|b"}, {"path", "file"}}),
         sdk::commandEntry("params.get", "step 3: the parameters"),
+        sdk::commandEntry("params.table", "every parameter with its kind, unit, range, step, choices, default, label, help "
+                                          "and group: what the panel builds its form from"),
         sdk::commandEntry("params.set", "step 3: set parameters (any subset)", parameterSchema()),
         sdk::commandEntry("compare.start", "leave step 3: the worker aligns and measures; events progress, completed or error"),
         sdk::commandEntry("compare.cancel", "interrupt the computation; returns at once, nothing is kept"),
@@ -102,6 +105,7 @@ Json CompareLogic::call(const std::string& method, const Json& argsIn) {
         if (method == "select") return select(args);
         if (method.rfind("markers.", 0) == 0 || method.rfind("landmarks.", 0) == 0) return pointsCommand(method, args);
         if (method == "params.get") return toJson(params_);
+        if (method == "params.table") return parameterTable().describe("compare");
         if (method == "params.set") {
             requireIdle("change the parameters");
             params_ = applyParameters(params_, args);

@@ -1,5 +1,5 @@
 #pragma once
-// The comparison's parameters, each with its unit, range and default (parameterSchema()).
+// The comparison's parameters; their keys, units, ranges and help are in logic/parameter_table.cpp.
 #include "logic/compare_job.h"
 #include "planner/json.h"
 
@@ -16,11 +16,12 @@ struct Parameters {
     int maxIterations = 60;
 };
 
-// {key: {unit, min, max, default, description}}
+// {key: {kind, unit, min, max, default, label, help, group, ...}}: the params.set entry of commands().
 Json parameterSchema();
 Json toJson(const Parameters& p);
 // `p` with the keys of `changes` applied; values may be numbers or decimal strings (the CLI's).
-// Throws std::invalid_argument "KEY must ..." for an unknown key or a value out of range.
+// Throws sdk::ParameterError (a std::invalid_argument) "KEY must ..." for a value out of range
+// and "unknown parameter ..." for an unknown key. All three come from logic/parameter_table.h.
 Parameters applyParameters(Parameters p, const Json& changes);
 
 }  // namespace planner::compare

@@ -10,6 +10,7 @@
 #include "logic/cli_plan.h"
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
+#include "logic/parameter_table.h"
 #include "logic/region_overlay.h"
 #include "logic/result_name.h"
 #include "logic/unit_conversion.h"
@@ -113,8 +114,11 @@ Json FatGraftingLogic::commands() const {
         sdk::commandEntry("markers.save", "step 2: save the markers as .mrk.json (mm)", {{"path", "file"}}),
         sdk::commandEntry("region.confirm", "leave step 2: the worker snaps the markers, builds, refines and closes the region; "
                                             "events progress, region.ready or error",
-            {{"target_edge_mm", "optional, default 1.5"}}),
+            {{"target_edge_mm", "optional, as params.set"}, {"outline", "optional, as params.set"},
+             {"feather_mm", "optional, as params.set"}}),
         sdk::commandEntry("params.get", "step 3: the parameters"),
+        sdk::commandEntry("params.table", "every parameter with its kind, unit, range, step, choices, default, label, help "
+                                          "and group (basic, advanced, region): what the panel builds its form from"),
         sdk::commandEntry("params.set", "step 3: set parameters (any subset)", parameterSchema()),
         sdk::commandEntry("simulate.start", "leave step 3: the worker solves; events progress (~every 50 ms), completed or error",
             {{"...", "optional parameters, as params.set"}}),
@@ -162,6 +166,7 @@ Json FatGraftingLogic::call(const std::string& method, const Json& argsIn) {
             if (method.rfind("markers.", 0) == 0) return markersCommand(method, args);
             if (method == "region.confirm") return confirmRegion(args);
             if (method == "params.get") return toJson(params_);
+            if (method == "params.table") return parameterTable().describe(kModuleId);
             if (method == "params.set") return setParameters(args);
             if (method == "simulate.start") return startSimulation(args);
             if (method == "simulate.cancel") return cancel(CancelRequest::Reset);
@@ -399,7 +404,11 @@ Json FatGraftingLogic::markersCommand(const std::string& method, const Json& arg
 Json FatGraftingLogic::confirmRegion(const Json& args) {
     requireIdle("confirm the region");
     requireModel();
-    if (args.contains("target_edge_mm")) params_ = applyParameters(params_, {{"target_edge_mm", args["target_edge_mm"]}});
+    // The region's parameters (the table's region group: target_edge_mm, outline, feather_mm) may come along.
+    Json regionPatch = Json::object();
+    for (const auto& e : parameterTable().entries())
+        if (e.spec.group == sdk::ParamGroup::Region && args.contains(e.spec.key)) regionPatch[e.spec.key] = args[e.spec.key];
+    params_ = applyParameters(params_, regionPatch);
     if (markers_.size() < 3)
         throw UserError("a region needs at least 3 markers (there are " + std::to_string(markers_.size()) + ")");
     std::optional<sdk::Model> model = host_.getModel(modelId_);

@@ -1,19 +1,17 @@
 #pragma once
 // Step 3: what the surgeon sets, with the checks that turn nonsense into a readable message.
-#include <stdexcept>
 #include <string>
 
 #include "planner/geometry/closing.h"
 #include "planner/json.h"
 #include "planner/mesh.h"
 #include "planner/physics/injection.h"
+#include "planner/sdk/parameter_table.h"
 
 namespace planner::fat_grafting {
 
-class ParameterError : public std::invalid_argument {
-public:
-    using std::invalid_argument::invalid_argument;
-};
+// A refused value: the message names the key, the accepted range and the unit.
+using ParameterError = sdk::ParameterError;
 
 struct Parameters {
     double volumeCm3 = 10.0;          // ΔV; negative = liposuction
@@ -68,11 +66,12 @@ bool regionParametersDiffer(const Parameters& a, const Parameters& b);
 // The physical settings of a preset ("clinical" | "thesis"), applied to `p`; false if unknown.
 bool applyPreset(const std::string& name, Parameters& p);
 
-// Applies the keys present in `patch` (names as in toJson) to a copy of `base` and returns it;
-// throws ParameterError naming the key and the accepted range. Unknown keys are errors too.
+// Applies the keys present in `patch` (names as in toJson; a preset first) to a copy of `base`
+// and returns it; throws ParameterError naming the key and the accepted range. Unknown keys are
+// errors too. These three come from the one table, logic/parameter_table.h.
 Parameters applyParameters(const Parameters& base, const Json& patch);
 Json toJson(const Parameters& p);
-// The keys, their units and ranges, for commands().
+// {key: {kind, unit, min, max, default, label, help, group, ...}}, for commands().
 Json parameterSchema();
 
 }  // namespace planner::fat_grafting
