@@ -58,3 +58,11 @@ if(Python3_Interpreter_FOUND)
 else()
   planner_test_unavailable(Slicer.PlannerCliRunsAsASlicerCliModule "no python3 (scripts/install-deps.sh)")
 endif()
+# docs/PARAMETERS.md says what the modules' parameter tables say (issues 15, 16: a parameter is
+# written once). ~1 s.
+if(TARGET planner-cli)
+  add_test(NAME Docs.ParametersMatchTheTables
+           COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:planner-cli> -DDOC=${PROJECT_SOURCE_DIR}/docs/PARAMETERS.md
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/host/parameter_docs.cmake)
+  set_tests_properties(Docs.ParametersMatchTheTables PROPERTIES TIMEOUT 60)
+endif()
