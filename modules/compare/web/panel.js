@@ -65,24 +65,35 @@
   // Fields the surgeon changed since the last params.set: a state refresh arriving in between
   // (after a landmark load or a step change) must not put the module's older value back.
   var edited = {};
-  var parameterFields = ['align', 'mirror', 'mirror-plane', 'keep-fraction', 'exclude-margin-mm', 'injected-cm3', 'range-mm'];
 
-  function setIfIdle(id, value) {
-    var el = $(id);
-    if (document.activeElement === el || edited[id]) return;
-    if (el.type === 'checkbox') el.checked = !!value; else el.value = value;
+  // The module's parameter table (params.table): the form's fields, labels, units and ranges.
+  var form = window.plannerParameterForm;
+  var table = { parameters: [] };
+
+  function fields() {
+    return table.parameters.filter(function (p) { return !!$(form.fieldId(p.key)); });
+  }
+
+  // The fields the page does not hold already are made from the table.
+  function buildForm(t) {
+    table = t;
+    form.generate(t, $('basic-fields'), function (p) { return p.group !== 'advanced'; });
+    form.generate(t, $('advanced-fields'), function (p) { return p.group === 'advanced'; });
+    form.decorate(t);
+    fields().forEach(function (p) {
+      var id = form.fieldId(p.key);
+      ['input', 'change'].forEach(function (type) { $(id).addEventListener(type, function () { edited[id] = true; }); });
+    });
   }
 
   function renderParameters(s) {
     var p = s.parameters;
-    setIfIdle('align', p.align);
-    setIfIdle('mirror', p.mirror);
-    setIfIdle('mirror-plane', p.mirror_plane);
+    fields().forEach(function (f) {
+      var el = $(form.fieldId(f.key));
+      if (document.activeElement === el || edited[el.id] || !p.hasOwnProperty(f.key)) return;
+      form.write(f, p[f.key]);
+    });
     $('mirror-plane').disabled = !$('mirror').checked;
-    setIfIdle('keep-fraction', p.keep_fraction);
-    setIfIdle('exclude-margin-mm', p.exclude_margin_mm);
-    setIfIdle('injected-cm3', p.injected_cm3);
-    setIfIdle('range-mm', p.range_mm);
     $('run').disabled = s.busy;
   }
 
@@ -158,21 +169,12 @@
     if (s.step === 1) refreshModels();
   }
 
-  function number(id) { return parseFloat($(id).value); }
-
+  // params.set's patch: every field but the advanced ones the surgeon left alone.
   function parametersFromForm() {
-    var p = {
-      align: $('align').value,
-      mirror: $('mirror').checked,
-      mirror_plane: $('mirror-plane').value,
-      keep_fraction: number('keep-fraction'),
-      exclude_margin_mm: number('exclude-margin-mm'),
-      injected_cm3: number('injected-cm3'),
-      range_mm: number('range-mm')
-    };
-    for (var k in p) {
-      if (typeof p[k] === 'number' && !isFinite(p[k])) throw new Error($(k.replace(/_/g, '-')).parentNode.textContent.trim() + ': not a number');
-    }
+    var p = {};
+    fields().forEach(function (f) {
+      if (f.group !== 'advanced' || edited[form.fieldId(f.key)]) p[f.key] = form.read(f);
+    });
     return p;
   }
 
@@ -203,9 +205,6 @@
       call('params.set', p).then(function () { edited = {}; return call('compare.start'); }).then(refresh, shown);
     });
     $('mirror').addEventListener('change', function () { $('mirror-plane').disabled = !$('mirror').checked; });
-    parameterFields.forEach(function (id) {
-      ['input', 'change'].forEach(function (type) { $(id).addEventListener(type, function () { edited[id] = true; }); });
-    });
     $('cancel').addEventListener('click', function () { call('compare.cancel').then(refresh, shown); });
     $('export').addEventListener('click', function () {
       call('export', { out: $('export-dir').value }).then(function (r) {
@@ -224,7 +223,8 @@
 
   document.addEventListener('DOMContentLoaded', function () {
     wire();
-    window.planner.ready.then(function () {
+    window.planner.ready.then(form.load).then(function (t) {
+      buildForm(t);
       window.planner.onEvent(onEvent);
       return refresh();
     }).catch(function (e) { showError('Cannot reach the host: ' + (e && e.message ? e.message : e)); });

@@ -11,12 +11,11 @@
   var kit = window.plannerPanel;
   var $ = kit.$, fmt = kit.fmt, shown = kit.shown;
 
+  // The module's parameter table (params.table): the form's fields, labels, units and ranges.
+  var form = window.plannerParameterForm;
+  var table = { parameters: [] };
   // The module names parameters by their command keys; the surgeon reads the form's labels.
-  var FIELD_NAMES = {
-    volume_cm3: 'Volume to inject', density_kg_m3: 'Fat density', stiffness_n_per_m: 'Stiffness',
-    damping: 'Damping', tolerance: 'Tolerance', time_budget_s: 'Time budget', target_edge_mm: 'Refinement edge',
-    gravity_direction: 'Gravity direction', max_iterations: 'Maximum iterations'
-  };
+  var FIELD_NAMES = {};
 
   function humanise(message) {
     return String(message).replace(/cm\^3/g, 'cm³').replace(/cm\^2/g, 'cm²').replace(/\b([a-z]+(?:_[a-z0-9]+)+)\b/g, function (key) {
@@ -80,28 +79,36 @@
   // (region.ready, a suggestion, a step change) must not put the module's older value back, or
   // the simulation would run with a volume the surgeon did not see.
   var edited = {};
-  var parameterFields = ['volume-cm3', 'closing', 'solver', 'gravity', 'gravity-direction', 'density-kg-m3',
-    'stiffness-n-per-m', 'damping', 'tolerance', 'time-budget-s', 'target-edge-mm'];
 
-  function setIfIdle(id, value) {
-    var el = $(id);
-    if (document.activeElement === el || edited[id]) return;  // do not fight the user's typing
-    if (el.type === 'checkbox') el.checked = !!value; else el.value = value;
+  // The table's parameters that have a field in the panel (all of them, once buildForm ran).
+  function fields() {
+    return table.parameters.filter(function (p) { return !!$(form.fieldId(p.key)); });
+  }
+
+  function setIfIdle(p, value) {
+    var el = $(form.fieldId(p.key));
+    if (document.activeElement === el || edited[el.id]) return;  // do not fight the user's typing
+    form.write(p, value);
+  }
+
+  // The fields the page does not hold already are made from the table: the region's (step 2),
+  // the basic and the advanced ones (step 3).
+  function buildForm(t) {
+    table = t;
+    FIELD_NAMES = form.labels(t);
+    form.generate(t, $('region-fields'), function (p) { return p.group === 'region'; });
+    form.generate(t, $('basic-fields'), function (p) { return p.group === 'basic'; });
+    form.generate(t, $('advanced-fields'), function (p) { return p.group === 'advanced'; });
+    form.decorate(t);
+    fields().forEach(function (p) {
+      var id = form.fieldId(p.key);
+      ['input', 'change'].forEach(function (type) { $(id).addEventListener(type, function () { edited[id] = true; }); });
+    });
   }
 
   function renderParameters(s) {
     var p = s.parameters;
-    setIfIdle('volume-cm3', p.volume_cm3);
-    setIfIdle('closing', p.closing);
-    setIfIdle('solver', p.solver);
-    setIfIdle('gravity', p.gravity);
-    setIfIdle('gravity-direction', p.gravity_direction.map(function (v) { return fmt(v, 2); }).join(' '));
-    setIfIdle('density-kg-m3', p.density_kg_m3);
-    setIfIdle('stiffness-n-per-m', p.stiffness_n_per_m);
-    setIfIdle('damping', p.damping);
-    setIfIdle('tolerance', p.tolerance);
-    setIfIdle('time-budget-s', p.time_budget_s);
-    setIfIdle('target-edge-mm', p.target_edge_mm);
+    fields().forEach(function (f) { if (p.hasOwnProperty(f.key)) setIfIdle(f, p[f.key]); });
     // A volume another module measured (compare's mirror: the deficit on this side), offered, never imposed.
     var sv = s.suggested_volume;
     $('suggested-volume').hidden = !sv;
@@ -236,27 +243,31 @@
     if (s.step === 1) refreshModels();
   }
 
-  function number(id) { return parseFloat($(id).value); }
-
+  // params.set's patch: every basic field, and the advanced ones the surgeon changed (a changed
+  // preset goes alone with them: the basic fields would undo what it sets). The region's fields
+  // go with region.confirm.
   function parametersFromForm() {
-    var dir = $('gravity-direction').value.trim().split(/[\s,]+/).map(parseFloat);
-    var p = {
-      volume_cm3: number('volume-cm3'),
-      closing: $('closing').value,
-      solver: $('solver').value,
-      gravity: $('gravity').checked,
-      density_kg_m3: number('density-kg-m3'),
-      stiffness_n_per_m: number('stiffness-n-per-m'),
-      damping: number('damping'),
-      tolerance: number('tolerance'),
-      time_budget_s: number('time-budget-s')
-    };
-    if (dir.length === 3 && dir.every(isFinite)) p.gravity_direction = dir;
-    var units = { volume_cm3: ' (cm³)', density_kg_m3: ' (kg/m³)', stiffness_n_per_m: ' (N/m)', time_budget_s: ' (s)' };
-    for (var k in p) {
-      if (typeof p[k] === 'number' && !isFinite(p[k])) throw new Error(k + ' must be a number' + (units[k] || ''));
-    }
+    var presetChanged = !!edited[form.fieldId('preset')];
+    var p = {};
+    fields().forEach(function (f) {
+      var id = form.fieldId(f.key);
+      if (f.group === 'region') return;
+      if (f.group === 'basic' && presetChanged && !edited[id]) return;
+      if (f.group === 'advanced' && !edited[id]) return;
+      if (f.kind === 'vector3') {
+        try { p[f.key] = form.read(f); } catch (e) { /* left as it was, as before */ }
+        return;
+      }
+      p[f.key] = form.read(f);
+    });
     return p;
+  }
+
+  // region.confirm's arguments: the region's fields (the refinement edge, the outline, the band).
+  function regionFromForm() {
+    var args = {};
+    fields().forEach(function (f) { if (f.group === 'region') args[f.key] = form.read(f); });
+    return args;
   }
 
   function wire() {
@@ -300,8 +311,12 @@
     // A click on the banner dismisses it.
     $('error').addEventListener('click', function () { showError(''); });
     $('confirm-region').addEventListener('click', function () {
-      var edge = number('target-edge-mm');
-      call('region.confirm', isFinite(edge) ? { target_edge_mm: edge } : {}).then(refresh, shown);
+      var args;
+      try { args = regionFromForm(); } catch (e) { showError(e.message); return; }
+      call('region.confirm', args).then(function () {
+        Object.keys(args).forEach(function (k) { delete edited[form.fieldId(k)]; });
+        return refresh();
+      }, shown);
     });
     $('run').addEventListener('click', function () {
       var p;
@@ -312,9 +327,6 @@
     $('use-suggested-volume').addEventListener('click', function () {
       delete edited['volume-cm3'];  // the surgeon chose the suggestion over what was typed
       call('volume.use_suggested').then(refresh, shown);
-    });
-    parameterFields.forEach(function (id) {
-      ['input', 'change'].forEach(function (type) { $(id).addEventListener(type, function () { edited[id] = true; }); });
     });
     $('discard').addEventListener('click', function () { call('discard').then(refresh, shown); });
     $('export').addEventListener('click', function () {
@@ -344,7 +356,8 @@
     wire();
     wireReport();
     wireSlider();
-    window.planner.ready.then(function () {
+    window.planner.ready.then(form.load).then(function (t) {
+      buildForm(t);
       window.planner.onEvent(onEvent);
       return refresh();
     }).catch(function (e) { showError('Cannot reach the host: ' + (e && e.message ? e.message : e)); });

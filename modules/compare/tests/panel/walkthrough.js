@@ -43,6 +43,12 @@ module.exports = async ({ panel, server, check }) => {
 
   // ---- step 3: a bad keep fraction is refused with its name; then mirror and run.
   await pageShown(3);
+  // The form is the module's parameter table (params.table): a field for each, with its range.
+  const table = await panel.call('params.table', {});
+  check(table.ok, 'params.table: ' + JSON.stringify(table).slice(0, 200));
+  for (const p of table.result.parameters) check(await page.$('#' + p.key.replace(/_/g, '-')) !== null, 'a field for ' + p.key);
+  check(await page.getAttribute('#keep-fraction', 'max') === '1', 'keep_fraction has the table\'s max');
+  check((await text('label:has(#range-mm)')).indexOf('mm') >= 0, 'a made field is labelled with its unit');
   await page.fill('#keep-fraction', '5');
   await page.click('#run');
   await waitFor(() => !document.getElementById('error').hidden);

@@ -166,6 +166,19 @@ module.exports = async ({ panel, server, check, headScan }) => {
   await pageShown(3);
   console.log('  cancel: the busy bar was gone ' + cancelMs + ' ms after the click (' + progress + ')');
 
+  // The form is the module's parameter table (params.table): a field for every parameter, with
+  // the table's range; an advanced field the surgeon changes reaches the module with the run.
+  const table = await panel.call('params.table', {});
+  check(table.ok && table.result.parameters.length > 20, 'params.table: ' + JSON.stringify(table).slice(0, 200));
+  for (const p of table.result.parameters) {
+    const id = '#' + p.key.replace(/_/g, '-');
+    check(await page.$(id) !== null, 'a field for ' + p.key);
+    if (p.kind === 'number') check(await page.getAttribute(id, 'max') === String(p.max), p.key + ' has the table\'s max');
+  }
+  check((await text('label:has(#feather-mm)')).indexOf('mm') >= 0, 'a made field is labelled with its unit');
+  await page.click('#advanced-parameters summary');
+  await page.fill('#max-strain', '2');
+
   // ---- step 4: the real run (the fast default solver) and its report.
   await page.selectOption('#solver', 'equilibrium');
   await page.fill('#tolerance', '1e-8');
@@ -196,6 +209,8 @@ module.exports = async ({ panel, server, check, headScan }) => {
     /Residual ?\d\.\d\de-?\d+/,
   ];
   for (const row of rows) check(row.test(report), 'report row ' + row + ' in: ' + report);
+  const sent = await panel.call('params.get', {});
+  check(sent.ok && sent.result.max_strain === 2, 'the advanced field reached the module: ' + JSON.stringify(sent.result));
   check(await errorText() === '', 'no error after the run: ' + await errorText());
 
   // The step bar goes back and forth between the enabled steps.
