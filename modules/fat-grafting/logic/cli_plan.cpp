@@ -55,9 +55,9 @@ Json cliPlan(const Json& flags) {
         return v.is_string() ? v.get<std::string>() : v.dump();
     };
     const Json params = cliParameters(flags);
-    for (const char* required : {"model", "markers", "volume-cm3", "out"})
-        if (text(required).empty() || text(required) == "true")
-            throw std::invalid_argument(std::string("fat-grafting needs --") + required + " VALUE");
+    for (const auto& f : cliFlags())  // the required ones: the table says which
+        if (f.required && (text(f.name.c_str()).empty() || text(f.name.c_str()) == "true"))
+            throw std::invalid_argument("fat-grafting needs --" + f.name + " VALUE");
     const std::string unitsText = text("units").empty() ? "dm" : text("units");
     if (!parseLengthUnit(unitsText)) throw std::invalid_argument("--units must be mm, cm, dm or m, not \"" + unitsText + "\"");
     const double scale = text("scale").empty() ? 1.0 : parseDecimal(text("scale"), "--scale", 1e-9, 1e9);
@@ -75,8 +75,12 @@ Json cliPlan(const Json& flags) {
     if (flags.contains("out-format")) {
         const std::string f = text("out-format");
         const auto& choices = sdk::findCliFlag(cliFlags(), "out-format")->choices;
-        if (std::find(choices.begin(), choices.end(), f) == choices.end())
-            throw std::invalid_argument("--out-format must be input, ply, stl, obj, vtk or vtp, not \"" + f + "\"");
+        if (std::find(choices.begin(), choices.end(), f) == choices.end()) {
+            std::string list;
+            for (std::size_t i = 0; i < choices.size(); ++i)
+                list += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+            throw std::invalid_argument("--out-format must be " + list + ", not \"" + f + "\"");
+        }
         if (f != "input") exportArgs["format"] = f;
     }
     Json steps = Json::array();
