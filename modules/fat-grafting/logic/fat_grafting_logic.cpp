@@ -91,6 +91,18 @@ FatGraftingLogic::~FatGraftingLogic() {
 
 // ------------------------------------------------------------------ commands
 
+namespace {
+
+// region.confirm's arguments: the parameter table's region group, each optional, as params.set.
+Json regionArgs() {
+    Json args = Json::object();
+    for (const auto& e : parameterTable().entries())
+        if (e.spec.group == sdk::ParamGroup::Region) args[e.spec.key] = "optional, as params.set";
+    return args;
+}
+
+}  // namespace
+
 Json FatGraftingLogic::commands() const {
     return Json::array({
         sdk::commandEntry("state", "everything the panel needs to redraw: {state, step, steps_enabled, model, markers, region, "
@@ -114,8 +126,7 @@ Json FatGraftingLogic::commands() const {
         sdk::commandEntry("markers.save", "step 2: save the markers as .mrk.json (mm)", {{"path", "file"}}),
         sdk::commandEntry("region.confirm", "leave step 2: the worker snaps the markers, builds, refines and closes the region; "
                                             "events progress, region.ready or error",
-            {{"target_edge_mm", "optional, as params.set"}, {"outline", "optional, as params.set"},
-             {"feather_mm", "optional, as params.set"}}),
+            regionArgs()),
         sdk::commandEntry("params.get", "step 3: the parameters"),
         sdk::commandEntry("params.table", "every parameter with its kind, unit, range, step, choices, default, label, help "
                                           "and group (basic, advanced, region): what the panel builds its form from"),
