@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Shape metrics of fat-grafting run directories (planner-cli run fat-grafting --out DIR):
   scripts/graft-shape-metrics.py DIR...        (needs python3-numpy only)
-From DIR/region-before.ply, region-after.ply (the closed model, metres), region.json, report.json:
+From DIR/region-before.ply, region-after.ply (the closed model, in result.*'s unit: report.json
+mesh_files; metres in older exports; converted to metres here), region.json, report.json:
   newton, seconds      the solver's (report.json)
   slope3mm_deg         median angle between the rest and displaced normals of the skin triangles
                        whose rest centroid is within 3 mm of a fixed skin vertex (the unmoved skin)
@@ -31,6 +32,9 @@ def readply(p):
 def metrics(d):
     rep = json.load(open(d + '/report.json')); reg = json.load(open(d + '/region.json'))
     X, F = readply(d + '/region-before.ply'); x, _ = readply(d + '/region-after.ply')
+    files = rep.get('mesh_files')  # the region files' unit; metres in exports without it
+    to_m = {'mm': 1e-3, 'cm': 1e-2, 'dm': 1e-1, 'm': 1.0}[files['unit']] * files['scale'] if files else 1.0
+    X, x = X * to_m, x * to_m
     fixed = np.zeros(len(X), bool); fixed[reg['fixed']] = True
     nb = [set() for _ in X]
     for a, b, c in F: nb[a] |= {b, c}; nb[b] |= {a, c}; nb[c] |= {a, b}

@@ -4,7 +4,7 @@ code. Everything in mm, mm^2 (reported cm^2), mm^3 (reported cm^3), degrees.
 
 result.ply holds the input's vertices first (same indices), new vertices appended; it is in the
 input file's unit. region-before/after.ply are the region's closed model (skin patch + closing) in
-metres, same vertex order and faces in both."""
+the same unit (report.json mesh_files; metres in older exports), same vertex order and faces in both."""
 import json
 
 import numpy as np
@@ -198,7 +198,10 @@ def measure(case, inp_mm, outline, out_dir):
     # before positions of every result vertex: the input's, or the region's closed model's
     rb = trimesh.load(f"{out_dir}/region-before.ply", process=False, force="mesh")
     ra = trimesh.load(f"{out_dir}/region-after.ply", process=False, force="mesh")
-    Rb, Ra = np.asarray(rb.vertices) * 1000.0, np.asarray(ra.vertices) * 1000.0
+    # The region files are in result.ply's unit (report.json mesh_files); older exports: metres.
+    files = json.load(open(f"{out_dir}/report.json")).get("mesh_files")
+    to_mm = ({"mm": 1.0, "cm": 10.0, "dm": 100.0, "m": 1000.0}[files["unit"]] * files["scale"]) if files else 1000.0
+    Rb, Ra = np.asarray(rb.vertices) * to_mm, np.asarray(ra.vertices) * to_mm
     d, j = cKDTree(Ra).query(Vr)
     matched = d < 1e-6 * max(1.0, np.abs(Vr).max())
     # Before = the simulated patch's rest (region-before.ply) where the result vertex is in the

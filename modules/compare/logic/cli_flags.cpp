@@ -33,6 +33,8 @@ const std::vector<CliFlag>& cliFlags() {
          "colour range +-range; 0 = automatic (98th percentile)", ""},
         {"max-iterations", "max_iterations", K::Integer, "", 1, 1000, {}, "60", false, "ICP iterations", ""},
         {"out", "", K::OutputDir, "", 0, 0, {}, "", true, "the output folder (absent, empty or an earlier export)", ""},
+        {"out-format", "", K::Choice, "", 0, 0, {"input", "ply", "stl", "obj", "vtk", "vtp"}, "ply", false,
+         "the format of compared.*: input = A's own (ply for formats we do not write)", ""},
         {"force", "", K::Switch, "", 0, 0, {}, "", false,
          "write into a folder holding other files too (only the export's own names are replaced)", ""},
     };

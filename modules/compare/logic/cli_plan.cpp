@@ -1,5 +1,6 @@
 #include "logic/cli_plan.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -91,6 +92,14 @@ Json cliPlan(const Json& flags) {
 
     const Json failOn = Json::array({"error"});
     const Json outArgs{{"out", out}, {"force", force}};
+    Json exportArgs = outArgs;
+    if (has("out-format")) {
+        const std::string f = text("out-format");
+        const auto& choices = sdk::findCliFlag(cliFlags(), "out-format")->choices;
+        if (std::find(choices.begin(), choices.end(), f) == choices.end())
+            throw std::invalid_argument("--out-format must be input, ply, stl, obj, vtk or vtp, not \"" + f + "\"");
+        exportArgs["format"] = f;
+    }
     Json steps = Json::array();
     steps.push_back({{"call", "export.check"}, {"args", outArgs}});
     steps.push_back({{"load_model", a}, {"units", unitsText}, {"scale", scale}, {"as", "a"}});
@@ -112,7 +121,7 @@ Json cliPlan(const Json& flags) {
     steps.push_back({{"call", "params.set"}, {"args", params}});
     steps.push_back({{"call", "compare.start"}, {"args", Json::object()}});
     steps.push_back({{"wait_for", "completed"}, {"timeout_s", 600}, {"fail_on", failOn}});
-    steps.push_back({{"call", "export"}, {"args", outArgs}, {"print", true}});
+    steps.push_back({{"call", "export"}, {"args", exportArgs}, {"print", true}});
     return Json{{"module", "compare"}, {"steps", steps}};
 }
 

@@ -79,8 +79,10 @@ Json CompareLogic::commands() const {
         sdk::commandEntry("compare.cancel", "interrupt the computation; returns at once, nothing is kept"),
         sdk::commandEntry("step.go", "show another step (one that is enabled)", {{"step", "1..4"}}),
         sdk::commandEntry("result", "step 4: the report (distances in mm, volumes in cm³, alignment residuals)"),
-        sdk::commandEntry("export", "step 4: write compared.ply (distance as vertex quality), distances.csv, report.json, "
-                                    "export-manifest.json", {{"out", "folder"}, {"force", "optional boolean"}}),
+        sdk::commandEntry("export", "step 4: write compared.ply (or \"format\"; the distance as vertex quality / point scalars), "
+                                    "distances.csv, report.json, export-manifest.json",
+                          {{"out", "folder"}, {"force", "optional boolean"},
+                           {"format", "optional: ply (the default) | stl | obj | vtk | vtp | input (A's format)"}}),
         sdk::commandEntry("export.check", "what export would refuse, checked before any work", {{"out", "folder"}, {"force", "optional boolean"}}),
         sdk::commandEntry("session.save", "what a saved session needs to continue: the models, the outline, the landmarks, the parameters "
                                           "and the result (its model id, report and per-vertex distances: session_result.h)"),
@@ -471,6 +473,7 @@ Json CompareLogic::exportResult(const Json& args) {
     if (b_) inputs["b"] = io::describeInputModel(b_->metadata.value("source", Json()));
     ExportData data{result_->bAlignedDm, result_->distanceMm, result_->covered, result_->inside, result_->report,
                     a_ ? a_->metadata.value("source", Json()) : Json(), inputs};
+    if (args.contains("format") && args["format"].is_string()) data.format = args["format"].get<std::string>();
     Json written = writeExport(sdk::requiredStringArg(args, "out"), data, sdk::optionalBoolArg(args, "force"));
     if (!result_->converged) {
         written["exit_code"] = kExitNotConverged;

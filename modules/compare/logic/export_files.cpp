@@ -16,9 +16,24 @@ namespace planner::compare {
 namespace fs = std::filesystem;
 
 const files::ExportKind& exportKind() {
-    static const files::ExportKind kind{"compare", {"compared.ply", "distances.csv", "report.json", "map.png"}};
+    static const files::ExportKind kind{"compare",
+                                        {"compared.ply", "compared.stl", "compared.obj", "compared.vtk", "compared.vtp",
+                                         "distances.csv", "report.json", "map.png"}};
     return kind;
 }
+
+namespace {
+
+// The format asked for; "input": A's when we write it, else PLY (as fat grafting's --out-format).
+io::MeshFormat comparedFormat(const std::string& asked, const Json& inputSource) {
+    const std::string name = asked == "input" ? (inputSource.is_object() ? inputSource.value("format", std::string()) : "")
+                                              : (asked.empty() ? std::string("ply") : asked);
+    if (auto f = io::formatFromName(name)) return *f;
+    if (asked == "input") return io::MeshFormat::Ply;
+    throw ExportError("the compared surface's format must be input, ply, stl, obj, vtk or vtp, not \"" + asked + "\"");
+}
+
+}  // namespace
 
 Json checkExportTarget(const std::string& text, bool force) { return sdk::exportCheckJson(text, exportKind(), force); }
 
@@ -59,16 +74,19 @@ Json writeExport(const std::string& text, const ExportData& data, bool force) {
         V.col(1) *= -1.0;
     }
 
+    const io::MeshFormat format = comparedFormat(data.format, data.inputSource);
+    const std::string meshName = std::string("compared.") + io::formatName(format);
     Json report;
     const auto written = files::writeExportFolder(dir, exportKind(), force, [&](const fs::path& tmp) {
-        io::WriteOptions ply;
-        ply.unit = unit;
-        ply.scale = scale;
-        ply.frame = frame;
-        ply.normals = true;
-        ply.vertexScalar = data.distanceMm;
-        ply.scalarName = "signed distance to the reference surface, mm";
-        io::writeMesh((tmp / "compared.ply").string(), data.meshDm, io::MeshFormat::Ply, ply);
+        io::WriteOptions options;
+        options.unit = unit;
+        options.scale = scale;
+        options.frame = frame;
+        options.normals = true;
+        options.vertexScalar = data.distanceMm;
+        // PLY states it in a comment (the values are "quality"); VTK names the array with it.
+        options.scalarName = format == io::MeshFormat::Ply ? "signed distance to the reference surface, mm" : "distance_mm";
+        io::writeMesh((tmp / meshName).string(), data.meshDm, format, options);
         std::string csv = "vertex,x,y,z,distance_mm,covered,inside_outline\n";
         char line[256];
         for (Eigen::Index v = 0; v < V.rows(); ++v) {
@@ -84,7 +102,7 @@ Json writeExport(const std::string& text, const ExportData& data, bool force) {
         const Json range = data.report.value("distance", Json()).value("colour_range_mm", Json());
         const double rangeMm = range.is_array() && range.size() == 2 && range[1].is_number() ? range[1].get<double>() : 1.0;
         io::writePng((tmp / "map.png").string(), renderDistanceMap(data.meshDm, data.distanceMm, data.covered, data.inside, rangeMm));
-        return std::vector<std::string>{"compared.ply", "distances.csv", "report.json", "map.png"};
+        return std::vector<std::string>{meshName, "distances.csv", "report.json", "map.png"};
     });
     return sdk::exportWrittenJson(dir, written, report);
 }

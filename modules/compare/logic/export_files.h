@@ -1,5 +1,5 @@
 #pragma once
-// The compare module's export: DIR/compared.ply (the compared surface in A's file frame, as its
+// The compare module's export: DIR/compared.ply (or .stl/.obj/.vtk/.vtp, ExportData::format; the compared surface in A's file frame, as its
 // SPACE= says, and unit, the signed distance in mm as the per-vertex scalar "quality": MeshLab
 // and CloudCompare read it as such; vertex normals), DIR/distances.csv (vertex, x, y, z in that unit, distance_mm, covered,
 // inside_outline), DIR/report.json (units in the keys), DIR/map.png (the map drawn headless with
@@ -31,6 +31,7 @@ struct ExportData {
     Json report;
     Json inputSource;                 // A's metadata "source" ({unit, scale}): the unit of the files
     Json inputs = Json::object();     // report.json's "inputs": {a, b, markers, landmarks_a, landmarks_b}
+    std::string format = "ply";       // compared.*: "ply", "stl", "obj", "vtk", "vtp", or "input" (A's, else ply)
 };
 
 // What export would refuse, checked before any work. Throws ExportError; returns {out, exists, own[], foreign[]}.

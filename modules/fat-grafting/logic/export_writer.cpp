@@ -1,5 +1,6 @@
 #include "logic/export_writer.h"
 
+#include <cctype>
 #include <filesystem>
 
 #include "logic/unit_conversion.h"
@@ -31,14 +32,48 @@ io::MeshFormat resultFormat(const std::string& asked, const Json& inputSource) {
     return io::MeshFormat::Ply;
 }
 
+// The image formats a texture is copied in under our own name (texture.EXT); any other is named
+// where it is.
+const char* const kTextureExtensions[] = {".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff"};
+
+// The texture image copied into `tmp` as texture.EXT: the name the mesh file gives it. "" when
+// there is none to copy (the mesh names the image by its absolute path then).
+std::string copyTexture(const std::string& image, const fs::path& tmp) {
+    if (image.empty()) return {};
+    std::string ext = fs::path(image).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::error_code ec;
+    for (const char* known : kTextureExtensions)
+        if (ext == known && fs::is_regular_file(image, ec)) {
+            fs::copy_file(image, tmp / ("texture" + ext), fs::copy_options::overwrite_existing, ec);
+            if (!ec) return "texture" + ext;
+        }
+    return {};
+}
+
 }  // namespace
 
 const files::ExportKind& exportKind() {
-    static const files::ExportKind kind{
-        "fat-grafting",
-        {"result.ply", "result.stl", "result.obj", "result.vtk", "result.vtp", "region-before.ply", "region-after.ply",
-         "region.json", "markers.mrk.json", "report.json"}};
+    static const files::ExportKind kind = [] {
+        files::ExportKind k{"fat-grafting",
+                            {"result.ply", "result.stl", "result.obj", "result.mtl", "result.vtk", "result.vtp",
+                             "region-before.ply", "region-after.ply", "region.json", "markers.mrk.json", "report.json"}};
+        for (const char* ext : kTextureExtensions) k.files.push_back(std::string("texture") + ext);
+        return k;
+    }();
     return kind;
+}
+
+namespace {
+
+// report.json "vertex_attributes": what of the input's colours and texture the result carries.
+Json attributesJson(const VertexAttributes& a, const std::string& textureFile, const std::string& note) {
+    Json j{{"colours", a.colours.rows() > 0}, {"texture_coordinates", a.uv.rows() > 0}};
+    if (a.uv.rows() > 0) j["texture_image"] = textureFile.empty() ? Json(a.textureImage.empty() ? nullptr : Json(a.textureImage)) : Json(textureFile);
+    if (!note.empty()) j["note"] = note;
+    j["how"] = "the input's vertices that the run left where they were keep their values byte for byte; added vertices and "
+               "those the remeshing slid along the surface take the barycentric blend of the input triangle they lie on";
+    return j;
 }
 
 Json reportForExport(const Json& resultReport, LengthUnit unit, double scale, const Json& inputs) {
@@ -85,11 +120,28 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
             options.vertexScalar = result.signedDisplacementMm;
             options.scalarName = "displacement_mm";
         }
+        std::vector<std::string> names{resultName};
+        const bool withAttributes = extras.attributes.colours.rows() == result.meshDm.V.rows() ||
+                                    extras.attributes.uv.rows() == result.meshDm.V.rows();
+        std::string textureFile;
+        if (withAttributes) {
+            options.attributes = extras.attributes;
+            textureFile = copyTexture(extras.attributes.textureImage, tmp);
+            if (!textureFile.empty()) {
+                options.attributes.textureImage = textureFile;  // beside the mesh file, as it names it
+                names.push_back(textureFile);
+            }
+        }
         io::writeMesh((tmp / resultName).string(), result.meshDm, format, options);
-        io::writeMesh((tmp / "region-before.ply").string(), metresToDm(result.closedBeforeM), io::MeshFormat::Ply,
-                      LengthUnit::Metre);
-        io::writeMesh((tmp / "region-after.ply").string(), metresToDm(result.closedAfterM), io::MeshFormat::Ply,
-                      LengthUnit::Metre);
+        if (format == io::MeshFormat::Obj && options.attributes.uv.rows() > 0 && !options.attributes.textureImage.empty())
+            names.push_back("result.mtl");
+        // The region files in the result's unit, scale and frame: one unit for every mesh of the folder.
+        io::WriteOptions region;
+        region.unit = unit;
+        region.scale = scale;
+        region.frame = options.frame;
+        io::writeMesh((tmp / "region-before.ply").string(), metresToDm(result.closedBeforeM), io::MeshFormat::Ply, region);
+        io::writeMesh((tmp / "region-after.ply").string(), metresToDm(result.closedAfterM), io::MeshFormat::Ply, region);
         files::writeFileAtomically((tmp / "region.json").string(), result.energy.dump(1) + "\n");
         geometry::Markups markups;
         markups.name = "fat-grafting outline";
@@ -104,10 +156,17 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
             markups.measurements.push_back({"injected volume", r["injected_cm3"].get<double>(), "cm3"});
         files::writeFileAtomically((tmp / "markers.mrk.json").string(), geometry::markupsToJson(markups));
         report = reportForExport(result.report, unit, scale, extras.inputs);
+        report["mesh_files"] = {{"files", Json::array({resultName, "region-before.ply", "region-after.ply"})},
+                                {"unit", unitName(unit)},
+                                {"scale", scale},
+                                {"frame", options.frame.empty() ? Json(nullptr) : Json(options.frame)}};
+        if (withAttributes || !extras.attributesNote.empty())
+            report["vertex_attributes"] = attributesJson(options.attributes, textureFile, extras.attributesNote);
         files::writeFileAtomically((tmp / "report.json").string(), report.dump(2) + "\n");
         // In the order they reach DIR: the report and then the manifest last.
-        return std::vector<std::string>{resultName,    "region-before.ply", "region-after.ply",
-                                        "region.json", "markers.mrk.json",  "report.json"};
+        for (const char* name : {"region-before.ply", "region-after.ply", "region.json", "markers.mrk.json", "report.json"})
+            names.push_back(name);
+        return names;
     });
     return sdk::exportWrittenJson(dir, written, report);
 }

@@ -1,6 +1,8 @@
 #pragma once
-// Step 4's export: DIR/result.ply (in the input file's frame and unit), DIR/report.json,
-// DIR/region-before.ply and DIR/region-after.ply (the closed region in metres, as simulated),
+// Step 4's export: DIR/result.ply (in the input file's frame and unit, with its colours and
+// texture coordinates; an OBJ's material in result.mtl, the image copied as texture.EXT),
+// DIR/report.json, DIR/region-before.ply and DIR/region-after.ply (the closed region as simulated,
+// in the same unit and frame as result.*: report.json "mesh_files"),
 // DIR/region.json (the energy solved), DIR/markers.mrk.json and DIR/export-manifest.json (the
 // list of files written). Nothing half-written: the files go into a fresh DIR.tmp-XXXXXX that
 // becomes DIR, or whose files are renamed into an existing DIR one by one. An export never
@@ -13,6 +15,7 @@
 #include "planner/files/export_folder.h"
 #include "planner/json.h"
 #include "planner/units.h"
+#include "planner/vertex_attributes.h"
 
 namespace planner::fat_grafting {
 
@@ -25,6 +28,10 @@ const files::ExportKind& exportKind();
 struct ExportExtras {
     Json inputs = nullptr;  // report.json's "inputs": {model: {path, sha256, unit, ...}, markers: {...}}
     std::string format;     // result.*'s format: "ply", "stl", "obj", "vtk", "vtp"; "" = the input's (else ply)
+    // The input's colours and texture coordinates on the result's vertices (carried_attributes.h),
+    // and why they are not when the file has some that could not be carried.
+    VertexAttributes attributes;
+    std::string attributesNote;
 };
 
 // `inputSource` is the input model's metadata "source" ({path, unit, scale, to_dm}); without

@@ -8,6 +8,7 @@
 #include "logic/cli_flags.h"
 #include "planner/io/provenance.h"
 #include "logic/cli_plan.h"
+#include "logic/carried_attributes.h"
 #include "logic/export_writer.h"
 #include "logic/injection_setup.h"
 #include "logic/region_overlay.h"
@@ -129,8 +130,9 @@ Json FatGraftingLogic::commands() const {
                                           "built again (worker) and the result restored on it (event session.restored)", {{"version", "1"}, {"model_id", "string"}, {"markers", "[{label, position dm}]"},
                             {"parameters", "object"}}),
         sdk::commandEntry("export", "step 4: write result.EXT (the input's format, unit and frame, or \"format\"; the signed "
-                                    "displacement in mm per vertex in PLY (quality), VTK and VTP; normals), report.json, region-before.ply, region-after.ply "
-                                    "(m), region.json (the energy), markers.mrk.json and export-manifest.json (the files written)",
+                                    "displacement in mm per vertex in PLY (quality), VTK and VTP; normals; the input's colours and texture "
+                                    "coordinates), report.json, region-before.ply, region-after.ply "
+                                    "(in result.*'s unit and frame), region.json (the energy), markers.mrk.json and export-manifest.json (the files written)",
             {{"out", "folder (absent, empty, or a previous export; never a file it did not write is deleted)"},
              {"force", "optional boolean: write into a folder holding other files too, replacing only the export's own"},
              {"format", "optional: ply | stl | obj | vtk | vtp"}}),
@@ -899,6 +901,18 @@ Json FatGraftingLogic::exportResult(const Json& args) {
     if (Json model = io::describeInputModel(source); !model.is_null()) extras.inputs["model"] = model;
     if (!markersFile_.is_null()) extras.inputs["markers"] = markersFile_;
     if (args.contains("format") && args["format"].is_string()) extras.format = args["format"].get<std::string>();
+    if (prepared_) {
+        // The surface the result was made from, before the solver moved it: the refined region's,
+        // or the input itself for ΔV = 0 (identityResult).
+        const TriMesh& made = result_->meshDm.V.rows() == prepared_->region.surface.V.rows() ? prepared_->region.surface
+                                                                                              : prepared_->input;
+        if (made.V.rows() == result_->meshDm.V.rows()) {
+            CarriedAttributes carried = carriedAttributes(source, prepared_->input, made);
+            extras.attributes = std::move(carried.attributes);
+            extras.attributesNote = std::move(carried.note);
+            if (!extras.attributesNote.empty()) host_.logWarning(extras.attributesNote);
+        }
+    }
     Json written = writeExport(out, *result_, prepared_ ? prepared_->markers : markers_.markers(), source,
                                sdk::optionalBoolArg(args, "force"), extras);
     written["result_model_id"] = resultModelId_;

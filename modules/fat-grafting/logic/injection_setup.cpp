@@ -165,8 +165,9 @@ Json energyJson(const InjectionSetup& setup, const Parameters& params) {
                  "int_V height dV; column: -rho g h A per vertex along g, lagged) + D/2 sum_hinges w_e |sum_j K_ej "
                  "(x_j - X_j)|^2 over bending_triangles (Bergou 2006 quadratic bending, w_e = 1/(A0+A1)) + deep "
                  "layer sum_i kappa A_i phi(-n_i.(x_i - X_i) - allowance), subject to V(x) = target_volume_m3 and "
-                 "x_i = X_i for i in fixed (vertices in no triangle: the unmoved skin outside the rim); positions "
-                 "in region-before.ply (metres)"},
+                 "x_i = X_i for i in fixed (vertices in no triangle: the unmoved skin outside the rim); X: the "
+                 "positions of region-before.ply, which holds them in the unit and frame of result.* (report.json "
+                 "mesh_files), converted to metres"},
                 {"units", {{"length", "m"}, {"mass", "kg"}, {"time", "s"}}},
                 {"vertex_count", p.closed.vertexCount()},
                 {"triangle_count", p.closed.triangleCount()},

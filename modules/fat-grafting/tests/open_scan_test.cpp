@@ -74,7 +74,7 @@ struct Outcome {
     TriMesh result;
     double injectedCm3 = 0;  // measured here
     Json report;
-    TriMesh regionBefore, regionAfter;  // the closed region at rest and solved (metres, same numbering)
+    TriMesh regionBefore, regionAfter;  // the closed region at rest and solved (dm, same numbering)
 };
 
 Outcome graft(const TriMesh& input, const std::string& markers, double volumeCm3) {
@@ -105,8 +105,11 @@ Outcome graft(const TriMesh& input, const std::string& markers, double volumeCm3
     const auto folder = std::filesystem::temp_directory_path() / ("open-scan-export-" + std::to_string(::getpid()));
     std::filesystem::remove_all(folder);
     logic.call("export", {{"out", folder.string()}});
-    out.regionBefore = io::readMesh((folder / "region-before.ply").string()).mesh;
-    out.regionAfter = io::readMesh((folder / "region-after.ply").string()).mesh;
+    // In the unit the files state (result.*'s): read into decimetres.
+    io::ImportOptions stated;
+    stated.useStatedUnit = true;
+    out.regionBefore = io::readMesh((folder / "region-before.ply").string(), stated).mesh;
+    out.regionAfter = io::readMesh((folder / "region-after.ply").string(), stated).mesh;
     std::filesystem::remove_all(folder);
     out.injectedCm3 = units::dm3ToCm3((geometry::sixTimesVolumeAbout(out.result.V, out.result.F, o) -
                                        geometry::sixTimesVolumeAbout(input.V, input.F, o)) /
@@ -176,13 +179,13 @@ double displacementGapMm(const Outcome& a, const Outcome& b) {
     const geometry::TriangleBvh bvh(skin);
     double gap = 0;
     for (Eigen::Index v = 0; v < ua.rows(); ++v) {
-        if (!(ua.row(v).norm() > 1e-8)) continue;  // fixed, or moved by less than 0.01 um
+        if (!(ua.row(v).norm() > 1e-7)) continue;  // fixed, or moved by less than 0.01 um (dm)
         const geometry::ClosestPoint c = bvh.closestPoint(a.regionBefore.V.row(v).transpose());
         Vec3 u = Vec3::Zero();
         for (int k = 0; k < 3; ++k) u += c.point.barycentric[k] * ub.row(skin.F(c.point.triangle, k)).transpose();
         gap = std::max(gap, (ua.row(v).transpose() - u).norm());
     }
-    return gap * 1000.0;
+    return units::dmToMm(gap);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -39,7 +40,41 @@ struct Gather {
     std::vector<double> coordinates;
     std::vector<int> triangles;
     std::size_t skippedNonTriangles = 0;
+    // Per vertex, for the meshes that have them (white and (0, 0) for those that do not).
+    std::vector<unsigned char> colours;  // RGBA
+    std::vector<double> uv;
+    bool anyColour = false;
+    bool anyUv = false;
+    std::string texture;  // the first diffuse / base-colour texture file a textured mesh names
 };
+
+unsigned char colourByte(float value) {
+    return static_cast<unsigned char>(std::clamp(std::round(double(value) * 255.0), 0.0, 255.0));
+}
+
+void gatherAttributes(const aiScene& scene, const aiMesh& mesh, Gather& out) {
+    const bool colour = mesh.HasVertexColors(0);
+    const bool uv = mesh.HasTextureCoords(0);
+    out.anyColour = out.anyColour || colour;
+    out.anyUv = out.anyUv || uv;
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+        if (colour) {
+            const aiColor4D& c = mesh.mColors[0][v];
+            out.colours.insert(out.colours.end(), {colourByte(c.r), colourByte(c.g), colourByte(c.b), colourByte(c.a)});
+        } else {
+            out.colours.insert(out.colours.end(), {255, 255, 255, 255});
+        }
+        out.uv.insert(out.uv.end(), {uv ? double(mesh.mTextureCoords[0][v].x) : 0.0, uv ? double(mesh.mTextureCoords[0][v].y) : 0.0});
+    }
+    if (!uv || !out.texture.empty() || mesh.mMaterialIndex >= scene.mNumMaterials) return;
+    const aiMaterial& material = *scene.mMaterials[mesh.mMaterialIndex];
+    aiString file;
+    for (aiTextureType type : {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE})
+        if (material.GetTexture(type, 0, &file) == AI_SUCCESS && file.length > 0 && file.data[0] != '*') {  // "*0": embedded
+            out.texture = file.C_Str();
+            return;
+        }
+}
 
 void gatherNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, Gather& out) {
     const aiMatrix4x4 transform = parent * node.mTransformation;
@@ -67,6 +102,7 @@ void gatherNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
             const aiVector3D p = identity ? raw : transform * raw;
             out.coordinates.insert(out.coordinates.end(), {double(p.x), double(p.y), double(p.z)});
         }
+        if (!out.cornersAreTriangles) gatherAttributes(scene, mesh, out);
         for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
             const aiFace& face = mesh.mFaces[f];
             if (face.mNumIndices != 3) {
@@ -130,6 +166,15 @@ ParsedMesh readWithAssimp(const std::string& path, const std::string& extension,
     if (isStl) {
         parsed.format = "stl";
         parsed.mesh = weldIdenticalVertices(parsed.mesh);
+    } else {
+        const auto n = parsed.mesh.V.rows();
+        if (gathered.anyColour)
+            parsed.attributes.colours = Eigen::Map<const Eigen::Matrix<unsigned char, Eigen::Dynamic, 4, Eigen::RowMajor>>(
+                gathered.colours.data(), n, 4);
+        if (gathered.anyUv) {
+            parsed.attributes.uv = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>(gathered.uv.data(), n, 2);
+            parsed.attributes.textureImage = gathered.texture;
+        }
     }
     return parsed;
 }

@@ -1,7 +1,9 @@
 // Binary little-endian PLY with double coordinates, so that a write followed by a read gives
 // back the very same bits (float would round). Readers such as VTK, MeshLab, Open3D and Blender
 // take `property double`; our own reader does too. Normals as float nx ny nz, the scalar as
-// `property float quality` (MeshLab's and CloudCompare's per-vertex quality).
+// `property float quality` (MeshLab's and CloudCompare's per-vertex quality), colours as uchar
+// red green blue alpha, texture coordinates as float s t with "comment TextureFile IMAGE" (the
+// names MeshLab, trimesh and Open3D read).
 #include <cstdint>
 #include <cstring>
 
@@ -18,10 +20,15 @@ std::string encodePly(const TriMesh& m, const WriteOptions& o, const Eigen::Matr
     if (!o.frame.empty()) out += "comment SPACE=" + o.frame + "\n";
     const bool withScalar = !o.vertexScalar.empty();
     if (withScalar) out += "comment quality = " + o.scalarName + "\n";
+    const bool withColours = o.attributes.colours.rows() == m.V.rows() && m.V.rows() > 0;
+    const bool withUv = o.attributes.uv.rows() == m.V.rows() && m.V.rows() > 0;
+    if (withUv && !o.attributes.textureImage.empty()) out += "comment TextureFile " + o.attributes.textureImage + "\n";
     out += "element vertex " + std::to_string(m.V.rows()) + "\n";
     out += "property double x\nproperty double y\nproperty double z\n";
     if (normals.rows() > 0) out += "property float nx\nproperty float ny\nproperty float nz\n";
     if (withScalar) out += "property float quality\n";
+    if (withColours) out += "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar alpha\n";
+    if (withUv) out += "property float s\nproperty float t\n";
     out += "element face " + std::to_string(m.F.rows()) + "\n";
     out += "property list uchar int vertex_indices\nend_header\n";
     out.reserve(out.size() + static_cast<std::size_t>(m.V.rows()) * 40 + static_cast<std::size_t>(m.F.rows()) * 13);
@@ -30,6 +37,10 @@ std::string encodePly(const TriMesh& m, const WriteOptions& o, const Eigen::Matr
         if (normals.rows() > 0)
             for (int a = 0; a < 3; ++a) appendLittleEndian(out, static_cast<float>(normals(v, a)));
         if (withScalar) appendLittleEndian(out, static_cast<float>(o.vertexScalar[static_cast<std::size_t>(v)]));
+        if (withColours)
+            for (int c = 0; c < 4; ++c) out.push_back(static_cast<char>(o.attributes.colours(v, c)));
+        if (withUv)
+            for (int c = 0; c < 2; ++c) appendLittleEndian(out, static_cast<float>(o.attributes.uv(v, c)));
     }
     for (Eigen::Index t = 0; t < m.F.rows(); ++t) {
         out.push_back(static_cast<char>(3));

@@ -16,6 +16,7 @@ struct ParsedMesh {
     std::optional<LengthUnit> statedUnit;
     std::vector<std::string> warnings;
     std::string frame;  // "RAS" | "LPS" | "" as the file states it (ImportedMesh::frame)
+    VertexAttributes attributes;  // textureImage as the file names it (readMesh makes it absolute)
 };
 
 // .vtk (legacy polydata) and .vtp through VTK's readers; the frame from a VTP's field data.
@@ -63,7 +64,11 @@ void warnOfTriangleDefects(const std::string& name, const TriMesh& mesh, std::ve
 // `normals`: #V x 3 or empty (none written).
 std::string encodePly(const TriMesh& fileCoordinates, const WriteOptions& options, const Eigen::MatrixXd& normals);
 std::string encodeStl(const std::string& name, const TriMesh& fileCoordinates, const WriteOptions& options);
-std::string encodeObj(const TriMesh& fileCoordinates, const WriteOptions& options, const Eigen::MatrixXd& normals);
+// `materialFile`: the .mtl's file name the OBJ names in mtllib ("" = no material).
+std::string encodeObj(const TriMesh& fileCoordinates, const WriteOptions& options, const Eigen::MatrixXd& normals,
+                      const std::string& materialFile = "");
+// The first newmtl's map_Kd of an MTL file's text ("" when there is none).
+std::string mtlDiffuseMap(const std::string& mtlText);
 
 // "comment unit mm" style lines carry a unit name; nullopt where the text is no unit we know.
 std::optional<LengthUnit> unitFromStatement(const std::string& text);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -60,6 +61,7 @@ struct Header {
     std::vector<Element> elements;
     std::size_t dataOffset = 0;
     std::optional<LengthUnit> statedUnit;
+    std::string textureFile;  // "comment TextureFile NAME" (MeshLab's, trimesh's)
 };
 
 [[noreturn]] void fail(const std::string& name, const std::string& problem) {
@@ -93,6 +95,7 @@ Header parseHeader(const std::string& name, const std::string& bytes) {
             if (word == "unit" || word == "unit:" || word == "units") {
                 if (auto unit = unitFromStatement(unitText)) header.statedUnit = unit;
             }
+            if (word == "TextureFile") header.textureFile = unitText;
             continue;
         }
         if (keyword == "format") {
@@ -249,6 +252,19 @@ int findProperty(const Element& element, const std::string& propertyName) {
     return -1;
 }
 
+// The first of `names` the element has as a scalar property, else -1.
+int findAnyProperty(const Element& element, std::initializer_list<const char*> names) {
+    for (const char* n : names)
+        if (int i = findProperty(element, n); i >= 0 && !element.properties[static_cast<std::size_t>(i)].isList) return i;
+    return -1;
+}
+
+// A colour channel as 0..255: integer types as they are, floating point ones as 0..1.
+unsigned char colourByte(double value, Scalar type) {
+    const double v = (type == Scalar::Float32 || type == Scalar::Float64) ? value * 255.0 : value;
+    return static_cast<unsigned char>(std::clamp(std::round(v), 0.0, 255.0));
+}
+
 }  // namespace
 
 ParsedMesh readPly(const std::string& name, const std::string& bytes) {
@@ -269,6 +285,7 @@ ParsedMesh readPly(const std::string& name, const std::string& bytes) {
     ParsedMesh parsed;
     parsed.format = "ply";
     parsed.statedUnit = header.statedUnit;
+    parsed.attributes.textureImage = header.textureFile;
     std::vector<int> triangles;
     bool sawVertices = false;
     bool sawFaces = false;
@@ -279,6 +296,8 @@ ParsedMesh readPly(const std::string& name, const std::string& bytes) {
         const bool isVertex = element.name == "vertex";
         const bool isFace = element.name == "face";
         int coordinate[3] = {-1, -1, -1};
+        int colour[4] = {-1, -1, -1, -1};
+        int texture[2] = {-1, -1};
         int indexList = -1;
         if (isVertex) {
             if (sawVertices) fail(name, "more than one vertex element");
@@ -293,6 +312,19 @@ ParsedMesh readPly(const std::string& name, const std::string& bytes) {
                 fail(name, "too many vertices (" + std::to_string(element.count) + ")");
             vertexCount = element.count;
             parsed.mesh.V.resize(static_cast<Eigen::Index>(element.count), 3);
+            colour[0] = findAnyProperty(element, {"red", "diffuse_red"});
+            colour[1] = findAnyProperty(element, {"green", "diffuse_green"});
+            colour[2] = findAnyProperty(element, {"blue", "diffuse_blue"});
+            colour[3] = findAnyProperty(element, {"alpha", "diffuse_alpha"});
+            if (colour[0] >= 0 && colour[1] >= 0 && colour[2] >= 0) {
+                parsed.attributes.colours.setConstant(static_cast<Eigen::Index>(element.count), 4, 255);
+            } else {
+                colour[0] = colour[1] = colour[2] = colour[3] = -1;
+            }
+            texture[0] = findAnyProperty(element, {"s", "u", "texture_u", "texture_s"});
+            texture[1] = findAnyProperty(element, {"t", "v", "texture_v", "texture_t"});
+            if (texture[0] >= 0 && texture[1] >= 0) parsed.attributes.uv.resize(static_cast<Eigen::Index>(element.count), 2);
+            else texture[0] = texture[1] = -1;
         }
         if (isFace) {
             sawFaces = true;
@@ -311,9 +343,13 @@ ParsedMesh readPly(const std::string& name, const std::string& bytes) {
                 const Property& property = element.properties[p];
                 if (!property.isList) {
                     const double value = reader.readNumber(property.type, element.name, row);
+                    const auto r = static_cast<Eigen::Index>(row);
                     for (int a = 0; a < 3; ++a)
-                        if (coordinate[a] == static_cast<int>(p))
-                            parsed.mesh.V(static_cast<Eigen::Index>(row), a) = value;
+                        if (coordinate[a] == static_cast<int>(p)) parsed.mesh.V(r, a) = value;
+                    for (int c = 0; c < 4; ++c)
+                        if (colour[c] == static_cast<int>(p)) parsed.attributes.colours(r, c) = colourByte(value, property.type);
+                    for (int c = 0; c < 2; ++c)
+                        if (texture[c] == static_cast<int>(p)) parsed.attributes.uv(r, c) = value;
                     continue;
                 }
                 const double lengthValue = reader.readNumber(property.countType, element.name, row);

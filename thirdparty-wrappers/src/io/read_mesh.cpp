@@ -89,6 +89,20 @@ ImportedMesh readMesh(const std::string& path, const ImportOptions& options) {
     imported.frame = parsed.frame;
     imported.warnings = parsed.warnings;
     imported.sha256 = sha256Hex(bytes.data(), bytes.size());
+    imported.attributes = std::move(parsed.attributes);
+    VertexAttributes& a = imported.attributes;
+    const Eigen::Index n = parsed.mesh.V.rows();
+    if (a.colours.rows() != 0 && a.colours.rows() != n) a.colours.resize(0, 4);  // never one of another size
+    if (a.uv.rows() != 0 && a.uv.rows() != n) a.uv.resize(0, 2);
+    if (a.uv.rows() == 0) a.textureImage.clear();
+    if (!a.textureImage.empty()) {
+        // Relative to the model file, as every format means it; absolute from here on.
+        std::error_code ec;
+        const std::filesystem::path image = std::filesystem::path(path).parent_path() / a.textureImage;
+        a.textureImage = std::filesystem::absolute(image, ec).lexically_normal().string();
+        if (ec || !std::filesystem::is_regular_file(a.textureImage, ec))
+            imported.warnings.push_back(path + ": its texture image " + image.string() + " is not there");
+    }
     const LengthUnit unit = options.useStatedUnit && parsed.statedUnit ? *parsed.statedUnit : options.unit;
     imported.toDecimetres = lengthFactor(unit, LengthUnit::Decimetre) * options.scale;
     imported.mesh = std::move(parsed.mesh);

@@ -15,6 +15,7 @@
 #include <vtkPolyDataWriter.h>
 #include <vtkStringArray.h>
 #include <vtkTriangleFilter.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -48,6 +49,34 @@ void checkCellIds(const std::string& name, vtkPolyData* data) {
                 if (cell->GetId(k) < 0 || cell->GetId(k) >= n)
                     throw MeshFileError(name + ": a polygon names point " + std::to_string(cell->GetId(k)) + " of " +
                                         std::to_string(n));
+    }
+}
+
+// The point colours: the active scalars when they are unsigned char RGB(A) (as Slicer and
+// ParaView store colours), else an unsigned char array named Colors, RGBA or RGB.
+vtkUnsignedCharArray* pointColours(vtkPointData* points) {
+    auto fits = [](vtkDataArray* a) {
+        auto* c = vtkUnsignedCharArray::SafeDownCast(a);
+        return c && (c->GetNumberOfComponents() == 3 || c->GetNumberOfComponents() == 4) ? c : nullptr;
+    };
+    if (auto* c = fits(points->GetScalars())) return c;
+    for (const char* name : {"Colors", "RGBA", "RGB"})
+        if (auto* c = fits(points->GetArray(name))) return c;
+    return nullptr;
+}
+
+void readAttributes(vtkPolyData* out, vtkPolyData* file, VertexAttributes& a) {
+    const vtkIdType n = out->GetNumberOfPoints();
+    if (vtkUnsignedCharArray* c = pointColours(out->GetPointData()); c && c->GetNumberOfTuples() == n) {
+        const int k = c->GetNumberOfComponents();
+        a.colours.setConstant(n, 4, 255);
+        for (vtkIdType v = 0; v < n; ++v)
+            for (int j = 0; j < k; ++j) a.colours(v, j) = c->GetValue(v * k + j);
+    }
+    if (vtkDataArray* t = out->GetPointData()->GetTCoords(); t && t->GetNumberOfTuples() == n && t->GetNumberOfComponents() >= 2) {
+        a.uv.resize(n, 2);
+        for (vtkIdType v = 0; v < n; ++v) a.uv.row(v) << t->GetComponent(v, 0), t->GetComponent(v, 1);
+        a.textureImage = fieldString(file, "TextureFile");
     }
 }
 
@@ -103,6 +132,7 @@ ParsedMesh readVtk(const std::string& name, const std::string& bytes, bool xml) 
     }
     parsed.mesh.F.conservativeResize(t, 3);
     if (t == 0) throw MeshFileError(name + ": has no triangles (points or lines only)");
+    readAttributes(out, data, parsed.attributes);
     if (xml) {
         const std::string space = fieldString(data, "SPACE");
         if (space == "RAS" || space == "LPS") parsed.frame = space;
@@ -145,6 +175,27 @@ std::string encodeVtk(const std::string& name, const TriMesh& m, const WriteOpti
         s->SetNumberOfTuples(static_cast<vtkIdType>(o.vertexScalar.size()));
         for (std::size_t v = 0; v < o.vertexScalar.size(); ++v) s->SetValue(static_cast<vtkIdType>(v), o.vertexScalar[v]);
         data->GetPointData()->SetScalars(s);
+    }
+    const VertexAttributes& a = o.attributes;
+    if (a.colours.rows() == m.V.rows()) {
+        // Beside the displacement, which stays the active scalars (what Slicer colours by).
+        vtkNew<vtkUnsignedCharArray> c;
+        c->SetName("Colors");
+        c->SetNumberOfComponents(4);
+        c->SetNumberOfTuples(m.V.rows());
+        for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+            for (int j = 0; j < 4; ++j) c->SetValue(v * 4 + j, a.colours(v, j));
+        if (o.vertexScalar.empty()) data->GetPointData()->SetScalars(c);
+        else data->GetPointData()->AddArray(c);
+    }
+    if (a.uv.rows() == m.V.rows()) {
+        vtkNew<vtkDoubleArray> t;
+        t->SetName("TCoords");
+        t->SetNumberOfComponents(2);
+        t->SetNumberOfTuples(m.V.rows());
+        for (Eigen::Index v = 0; v < m.V.rows(); ++v) t->SetTuple2(v, a.uv(v, 0), a.uv(v, 1));
+        data->GetPointData()->SetTCoords(t);
+        if (xml && !a.textureImage.empty()) addFieldString(data, "TextureFile", a.textureImage);
     }
     std::string unit = std::string(unitName(o.unit));
     if (o.scale != 1.0) unit += " x " + formatExact(o.scale);

@@ -7,6 +7,7 @@
 
 #include "planner/export.h"
 #include "planner/mesh.h"
+#include "planner/vertex_attributes.h"
 #include "planner/units.h"
 
 namespace planner::io {
@@ -40,6 +41,14 @@ struct ImportedMesh {
     // Lower-case hex SHA-256 of the bytes read (`sha256sum FILE`): what report.json's inputs name,
     // the file as it was when loaded, not as it may be at export time.
     std::string sha256;
+    // Per-vertex colours and texture coordinates, in the order of mesh.V (planner/mesh.h): PLY
+    // red/green/blue(/alpha) and s/t (or u/v, texture_u/texture_v) with "comment TextureFile";
+    // OBJ "v x y z r g b", vt and the first material's map_Kd (a vertex given two vt on a seam
+    // keeps its first one, and `warnings` says so); VTK/VTP unsigned-char point scalars of 3 or 4
+    // components and TCoords; glTF and the other assimp formats the first colour set, the first
+    // UV set and the diffuse/base-colour texture file. textureImage is an absolute path (an
+    // image embedded in a glTF is not carried). STL has none.
+    VertexAttributes attributes;
 };
 
 enum class MeshFormat { Ply, Stl, Obj, Vtk, Vtp };
@@ -56,6 +65,13 @@ struct WriteOptions {
     std::vector<double> vertexScalar;
     std::string scalarName = "quality";
     bool normals = false;  // area-weighted vertex normals: PLY nx ny nz, OBJ vn, VTK/VTP point normals
+    // Colours and texture coordinates (#V rows each, or none): PLY uchar red green blue alpha and
+    // float s t (+ "comment TextureFile IMAGE"); OBJ "v x y z r g b", vt, and a material file
+    // beside it (PATH with .mtl) whose map_Kd names textureImage; VTK/VTP point data "Colors"
+    // (unsigned char RGBA; the scalar stays the active one) and TCoords (+ field data
+    // "TextureFile" in a VTP). textureImage is written as given (the caller makes it relative).
+    // STL has no field for them.
+    VertexAttributes attributes;
 };
 
 // Reads any triangle mesh assimp reads (OBJ, STL, PLY, glTF/GLB, ...) and VTK's polygonal
@@ -69,6 +85,9 @@ struct WriteOptions {
 // (glTF/GLB, FBX, DAE, 3DS, OFF, ...) go through assimp in float precision; all meshes of the
 // scene are joined, each placed by its node transform.
 PLANNER_API ImportedMesh readMesh(const std::string& path, const ImportOptions& options = {});
+
+// The material file an OBJ written with a texture gets: PATH with its extension replaced by .mtl.
+PLANNER_API std::string objMaterialPath(const std::string& objPath);
 
 // Writes `mesh` (given in decimetres) in `unit` (so the file's 1 = one `unit`), stating the
 // unit in the file (PLY/OBJ comment; STL header). Writes to a temporary file beside `path`
