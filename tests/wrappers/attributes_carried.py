@@ -142,13 +142,14 @@ def check_attributes(name, V, C, UV, out, colour_tol=1.6, uv_tol=1e-5):
 out = work / "out-ply"
 report = run(ply, out)
 mesh = trimesh.load(out / "result.ply", process=False, force="mesh")
-V = np.asarray(mesh.vertices)
 raw = mesh.metadata["_ply_raw"]["vertex"]["data"]
+V = np.stack([raw[k] for k in ("x", "y", "z")], axis=1).astype(float)
 C = np.stack([raw[k] for k in ("red", "green", "blue")], axis=1)
 UV = np.stack([raw["s"], raw["t"]], axis=1).astype(float)
-check(len(V) == report["result_vertices"], "trimesh reads result.ply")
-check(np.asarray(mesh.visual.uv).shape == (len(V), 2) if hasattr(mesh.visual, "uv") and mesh.visual.uv is not None
-      else False, "trimesh sees result.ply's texture coordinates")
+check(len(V) == report["result_vertices"] and len(mesh.faces) == report["result_triangles"],
+      "trimesh reads result.ply's vertices, colours and faces")
+uv = getattr(mesh.visual, "uv", None)
+check(uv is not None and len(uv) == len(mesh.vertices), f"trimesh sees result.ply's texture coordinates ({None if uv is None else len(uv)})")
 check(b"comment TextureFile texture.png" in (out / "result.ply").read_bytes()[:1000] and (out / "texture.png").is_file(),
       "result.ply names texture.png, copied beside it")
 check_attributes("result.ply", V, C, UV, out, uv_tol=1e-6)

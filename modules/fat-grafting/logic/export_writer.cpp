@@ -66,15 +66,17 @@ const files::ExportKind& exportKind() {
 
 namespace {
 
-// report.json "vertex_attributes": what of the input's colours and texture the result carries.
-Json attributesJson(const VertexAttributes& a, const std::string& textureFile, const std::string& note) {
+// report.json "vertex_attributes": what of the input's colours and texture result.* carries.
+Json attributesJson(const VertexAttributes& a, const std::string& note) {
     Json j{{"colours", a.colours.rows() > 0}, {"texture_coordinates", a.uv.rows() > 0}};
-    if (a.uv.rows() > 0) j["texture_image"] = textureFile.empty() ? Json(a.textureImage.empty() ? nullptr : Json(a.textureImage)) : Json(textureFile);
+    if (a.uv.rows() > 0) j["texture_image"] = a.textureImage.empty() ? Json(nullptr) : Json(a.textureImage);
     if (!note.empty()) j["note"] = note;
     j["how"] = "the input's vertices that the run left where they were keep their values byte for byte; added vertices and "
                "those the remeshing slid along the surface take the barycentric blend of the input triangle they lie on";
     return j;
 }
+
+}  // namespace
 
 Json reportForExport(const Json& resultReport, LengthUnit unit, double scale, const Json& inputs) {
     Json report = resultReport;
@@ -121,8 +123,13 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
             options.scalarName = "displacement_mm";
         }
         std::vector<std::string> names{resultName};
-        const bool withAttributes = extras.attributes.colours.rows() == result.meshDm.V.rows() ||
-                                    extras.attributes.uv.rows() == result.meshDm.V.rows();
+        // STL has no field for them.
+        const bool withAttributes = format != io::MeshFormat::Stl &&
+                                    (extras.attributes.colours.rows() == result.meshDm.V.rows() ||
+                                     extras.attributes.uv.rows() == result.meshDm.V.rows());
+        std::string attributesNote = extras.attributesNote;
+        if (format == io::MeshFormat::Stl && !extras.attributes.empty())
+            attributesNote = "STL has no field for the model's colours and texture: not carried (use --out-format ply, obj or vtp)";
         std::string textureFile;
         if (withAttributes) {
             options.attributes = extras.attributes;
@@ -160,8 +167,8 @@ Json writeExport(const std::string& dirText, const SimulationResult& result, con
                                 {"unit", unitName(unit)},
                                 {"scale", scale},
                                 {"frame", options.frame.empty() ? Json(nullptr) : Json(options.frame)}};
-        if (withAttributes || !extras.attributesNote.empty())
-            report["vertex_attributes"] = attributesJson(options.attributes, textureFile, extras.attributesNote);
+        if (withAttributes || !attributesNote.empty())
+            report["vertex_attributes"] = attributesJson(options.attributes, attributesNote);
         files::writeFileAtomically((tmp / "report.json").string(), report.dump(2) + "\n");
         // In the order they reach DIR: the report and then the manifest last.
         for (const char* name : {"region-before.ply", "region-after.ply", "region.json", "markers.mrk.json", "report.json"})
