@@ -28,11 +28,13 @@ def test_the_phantom_run_gives_the_cli_report_to_the_last_digit(phantom, cli_rep
     report, _ = cli_report
     result = sp.fat_grafting(V, F, CHEEK, 10)  # the markers file itself, as the CLI reads it
     # Every key and every number of report.json, bit for bit, but the run's wall time and the
-    # inputs (the CLI names files; the binding was given arrays for the model).
+    # inputs (the CLI names files; the binding was given arrays for the model); mesh_files and
+    # vertex_attributes describe the files an export writes, and the binding writes none.
     ignored = {"seconds", "inputs"}
-    assert differences({k: v for k, v in report.items() if k not in ignored},
+    files_only = {"mesh_files", "vertex_attributes"}
+    assert differences({k: v for k, v in report.items() if k not in ignored | files_only},
                        {k: v for k, v in result.report.items() if k not in ignored}) == []
-    assert set(result.report) == set(report)
+    assert set(result.report) == set(report) - files_only
     assert result.report["inputs"]["markers"] == report["inputs"]["markers"]
     for key in ("area_cm2", "volume_before_cm3", "volume_after_cm3", "injected_cm3"):
         assert result.report[key] == report[key], key

@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include <unistd.h>
@@ -105,11 +106,14 @@ Outcome graft(const TriMesh& input, const std::string& markers, double volumeCm3
     const auto folder = std::filesystem::temp_directory_path() / ("open-scan-export-" + std::to_string(::getpid()));
     std::filesystem::remove_all(folder);
     logic.call("export", {{"out", folder.string()}});
-    // In the unit the files state (result.*'s): read into decimetres.
-    io::ImportOptions stated;
-    stated.useStatedUnit = true;
-    out.regionBefore = io::readMesh((folder / "region-before.ply").string(), stated).mesh;
-    out.regionAfter = io::readMesh((folder / "region-after.ply").string(), stated).mesh;
+    // In result.*'s unit and scale (report.json mesh_files): read into decimetres.
+    std::ifstream reportFile(folder / "report.json");
+    const Json files = Json::parse(reportFile)["mesh_files"];
+    io::ImportOptions inResultUnit;
+    inResultUnit.unit = parseLengthUnit(files["unit"].get<std::string>()).value();
+    inResultUnit.scale = files["scale"].get<double>();
+    out.regionBefore = io::readMesh((folder / "region-before.ply").string(), inResultUnit).mesh;
+    out.regionAfter = io::readMesh((folder / "region-after.ply").string(), inResultUnit).mesh;
     std::filesystem::remove_all(folder);
     out.injectedCm3 = units::dm3ToCm3((geometry::sixTimesVolumeAbout(out.result.V, out.result.F, o) -
                                        geometry::sixTimesVolumeAbout(input.V, input.F, o)) /
