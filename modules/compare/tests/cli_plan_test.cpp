@@ -90,3 +90,12 @@ TEST(CompareCliFlags, TheTableAgreesWithTheParameters) {
 
 }  // namespace
 }  // namespace planner::compare
+
+TEST(CompareCliPlan, OutFormatGoesToTheExportOnly) {
+    const Json s = steps({{"a", "pre.vtp"}, {"b", "post.ply"}, {"out", "OUT"}, {"out-format", "vtp"}});
+    EXPECT_EQ(s.back()["call"], "export");
+    EXPECT_EQ(s.back()["args"]["format"], "vtp");
+    EXPECT_FALSE(s.front()["args"].contains("format"));  // export.check does not take it
+    EXPECT_FALSE(steps({{"a", "pre.ply"}, {"b", "post.ply"}, {"out", "OUT"}}).back()["args"].contains("format"));
+    EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"out-format", "gltf"}}).find("--out-format"), std::string::npos);
+}
