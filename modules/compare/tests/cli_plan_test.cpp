@@ -89,7 +89,6 @@ TEST(CompareCliFlags, TheTableAgreesWithTheParameters) {
 }
 
 }  // namespace
-}  // namespace planner::compare
 
 TEST(CompareCliPlan, OutFormatGoesToTheExportOnly) {
     const Json s = steps({{"a", "pre.vtp"}, {"b", "post.ply"}, {"out", "OUT"}, {"out-format", "vtp"}});
@@ -99,3 +98,5 @@ TEST(CompareCliPlan, OutFormatGoesToTheExportOnly) {
     EXPECT_FALSE(steps({{"a", "pre.ply"}, {"b", "post.ply"}, {"out", "OUT"}}).back()["args"].contains("format"));
     EXPECT_NE(refusal({{"a", "x"}, {"b", "y"}, {"out", "o"}, {"out-format", "gltf"}}).find("--out-format"), std::string::npos);
 }
+
+}  // namespace planner::compare
