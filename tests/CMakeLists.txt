@@ -46,12 +46,12 @@ else()
 endif()
 # The input's vertex colours and texture carried to result.ply/.vtp/.obj (a coloured PLY and a
 # textured OBJ made from the phantom at run time), the region files' unit, compare --out-format
-# (issue 15). ~6 s: three phantom runs and one compare.
+# (issue 15). ~6 s of CPU (three phantom runs and one compare); 57-75 s wall measured at load 14.
 if(Python3_Interpreter_FOUND)
   add_test(NAME Formats.ColoursAndTexturesCarried
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/wrappers/attributes_carried.py
                    $<TARGET_FILE:planner-cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/formats-attributes)
-  set_tests_properties(Formats.ColoursAndTexturesCarried PROPERTIES TIMEOUT 120 COST 8)
+  set_tests_properties(Formats.ColoursAndTexturesCarried PROPERTIES TIMEOUT 240 COST 8)
 else()
   planner_test_unavailable(Formats.ColoursAndTexturesCarried "no python3 (scripts/install-deps.sh)")
 endif()
