@@ -26,6 +26,8 @@ const std::vector<CliFlag>& cliFlags() {
         list.insert(list.end(), parameters.begin(), parameters.end());
         const std::vector<CliFlag> tail = {
         {"out", "", K::OutputDir, "", 0, 0, {}, "", true, "the output folder (absent, empty or an earlier export)", ""},
+        {"out-format", "", K::Choice, "", 0, 0, {"input", "ply", "stl", "obj", "vtk", "vtp"}, "ply", false,
+         "the format of compared.*: input = A's own (ply for formats we do not write)", ""},
         {"force", "", K::Switch, "", 0, 0, {}, "", false,
          "write into a folder holding other files too (only the export's own names are replaced)", ""},
         };
