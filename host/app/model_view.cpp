@@ -1,6 +1,7 @@
 #include "model_view.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -89,19 +90,21 @@ TriMesh meshFrom(const Json& value) {
 Json positionJson(const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
 
 // "displacement_mm" -> "displacement (mm)": a short last word after '_' is read as the unit.
-// Signed values: blue (negative) - white (0) - red (positive) over [low, high], white at 0
-// whatever the range (each side scaled to its own end).
-void fillDiverging(vtkLookupTable* lut, double low, double high) {
+// Signed values: blue (negative) - the skin's own colour (0) - red (positive) over [low, high],
+// the skin at 0 whatever the range (each side scaled to its own end). A surgeon reads the result
+// as skin where nothing moved and a tint only where it did; a white zero painted the whole head.
+void fillDiverging(vtkLookupTable* lut, double low, double high, const std::array<double, 3>& zero) {
+    constexpr double inward[3] = {0.13, 0.35, 0.85}, outward[3] = {0.85, 0.16, 0.12};
     lut->SetNumberOfTableValues(256);
     for (int i = 0; i < 256; ++i) {
         const double v = low + (high - low) * i / 255.0;
-        const double t = v < 0 ? (low < 0 ? -v / low : 0.0) : (high > 0 ? v / high : 0.0);
-        const double w = 1.0 - std::clamp(std::abs(t), 0.0, 1.0);
-        if (v < 0) lut->SetTableValue(i, 0.13 + 0.87 * w, 0.35 + 0.65 * w, 0.85 + 0.15 * w, 1.0);
-        else lut->SetTableValue(i, 0.85 + 0.15 * w, 0.16 + 0.84 * w, 0.12 + 0.88 * w, 1.0);
+        const double t = std::clamp(v < 0 ? (low < 0 ? v / low : 0.0) : (high > 0 ? v / high : 0.0), 0.0, 1.0);
+        const double* end = v < 0 ? inward : outward;
+        lut->SetTableValue(i, zero[0] + (end[0] - zero[0]) * t, zero[1] + (end[1] - zero[1]) * t,
+                           zero[2] + (end[2] - zero[2]) * t, 1.0);
     }
-    lut->SetBelowRangeColor(0.13, 0.35, 0.85, 1.0);
-    lut->SetAboveRangeColor(0.85, 0.16, 0.12, 1.0);
+    lut->SetBelowRangeColor(inward[0], inward[1], inward[2], 1.0);
+    lut->SetAboveRangeColor(outward[0], outward[1], outward[2], 1.0);
     lut->UseBelowRangeColorOn();
     lut->UseAboveRangeColorOn();
     lut->SetTableRange(low, high);
@@ -222,12 +225,12 @@ void ModelView::rebuildModel(const std::string& id) {
             double high = s.values.empty() ? 1.0 : std::max(*hi, low + 1e-12);
             std::string title = scalarTitle(s.name);
             if (s.diverging || low < 0.0) {
-                // Signed: blue (negative) - white (0) - red (positive), symmetric by default, so a
+                // Signed: blue (negative) - skin (0) - red (positive), symmetric by default, so a
                 // dent and a bump of the same size get the same strength of opposite colours.
                 const double m = std::max({std::abs(low), std::abs(high), 1e-12});
                 low = s.hasRange ? s.low : -m;
                 high = s.hasRange ? std::max(s.high, low + 1e-12) : m;
-                fillDiverging(lut, low, high);
+                fillDiverging(lut, low, high, model->color);
                 if (!s.negative.empty() || !s.positive.empty())
                     title = "- " + (s.negative.empty() ? std::string("negative") : s.negative) + "   " + title + "   + " +
                             (s.positive.empty() ? std::string("positive") : s.positive);
@@ -594,7 +597,8 @@ void ModelView::showPreview(const Json& event) {
     auto poly = vtk::toPolyData(mesh);
     vtk::setPointScalars(poly, "displacement_mm", v);
     if (!previewLut_) previewLut_ = vtkSmartPointer<vtkLookupTable>::New();
-    fillDiverging(previewLut_, -previewRange_, previewRange_);
+    const host::StoredModel* under = store_.find(model);
+    fillDiverging(previewLut_, -previewRange_, previewRange_, under ? under->color : host::StoredModel{}.color);
     previewTitle_ = "- " + event.value("negative", std::string("inward")) + "   preview (mm)   + " +
                     event.value("positive", std::string("outward"));
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();

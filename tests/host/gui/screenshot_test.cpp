@@ -164,7 +164,8 @@ static void checkFatGraftingScreenshot(const std::string& model, const std::stri
     // Markers: the host's marker blue (0.15, 0.45, 1.0) — green well above red, unlike the
     // colour map's deep blue.
     auto marker = [](QColor c) { return c.blue() > 170 && c.red() < 90 && c.green() > 60 && c.green() < 180; };
-    // The diverging map (issue 14, defect 2): white where nothing moved, red outward, blue inward.
+    // The diverging map (issue 14, defect 2): the skin's own colour where nothing moved, red
+    // outward, blue inward (a white zero painted the whole head white).
     auto mapRed = [](QColor c) { return c.red() > 190 && c.green() < 90 && c.blue() < 70; };
     auto mapWhite = [](QColor c) { return c.red() > 200 && c.green() > 200 && c.blue() > 200 && std::abs(c.red() - c.blue()) < 25; };
     auto mapBlue = [](QColor c) { return c.blue() > 170 && c.red() < 80 && c.blue() > c.green() + 70; };
@@ -173,8 +174,8 @@ static void checkFatGraftingScreenshot(const std::string& model, const std::stri
     EXPECT_GT(count(image, viewLeft, split, 0.1, 0.8, marker), 60) << "no markers in " << shot;
     // Skin tone (green well above blue), not the map's pinks (green close to blue).
     auto skinTone = [](QColor c) { return skin(c) && c.green() > c.blue() + 15; };
-    EXPECT_LT(count(image, split, viewRight, 0.1, 0.8, skinTone), 2000) << "the result is not coloured in " << shot;
-    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapWhite), 3000) << "no white (0 mm) in " << shot;
+    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, skinTone), 3000) << "no skin (0 mm) in the result in " << shot;
+    EXPECT_LT(count(image, split, viewRight, 0.1, 0.8, mapWhite), 1500) << "a white zero in the result in " << shot;
     EXPECT_LT(count(image, split, viewRight, 0.1, 0.8, rainbowBlue), 200) << "a rainbow map's blue for 0 mm in " << shot;
     if (volumeCm3 > 0) EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapRed), 10) << "no outward red in " << shot;
     else EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapBlue), 10) << "no inward blue in " << shot;
@@ -189,7 +190,8 @@ static void checkFatGraftingScreenshot(const std::string& model, const std::stri
     EXPECT_GT(count(image, panelLeft, 1.0, 0.1, 0.6, ink), 1500) << "the panel is blank in " << shot;
     const int stepButton = count(image, panelLeft, 1.0, 0.0, 0.15, stepBlue);
     std::cout << "pixels in " << shot << ": model " << count(image, viewLeft, split, 0.1, 0.8, skin) << ", markers "
-              << count(image, viewLeft, split, 0.1, 0.8, marker) << ", map white/red "
+              << count(image, viewLeft, split, 0.1, 0.8, marker) << ", result skin/white/red "
+              << count(image, split, viewRight, 0.1, 0.8, skinTone) << "/"
               << count(image, split, viewRight, 0.1, 0.8, mapWhite) << "/" << count(image, split, viewRight, 0.1, 0.8, mapRed)
               << ", panel ink "
               << count(image, panelLeft, 1.0, 0.1, 0.6, ink) << ", step button " << stepButton << std::endl;
@@ -263,9 +265,11 @@ TEST_F(Screenshot, ReopenedSessionHasItsResult) {
     auto mapRed = [](QColor c) { return c.red() > 190 && c.green() < 90 && c.blue() < 70; };
     auto mapWhite = [](QColor c) { return c.red() > 200 && c.green() > 200 && c.blue() > 200 && std::abs(c.red() - c.blue()) < 25; };
     auto ink = [](QColor c) { return c.red() < 120 && c.green() < 120 && c.blue() < 120; };
-    // Before (skin) on the left, after (coloured) on the right: side by side as before saving.
+    // Before (skin) on the left, after (skin, tinted where it moved) on the right: side by side as
+    // before saving.
     EXPECT_GT(count(image, viewLeft, split, 0.1, 0.8, skin), 8000) << "no 'before' model in " << shot;
-    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapWhite), 3000) << "the result is not coloured in " << shot;
+    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, skin), 3000) << "no 'after' model in " << shot;
+    EXPECT_LT(count(image, split, viewRight, 0.1, 0.8, mapWhite), 1500) << "a white zero in the result in " << shot;
     EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapRed), 10) << "no displacement on the result in " << shot;
     // The panel on step 4 (the rightmost step button current) with its report.
     EXPECT_GT(count(image, 0.92, 1.0, 0.0, 0.15, stepBlue), 1000) << "the panel is not on step 4 in " << shot;
@@ -288,12 +292,15 @@ static void checkCompareScreenshot(const std::string& shot) {
     auto mapBlue = [](QColor c) { return c.blue() > 170 && c.red() < 80 && c.blue() > c.green() + 70; };
     auto ink = [](QColor c) { return c.red() < 120 && c.green() < 120 && c.blue() < 120; };
     auto stepBlue = [](QColor c) { return std::abs(c.red() - 58) < 12 && std::abs(c.green() - 110) < 12 && std::abs(c.blue() - 165) < 12; };
-    std::cout << "pixels in " << shot << ": map white/red " << count(image, split, viewRight, 0.1, 0.8, mapWhite) << "/"
+    auto skinTone = [](QColor c) { return skin(c) && c.green() > c.blue() + 15; };
+    std::cout << "pixels in " << shot << ": map skin/white/red " << count(image, split, viewRight, 0.1, 0.8, skinTone) << "/"
+              << count(image, split, viewRight, 0.1, 0.8, mapWhite) << "/"
               << count(image, split, viewRight, 0.1, 0.8, mapRed) << ", legend red/blue "
               << count(image, split, viewRight, 0.8, 0.95, mapRed) << "/" << count(image, split, viewRight, 0.8, 0.95, mapBlue)
               << ", panel ink " << count(image, panelLeft, 1.0, 0.1, 0.6, ink) << std::endl;
-    // The result (right viewport): white where nothing changed, the bump red.
-    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapWhite), 3000) << "the result is not coloured in " << shot;
+    // The result (right viewport): skin where nothing changed, the bump red.
+    EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, skinTone), 3000) << "no skin (0 mm) in " << shot;
+    EXPECT_LT(count(image, split, viewRight, 0.1, 0.8, mapWhite), 1500) << "a white zero in " << shot;
     EXPECT_GT(count(image, split, viewRight, 0.1, 0.8, mapRed), 10) << "no bump in red in " << shot;
     // The legend: the scalar bar's two sides.
     EXPECT_GT(count(image, split, viewRight, 0.8, 0.95, mapRed), 100) << "no scalar bar in " << shot;
