@@ -220,7 +220,7 @@ double progressFraction(double r0, double r, double tol) {
 std::string infeasibleMessage(const PreparedProblem& P, double strain) {
     std::ostringstream s;
     s.precision(3);
-    s << "The requested volume (" << P.dV * 1e6 << " cm^3) cannot be injected into this region: the tissue would "
+    s << "The requested volume (" << P.dV * 1e6 << " cm³) cannot be injected into this region: the tissue would "
       << "have to stretch by " << (std::isfinite(strain) ? strain * 100.0 : 1e9) << " % or more (limit "
       << P.problem->maxStrain * 100.0 << " %). Reduce the volume, enlarge the region or lower the stiffness.";
     return s.str();

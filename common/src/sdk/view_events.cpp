@@ -1,0 +1,63 @@
+#include "planner/sdk/view_events.h"
+
+namespace planner::sdk {
+
+Json pointsJson(const std::vector<Vec3>& points) {
+    Json out = Json::array();
+    for (const Vec3& p : points) out.push_back({p.x(), p.y(), p.z()});
+    return out;
+}
+
+Json meshJson(const TriMesh& mesh) {
+    Json vertices = Json::array(), triangles = Json::array();
+    for (Eigen::Index i = 0; i < mesh.V.rows(); ++i) vertices.push_back({mesh.V(i, 0), mesh.V(i, 1), mesh.V(i, 2)});
+    for (Eigen::Index t = 0; t < mesh.F.rows(); ++t) triangles.push_back({mesh.F(t, 0), mesh.F(t, 1), mesh.F(t, 2)});
+    return Json{{"vertices", std::move(vertices)}, {"triangles", std::move(triangles)}};
+}
+
+Json toJson(const ViewPick& event) {
+    if (event.command.empty()) return Json{{"type", "view.pick"}, {"command", nullptr}};
+    Json out{{"type", "view.pick"}, {"model_id", event.modelId}, {"command", event.command}};
+    if (!event.dragCommand.empty()) out["drag_command"] = event.dragCommand;
+    return out;
+}
+
+Json toJson(const ViewOverlay& event) {
+    if (event.modelId.empty()) return Json{{"type", "view.overlay"}, {"model_id", nullptr}};
+    Json out{{"type", "view.overlay"}, {"model_id", event.modelId}, {"points", pointsJson(event.points)},
+             {"polyline", pointsJson(event.polyline)}};
+    if (!event.highlightTriangles.empty()) out["highlight_triangles"] = event.highlightTriangles;
+    if (event.highlightMesh.F.rows() > 0) out["highlight_mesh"] = meshJson(event.highlightMesh);
+    return out;
+}
+
+Json toJson(const VertexScalars& scalars) {
+    Json out{{"model_id", scalars.modelId}, {"name", scalars.name}, {"values", scalars.values}, {"diverging", scalars.diverging}};
+    if (!scalars.negative.empty()) out["negative"] = scalars.negative;
+    if (!scalars.positive.empty()) out["positive"] = scalars.positive;
+    if (scalars.range) out["range"] = {scalars.range->first, scalars.range->second};
+    return out;
+}
+
+Json toJson(const ViewShow& event) {
+    Json out{{"type", "view.show"}, {"model_ids", event.modelIds}, {"compare", event.compare}};
+    if (event.scalars) out["scalars"] = toJson(*event.scalars);
+    return out;
+}
+
+Json toJson(const ViewPreview& event) {
+    if (event.clear) return Json{{"type", "view.preview"}, {"model_id", event.modelId}, {"clear", true}};
+    return Json{{"type", "view.preview"},
+                {"model_id", event.modelId},
+                {"volume_cm3", event.volumeCm3},
+                {"mesh", meshJson(event.mesh)},
+                {"values", event.values},
+                {"name", event.name},
+                {"negative", event.negative},
+                {"positive", event.positive},
+                {"iterations", event.iterations},
+                {"solve_ms", event.solveMs},
+                {"max_displacement_mm", event.maxDisplacementMm}};
+}
+
+}  // namespace planner::sdk
