@@ -20,9 +20,9 @@ endif()
 
 # The runs of each module apart: both modules' headers are "logic/*.h" under their own folder,
 # so no file sees both include paths.
-add_library(planner_python_host STATIC src/embedded_host.cpp)
+add_library(planner_python_host STATIC src/embedded_host.cpp src/view_scalars.cpp)
 target_include_directories(planner_python_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(planner_python_host PUBLIC planner_common)
+target_link_libraries(planner_python_host PUBLIC planner_common PRIVATE planner_host_core)  # view events: its parser
 add_library(planner_python_fat_grafting STATIC src/fat_grafting_run.cpp)
 target_link_libraries(planner_python_fat_grafting PUBLIC planner_python_host PRIVATE fat_grafting_logic)
 add_library(planner_python_compare STATIC src/compare_run.cpp)

@@ -393,9 +393,17 @@ void MainWindow::onStoreChange(const std::string& id) {
 
 void MainWindow::onModuleEvent(const Json& event) {
     const std::string type = event.value("type", "");
-    if (type == "view.overlay") list_->markModuleModel(event.value("model_id", Json()).is_string() ? event["model_id"].get<std::string>()
-                                                                                                  : std::string());
-    if (type.rfind("view.", 0) == 0) view_->handleViewEvent(event);
+    if (host::isViewEvent(event)) {
+        // Read once (the module is untrusted: a malformed event is refused and told, not drawn).
+        host::ViewEvent parsed;
+        std::string error;
+        if (!host::parseViewEvent(event, parsed, error)) {
+            statusBar()->showMessage(tr("The module sent a view event the view cannot draw: %1").arg(QString::fromStdString(error)), 10000);
+        } else {
+            if (const auto* overlay = std::get_if<sdk::ViewOverlay>(&parsed)) list_->markModuleModel(overlay->modelId);
+            view_->handleViewEvent(parsed);
+        }
+    }
     if (type == "session.restored" && settlingAfterLoad_) {
         // The reopened session's result is back: that is the state the file holds.
         settlingAfterLoad_ = false;

@@ -41,15 +41,6 @@ namespace planner::app {
 
 namespace {
 
-std::vector<Vec3> pointsFrom(const Json& value) {
-    std::vector<Vec3> out;
-    if (!value.is_array()) return out;
-    for (const Json& p : value)
-        if (p.is_array() && p.size() == 3 && p[0].is_number() && p[1].is_number() && p[2].is_number())
-            out.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
-    return out;
-}
-
 vtkSmartPointer<vtkActor> actorFor(vtkPolyData* poly, const double rgb[3]) {
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     mapper->SetInputData(poly);
@@ -59,31 +50,6 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* poly, const double rgb[3]) {
     actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
     actor->PickableOff();
     return actor;
-}
-
-// {"vertices": [[x,y,z]...], "triangles": [[a,b,c]...]} -> V #V x 3, F #F x 3; empty if malformed.
-TriMesh meshFrom(const Json& value) {
-    TriMesh mesh;
-    if (!value.is_object()) return mesh;
-    const std::vector<Vec3> vertices = pointsFrom(value.value("vertices", Json()));
-    const Json tris = value.value("triangles", Json());
-    if (vertices.empty() || !tris.is_array()) return mesh;
-    std::vector<Eigen::Vector3i> faces;
-    for (const Json& t : tris) {
-        if (!t.is_array() || t.size() != 3) return TriMesh();
-        Eigen::Vector3i f;
-        for (int k = 0; k < 3; ++k) {
-            if (!t[k].is_number_integer()) return TriMesh();
-            f[k] = t[k].get<int>();
-            if (f[k] < 0 || f[k] >= static_cast<int>(vertices.size())) return TriMesh();
-        }
-        faces.push_back(f);
-    }
-    mesh.V.resize(static_cast<Eigen::Index>(vertices.size()), 3);
-    for (size_t i = 0; i < vertices.size(); ++i) mesh.V.row(static_cast<Eigen::Index>(i)) = vertices[i].transpose();
-    mesh.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
-    for (size_t i = 0; i < faces.size(); ++i) mesh.F.row(static_cast<Eigen::Index>(i)) = faces[i].transpose();
-    return mesh;
 }
 
 Json positionJson(const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
@@ -556,19 +522,16 @@ bool ModelView::saveSnapshot(const QString& path) {
     return !image.isNull() && image.save(path, "PNG");
 }
 
-void ModelView::showPreview(const Json& event) {
-    if (event.value("clear", false)) {
+void ModelView::showPreview(const sdk::ViewPreview& event) {
+    if (event.clear) {
         clearPreview();
         render();
         return;
     }
-    const TriMesh mesh = meshFrom(event.value("mesh", Json()));
-    const Json values = event.value("values", Json());
-    if (mesh.F.rows() == 0 || !values.is_array() || values.size() != static_cast<size_t>(mesh.V.rows())) return;
-    std::vector<double> v;
-    v.reserve(values.size());
-    for (const Json& x : values) v.push_back(x.is_number() ? x.get<double>() : 0.0);
-    const std::string model = event.value("model_id", Json()).is_string() ? event["model_id"].get<std::string>() : "";
+    // The parser checked the mesh (a triangle at least, every index in V) and one finite value a vertex.
+    const TriMesh& mesh = event.mesh;
+    const std::vector<double>& v = event.values;
+    const std::string& model = event.modelId;
     // The colour range only grows while the slider moves: a colour keeps its meaning from frame to frame.
     double m = previewModel_ == model ? previewRange_ : 0.0;
     for (double x : v) m = std::max(m, std::abs(x));
@@ -579,8 +542,7 @@ void ModelView::showPreview(const Json& event) {
     vtk::setPointScalars(poly, "displacement_mm", v);
     if (!previewLut_) previewLut_ = vtkSmartPointer<vtkLookupTable>::New();
     fillDiverging(previewLut_, -previewRange_, previewRange_);
-    previewTitle_ = "- " + event.value("negative", std::string("inward")) + "   preview (mm)   + " +
-                    event.value("positive", std::string("outward"));
+    previewTitle_ = "- " + event.negative + "   preview (mm)   + " + event.positive;
     auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
     mapper->SetInputData(poly);
     mapper->SetLookupTable(previewLut_);
@@ -704,92 +666,92 @@ void ModelView::singleView() {
 }
 
 void ModelView::handleViewEvent(const Json& event) {
-    const std::string type = event.value("type", "");
-    if (type == "view.pick") {
-        const Json command = event.value("command", Json());
-        if (!command.is_string()) {
-            pickCommand_.clear();
-            dragCommand_.clear();
-            emit statusMessage(tr("Pick mode ended"));
-            return;
-        }
-        pickCommand_ = command.get<std::string>();
-        pickModel_ = event.value("model_id", Json()).is_string() ? event["model_id"].get<std::string>() : std::string();
-        dragCommand_ = event.value("drag_command", Json()).is_string() ? event["drag_command"].get<std::string>() : std::string();
-        emit statusMessage(tr("Click on the model to place a point"));
+    host::ViewEvent parsed;
+    std::string error;
+    if (!host::parseViewEvent(event, parsed, error)) {
+        // A module is untrusted: its malformed event changes nothing and says why.
+        emit statusMessage(tr("The module sent a view event the view cannot draw: %1").arg(QString::fromStdString(error)));
         return;
     }
-    if (type == "view.overlay") {
-        const Json model = event.value("model_id", Json());
-        if (!model.is_string()) {
-            const auto ids = overlays_;
-            overlays_.clear();
-            for (const auto& [id, o] : ids) rebuildOverlay(id);
-        } else {
-            const std::string id = model.get<std::string>();
-            Overlay o;
-            o.points = pointsFrom(event.value("points", Json()));
-            o.polyline = pointsFrom(event.value("polyline", Json()));
-            const Json tris = event.value("highlight_triangles", Json());
-            if (tris.is_array())
-                for (const Json& t : tris)
-                    if (t.is_number_integer()) o.triangles.push_back(t.get<int>());
-            o.regionMesh = meshFrom(event.value("highlight_mesh", Json()));
-            // A region just confirmed: the camera goes to it (on the whole bust it is a few
-            // pixels wide and its markers' numbers crowd).
-            const auto before = overlays_.find(id);
-            auto hasRegion = [](const Overlay& x) { return !x.triangles.empty() || x.regionMesh.F.rows() > 0; };
-            const bool newRegion = hasRegion(o) && (before == overlays_.end() || !hasRegion(before->second));
-            overlays_[id] = std::move(o);
-            rebuildOverlay(id);
-            rebuildScene();
-            if (newRegion) focusRegion();
-            render();
-            return;
-        }
+    handleViewEvent(parsed);
+}
+
+void ModelView::handleViewEvent(const host::ViewEvent& event) {
+    if (const auto* pick = std::get_if<sdk::ViewPick>(&event)) applyPick(*pick);
+    else if (const auto* overlay = std::get_if<sdk::ViewOverlay>(&event)) applyOverlay(*overlay);
+    else if (const auto* preview = std::get_if<sdk::ViewPreview>(&event)) showPreview(*preview);
+    else if (const auto* show = std::get_if<sdk::ViewShow>(&event)) applyShow(*show);
+}
+
+void ModelView::applyPick(const sdk::ViewPick& event) {
+    if (event.command.empty()) {
+        pickCommand_.clear();
+        dragCommand_.clear();
+        emit statusMessage(tr("Pick mode ended"));
+        return;
+    }
+    pickCommand_ = event.command;
+    pickModel_ = event.modelId;
+    dragCommand_ = event.dragCommand;
+    emit statusMessage(tr("Click on the model to place a point"));
+}
+
+void ModelView::applyOverlay(const sdk::ViewOverlay& event) {
+    if (event.modelId.empty()) {
+        const auto ids = overlays_;
+        overlays_.clear();
+        for (const auto& [id, o] : ids) rebuildOverlay(id);
         rebuildScene();
         render();
         return;
     }
-    if (type == "view.preview") {
-        showPreview(event);
-        return;
-    }
-    if (type == "view.show") {
-        clearPreview();  // a result replaces the preview
-        shownIds_.clear();
-        const Json ids = event.value("model_ids", Json());
-        if (ids.is_array())
-            for (const Json& id : ids)
-                if (id.is_string() && store_.find(id.get<std::string>())) shownIds_.push_back(id.get<std::string>());
-        compare_ = event.value("compare", false) && shownIds_.size() > 1;
-        const auto previous = scalars_;
-        scalars_.clear();
-        const Json sc = event.value("scalars", Json());
-        if (sc.is_object() && sc.value("model_id", Json()).is_string() && sc.value("values", Json()).is_array()) {
-            Scalars s;
-            s.name = sc.value("name", std::string("value"));
-            // "diverging": true (fat grafting) or "colormap": "diverging" (compare) ask for the signed map.
-            s.diverging = sc.value("diverging", false) || sc.value("colormap", std::string()) == "diverging";
-            s.negative = sc.value("negative", std::string());
-            s.positive = sc.value("positive", std::string());
-            for (const Json& v : sc["values"]) s.values.push_back(v.is_number() ? v.get<double>() : 0.0);
-            const Json range = sc.value("range", Json());
-            if (range.is_array() && range.size() == 2 && range[0].is_number() && range[1].is_number() &&
-                range[0].get<double>() < range[1].get<double>()) {
-                s.hasRange = true;
-                s.low = range[0].get<double>();
-                s.high = range[1].get<double>();
-            }
-            scalars_[sc["model_id"].get<std::string>()] = std::move(s);
+    const std::string& id = event.modelId;
+    Overlay o;
+    o.points = event.points;
+    o.polyline = event.polyline;
+    o.triangles = event.highlightTriangles;
+    o.regionMesh = event.highlightMesh;
+    // A region just confirmed: the camera goes to it (on the whole bust it is a few
+    // pixels wide and its markers' numbers crowd).
+    const auto before = overlays_.find(id);
+    auto hasRegion = [](const Overlay& x) { return !x.triangles.empty() || x.regionMesh.F.rows() > 0; };
+    const bool newRegion = hasRegion(o) && (before == overlays_.end() || !hasRegion(before->second));
+    overlays_[id] = std::move(o);
+    rebuildOverlay(id);
+    rebuildScene();
+    if (newRegion) focusRegion();
+    render();
+}
+
+void ModelView::applyShow(const sdk::ViewShow& event) {
+    clearPreview();  // a result replaces the preview
+    shownIds_.clear();
+    for (const std::string& id : event.modelIds)
+        if (store_.find(id)) shownIds_.push_back(id);
+    compare_ = event.compare && shownIds_.size() > 1;
+    const auto previous = scalars_;
+    scalars_.clear();
+    if (event.scalars) {
+        const sdk::VertexScalars& sc = *event.scalars;
+        Scalars s;
+        s.name = sc.name;
+        s.diverging = sc.diverging;
+        s.negative = sc.negative;
+        s.positive = sc.positive;
+        s.values = sc.values;
+        if (sc.range) {
+            s.hasRange = true;
+            s.low = sc.range->first;
+            s.high = sc.range->second;
         }
-        for (const auto& [id, s] : previous) if (store_.find(id)) rebuildModel(id);
-        for (const auto& [id, s] : scalars_) if (store_.find(id)) rebuildModel(id);
-        rebuildScene();
-        resetCamera();
-        focusRegion();  // a result: the region, not the whole bust
-        render();
+        scalars_[sc.modelId] = std::move(s);
     }
+    for (const auto& [id, s] : previous) if (store_.find(id)) rebuildModel(id);
+    for (const auto& [id, s] : scalars_) if (store_.find(id)) rebuildModel(id);
+    rebuildScene();
+    resetCamera();
+    focusRegion();  // a result: the region, not the whole bust
+    render();
 }
 
 int ModelView::markerNear(const std::string& id, int x, int y) const {

@@ -11,6 +11,7 @@
 #include <vtkSmartPointer.h>
 
 #include "planner/host/model_store.h"
+#include "planner/host/view_event_parse.h"
 #include "planner/json.h"
 #include "planner/vtk/surface_picker.h"
 #include "view_interaction.h"
@@ -62,8 +63,10 @@ public:
     std::vector<std::string> drawnModelIds() const;
     std::vector<Vec3> drawnOutline(const std::string& id) const;
     bool regionFillDrawn(const std::string& id) const;
-    // A view.pick / view.overlay / view.show event; other events are ignored.
+    // A view.* event (planner/sdk/view_events.h), read by host::parseViewEvent: a malformed one
+    // changes nothing and is told on statusMessage.
     void handleViewEvent(const Json& event);
+    void handleViewEvent(const host::ViewEvent& event);
     // Back to one viewport with every visible model, no overlays; no pick mode unless
     // `keepPickMode` (the menu's "Single view": the module still waits for markers).
     void resetViewState(bool keepPickMode = false);
@@ -107,7 +110,10 @@ private:
     };
 
     void rebuildModel(const std::string& id);
-    void showPreview(const Json& event);  // view.preview: the moved patch over its model, or "clear"
+    void applyPick(const sdk::ViewPick& event);
+    void applyOverlay(const sdk::ViewOverlay& event);
+    void applyShow(const sdk::ViewShow& event);
+    void showPreview(const sdk::ViewPreview& event);  // the moved patch over its model, or "clear"
     void clearPreview();
     void updateScaleBar();  // before every render: its length in mm at the camera's focal point
     void updateMarkerSize();  // before every render: the spheres a few pixels across

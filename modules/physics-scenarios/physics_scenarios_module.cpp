@@ -3,6 +3,8 @@
 
 #include "planner/parse_number.h"
 #include "planner/sdk/module.h"
+#include "planner/sdk/module_state.h"
+#include "planner/sdk/view_events.h"
 #include "scenario_models.h"
 #include "scenario_runner.h"
 
@@ -12,6 +14,7 @@ using planner::Json;
 using planner::sdk::CommandError;
 namespace physics = planner::physics;
 namespace scenarios = planner::scenarios;
+namespace sdk = planner::sdk;
 
 class PhysicsScenariosModule final : public planner::sdk::Module {
 public:
@@ -34,7 +37,7 @@ public:
     }
 
     Json call(const std::string& method, const Json& args) override {
-        if (method == "state") return Json{{"state", runner_.running() ? "PROCESS" : "READY"}, {"last", last_}};
+        if (method == "state") return sdk::toJson(state(runner_.running() ? "PROCESS" : "READY"));
         if (method == "scenarios.list") return Json::array({"particle-box", "falling-ball", "cloths-and-balls"});
         if (method == "scenario.run") return run(args);
         if (method == "scenario.cancel") {
@@ -47,6 +50,9 @@ public:
     }
 
 private:
+    // The `state` command's answer and event (one shape: planner/sdk/module_state.h).
+    sdk::ModuleState state(const char* name) const { return {name, Json{{"last", last_}}}; }
+
     Json run(const Json& args) {
         physics::ScenarioKind kind{};
         const std::string name = args.value("scenario", "");
@@ -66,7 +72,7 @@ private:
                 // The store is main-thread only: hand the finished scene over.
                 runOnMainThread([this, addModels, report = std::move(report)] { finish(report, addModels); });
             });
-        host().postEvent({{"type", "state"}, {"state", "PROCESS"}});
+        host().postEvent(sdk::stateEvent(state("PROCESS")));
         return Json{{"started", name}, {"steps", steps}};
     }
 
@@ -85,9 +91,9 @@ private:
                 ids.push_back(host().addModel(base + " particles", scenarios::particlesAsMesh(report.particles, report.particleRadius),
                                               Json{{"scenario", base}}));
             last_["model_ids"] = ids;
-            host().postEvent({{"type", "view.show"}, {"model_ids", ids}});
+            host().postEvent(sdk::toJson(sdk::ViewShow{ids.get<std::vector<std::string>>(), false, std::nullopt}));
         }
-        host().postEvent({{"type", "state"}, {"state", "READY"}});
+        host().postEvent(sdk::stateEvent(state("READY")));
         host().postEvent(Json{{"type", report.cancelled ? "cancelled" : "completed"}, {"report", last_}});
     }
 

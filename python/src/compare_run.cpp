@@ -7,6 +7,7 @@
 #include "logic/export_files.h"
 #include "mm_frame.h"
 #include "module_call.h"
+#include "view_scalars.h"
 
 namespace planner::python {
 namespace {
@@ -52,10 +53,7 @@ CompareOutcome runCompare(const CompareRun& run, const EmbeddedHost::InterruptCh
     out.meshDm = host.model(resultId).mesh;
     out.report = compare::reportForExport(callModule(logic, host, "result")["report"], LengthUnit::Millimetre, 1.0, inputs);
     // The signed distance the module hands the view (its "view.show" event).
-    for (const Json& e : host.events())
-        if (e.value("type", std::string()) == "view.show" && e.contains("scalars") &&
-            e["scalars"].value("model_id", std::string()) == resultId)
-            out.distanceMm = e["scalars"]["values"].get<std::vector<double>>();
+    out.distanceMm = shownScalars(host.events(), resultId);
     if (out.distanceMm.size() != static_cast<std::size_t>(out.meshDm.vertexCount()))
         throw InputError("internal error: the comparison gave no distance per vertex");
     out.warnings = host.warnings();

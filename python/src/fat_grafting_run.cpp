@@ -7,6 +7,7 @@
 #include "logic/fat_grafting_logic.h"
 #include "mm_frame.h"
 #include "module_call.h"
+#include "view_scalars.h"
 #include "planner/io/provenance.h"
 #include "planner/units.h"
 
@@ -51,10 +52,7 @@ FatGraftingOutcome runFatGrafting(const FatGraftingRun& run, const EmbeddedHost:
     out.report = fat_grafting::reportForExport(callModule(logic, host, "result")["report"], LengthUnit::Millimetre, 1.0,
                                                inputs);
     // The per-vertex displacement the module hands the view (its "view.show" event).
-    for (const Json& e : host.events())
-        if (e.value("type", std::string()) == "view.show" && e.contains("scalars") &&
-            e["scalars"].value("model_id", std::string()) == resultId)
-            out.signedDisplacementMm = e["scalars"]["values"].get<std::vector<double>>();
+    out.signedDisplacementMm = shownScalars(host.events(), resultId);
     if (out.signedDisplacementMm.size() != static_cast<std::size_t>(out.meshDm.vertexCount()))
         out.signedDisplacementMm.assign(static_cast<std::size_t>(out.meshDm.vertexCount()), 0.0);
     out.warnings = host.warnings();

@@ -11,6 +11,7 @@
 #include "planner/io/provenance.h"
 #include "planner/sdk/error_boundary.h"
 #include "planner/sdk/logic_commands.h"
+#include "planner/sdk/view_events.h"
 #include "planner/units.h"
 
 namespace planner::compare {
@@ -30,11 +31,7 @@ Vec3 positionOf(const Json& p) {
     return v;
 }
 
-Json pointsJson(const std::vector<Vec3>& points) {
-    Json out = Json::array();
-    for (const Vec3& p : points) out.push_back({p.x(), p.y(), p.z()});
-    return out;
-}
+using sdk::pointsJson;
 
 // The points of a markups file (the markup `choice` names, see markups.h), in dm; what reading
 // left out (undefined points) goes to `log`.
@@ -134,7 +131,9 @@ Json CompareLogic::call(const std::string& method, const Json& argsIn) {
     });
 }
 
-Json CompareLogic::stateJson() const {
+Json CompareLogic::stateJson() const { return sdk::toJson(moduleState()); }
+
+sdk::ModuleState CompareLogic::moduleState() const {
     auto model = [](const std::optional<Picked>& m) { return m ? Json{{"id", m->id}, {"name", m->name}} : Json(nullptr); };
     Json enabled = Json::array();
     const int max = !a_ ? 1 : !result_ ? 3 : 4;
@@ -153,18 +152,20 @@ Json CompareLogic::stateJson() const {
              {"error", lastError_.empty() ? Json(nullptr) : Json(lastError_)}};
     std::lock_guard<std::mutex> lock(jobMutex_);
     out["progress"] = busy_ ? progress_ : Json(nullptr);
-    return out;
+    return sdk::ModuleState{busy_ ? "PROCESS" : !a_ ? "NULL" : "READY", std::move(out)};
 }
 
 void CompareLogic::postState() {
-    Json event = stateJson();
-    event["type"] = "state";
-    host_.postEvent(event);
+    host_.postEvent(sdk::stateEvent(moduleState()));
 }
 
 void CompareLogic::postOverlay() {
     if (!a_) return;
-    host_.postEvent({{"type", "view.overlay"}, {"model_id", a_->id}, {"points", pointsJson(outline_)}, {"polyline", pointsJson(outline_)}});
+    sdk::ViewOverlay overlay;
+    overlay.modelId = a_->id;
+    overlay.points = outline_;
+    overlay.polyline = outline_;
+    host_.postEvent(sdk::toJson(overlay));
 }
 
 void CompareLogic::postPickMode() {
@@ -172,8 +173,7 @@ void CompareLogic::postPickMode() {
     const std::string want = (!busy_ && step_ == 2 && a_) ? a_->id : std::string();
     if (want == pickModelId_) return;
     pickModelId_ = want;
-    if (want.empty()) host_.postEvent({{"type", "view.pick"}, {"command", nullptr}});
-    else host_.postEvent({{"type", "view.pick"}, {"model_id", want}, {"command", "markers.add"}});
+    host_.postEvent(sdk::toJson(want.empty() ? sdk::ViewPick{} : sdk::ViewPick{want, "markers.add", ""}));
 }
 
 void CompareLogic::requireIdle(const char* what) const {
@@ -383,11 +383,14 @@ void CompareLogic::onJobFinished() {  // main thread
 void CompareLogic::postResultView() {
     // A and the result side by side, the result coloured by its signed distances.
     const Json range = result_->report["distance"]["colour_range_mm"];
-    host_.postEvent({{"type", "view.show"},
-                     {"model_ids", {a_->id, resultModelId_}},
-                     {"compare", true},
-                     {"scalars", {{"model_id", resultModelId_}, {"name", "signed_distance_mm"},
-                                  {"values", result_->distanceMm}, {"colormap", "diverging"}, {"range", range}}}});
+    sdk::VertexScalars scalars;
+    scalars.modelId = resultModelId_;
+    scalars.name = "signed_distance_mm";
+    scalars.values = result_->distanceMm;
+    scalars.diverging = true;
+    if (range.is_array() && range.size() == 2 && range[0].is_number() && range[1].is_number())
+        scalars.range = std::make_pair(range[0].get<double>(), range[1].get<double>());
+    host_.postEvent(sdk::toJson(sdk::ViewShow{{a_->id, resultModelId_}, true, std::move(scalars)}));
 }
 
 Json CompareLogic::saveSession() const {

@@ -16,6 +16,7 @@
 #include "logic/parameters.h"
 #include "planner/json.h"
 #include "planner/sdk/logic_host.h"
+#include "planner/sdk/module_state.h"
 #include "planner/sdk/worker.h"
 
 namespace planner::compare {
@@ -38,7 +39,8 @@ public:
     Json commands() const;
     // Throws UserError with a readable message.
     Json call(const std::string& method, const Json& args);
-    Json stateJson() const;
+    Json stateJson() const;  // the `state` command's answer: toJson(moduleState())
+    sdk::ModuleState moduleState() const;
     bool busy() const { return busy_; }
 
 private:

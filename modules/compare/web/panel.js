@@ -214,13 +214,14 @@
     });
   }
 
-  function onEvent(e) {
-    if (!e || !e.type) return;
-    if (e.type === 'state') refresh();
-    else if (e.type === 'progress') renderProgress(e);
-    else if (e.type === 'error') showError(e.message);
-    else if (e.type === 'completed' || e.type === 'cancelled') refresh();
-  }
+  // A "state" event is the whole state (the `state` command's answer): drawn as it comes.
+  var onEvent = kit.events({
+    state: function (s) { render(s); },
+    progress: renderProgress,
+    error: function (e) { showError(e.message); },
+    completed: function () { refresh(); },
+    cancelled: function () { refresh(); }
+  });
 
   document.addEventListener('DOMContentLoaded', function () {
     wire();

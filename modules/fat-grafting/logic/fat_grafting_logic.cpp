@@ -18,6 +18,8 @@
 #include "planner/physics/injection.h"
 #include "planner/sdk/error_boundary.h"
 #include "planner/sdk/logic_commands.h"
+#include "planner/sdk/module_state.h"
+#include "planner/sdk/view_events.h"
 
 namespace planner::fat_grafting {
 namespace {
@@ -69,12 +71,14 @@ Json markersJson(const std::vector<Marker>& markers) {
 // Before and after side by side, the result coloured by how far each vertex moved, with its
 // sign (+ outward, - inward): a diverging map, white where nothing moved.
 Json resultViewEvent(const std::string& beforeId, const std::string& resultId, const SimulationResult& result) {
-    return Json{{"type", "view.show"},
-                {"model_ids", {beforeId, resultId}},
-                {"compare", true},
-                {"scalars", {{"model_id", resultId}, {"name", "displacement_mm"}, {"diverging", true},
-                             {"negative", "inward"}, {"positive", "outward"},
-                             {"values", result.signedDisplacementMm}}}};
+    sdk::VertexScalars scalars;
+    scalars.modelId = resultId;
+    scalars.name = "displacement_mm";
+    scalars.values = result.signedDisplacementMm;
+    scalars.diverging = true;
+    scalars.negative = "inward";
+    scalars.positive = "outward";
+    return sdk::toJson(sdk::ViewShow{{beforeId, resultId}, true, std::move(scalars)});
 }
 
 }  // namespace
@@ -196,13 +200,14 @@ int FatGraftingLogic::maxStep() const {
     return 4;
 }
 
-Json FatGraftingLogic::stateJson() const {
+Json FatGraftingLogic::stateJson() const { return sdk::toJson(moduleState()); }
+
+sdk::ModuleState FatGraftingLogic::moduleState() const {
     const State s = machine_.state();
     const bool idle = s == State::Null || s == State::Ready;
     Json enabled = Json::array();
     for (int k = 1; k <= 4; ++k) enabled.push_back(idle && k <= maxStep());
-    Json out{{"state", stateName(s)},
-             {"step", step_},
+    Json out{{"step", step_},
              {"steps_enabled", enabled},
              {"busy", !idle},
              {"job", job_ == Job::Region ? Json("region") : job_ == Job::Simulate ? Json("simulate") : Json(nullptr)},
@@ -222,14 +227,12 @@ Json FatGraftingLogic::stateJson() const {
         std::lock_guard<std::mutex> lock(jobMutex_);
         out["progress"] = idle ? Json(nullptr) : progress_;
     }
-    return out;
+    return sdk::ModuleState{stateName(s), std::move(out)};
 }
 
 void FatGraftingLogic::postState() {
     postPickMode();
-    Json event = stateJson();
-    event["type"] = "state";
-    host_.postEvent(event);
+    host_.postEvent(sdk::stateEvent(moduleState()));
 }
 
 void FatGraftingLogic::postPickMode() {
@@ -240,23 +243,21 @@ void FatGraftingLogic::postPickMode() {
     const std::string want = (idle && step_ == 2) ? modelId_ : std::string();
     if (want == pickModelId_) return;
     pickModelId_ = want;
-    if (want.empty())
-        host_.postEvent({{"type", "view.pick"}, {"command", nullptr}});
-    else
-        host_.postEvent({{"type", "view.pick"}, {"model_id", want}, {"command", "markers.add"}, {"drag_command", "markers.move"}});
+    host_.postEvent(sdk::toJson(want.empty() ? sdk::ViewPick{} : sdk::ViewPick{want, "markers.add", "markers.move"}));
 }
 
 void FatGraftingLogic::postOverlay() {
     if (modelId_.empty()) return;
-    Json points = Json::array();
-    for (const auto& m : markers_.markers()) points.push_back({m.position.x(), m.position.y(), m.position.z()});
-    Json event{{"type", "view.overlay"}, {"model_id", modelId_}, {"points", points}, {"polyline", points}};
+    sdk::ViewOverlay overlay;
+    overlay.modelId = modelId_;
+    for (const auto& m : markers_.markers()) overlay.points.push_back(m.position);
+    overlay.polyline = overlay.points;
     if (prepared_ && prepared_->modelId == modelId_) {
-        event["highlight_mesh"] = regionMeshJson(prepared_->region);
+        overlay.highlightMesh = regionMesh(prepared_->region);
         // The outline as the region was cut (the spline through the markers), not the polygon.
-        if (prepared_->region.curve.size() >= 3) event["polyline"] = regionCurveJson(prepared_->region);
+        if (prepared_->region.curve.size() >= 3) overlay.polyline = prepared_->region.curve;
     }
-    host_.postEvent(event);
+    host_.postEvent(sdk::toJson(overlay));
 }
 
 void FatGraftingLogic::postProgress(const Json& progress) {
@@ -731,7 +732,6 @@ void FatGraftingLogic::finishJob(Outcome outcome) {  // worker thread
         outcome_ = std::move(outcome);
         machine_.transition(end);
     }
-    host_.postEvent({{"type", "state"}, {"state", stateName(end)}});
     std::weak_ptr<int> alive = alive_;
     host_.runOnMainThread([this, alive]() {
         if (alive.lock()) onJobFinished();

@@ -19,6 +19,7 @@
 #include "logic/state_machine.h"
 #include "planner/json.h"
 #include "planner/sdk/logic_host.h"
+#include "planner/sdk/module_state.h"
 #include "logic/suggested_volume.h"
 #include "planner/sdk/worker.h"
 
@@ -45,7 +46,8 @@ public:
     Json call(const std::string& method, const Json& args);
 
     State state() const { return machine_.state(); }
-    Json stateJson() const;
+    Json stateJson() const;  // the `state` command's answer: toJson(moduleState())
+    sdk::ModuleState moduleState() const;
 
 private:
     enum class Job { None, Region, Simulate };

@@ -6,6 +6,7 @@
 #include "logic/result_builder.h"
 #include "logic/unit_conversion.h"
 #include "planner/physics/injection.h"
+#include "planner/sdk/view_events.h"
 
 namespace planner::fat_grafting {
 
@@ -27,20 +28,22 @@ PreviewSession::PreviewSession(std::shared_ptr<const PreparedRegion> prepared, c
         for (int k = 0; k < 3; ++k) N.row(s.F(t, k)) += n.transpose();
     }
     std::unordered_map<int, int> renumbered;
-    patchTriangles_ = Json::array();
+    std::vector<Eigen::Vector3i> patch;
     for (Eigen::Index t = 0; t < s.F.rows(); ++t) {
         if (local[static_cast<std::size_t>(s.F(t, 0))] < 0 && local[static_cast<std::size_t>(s.F(t, 1))] < 0 &&
             local[static_cast<std::size_t>(s.F(t, 2))] < 0)
             continue;
-        Json tri = Json::array();
+        Eigen::Vector3i tri;
         for (int k = 0; k < 3; ++k) {
             const int v = s.F(t, k);
             auto [it, added] = renumbered.emplace(v, static_cast<int>(patchVertices_.size()));
             if (added) patchVertices_.push_back(v);
-            tri.push_back(it->second);
+            tri[k] = it->second;
         }
-        patchTriangles_.push_back(std::move(tri));
+        patch.push_back(tri);
     }
+    patchTriangles_.resize(static_cast<Eigen::Index>(patch.size()), 3);
+    for (std::size_t t = 0; t < patch.size(); ++t) patchTriangles_.row(static_cast<Eigen::Index>(t)) = patch[t].transpose();
     const auto n = static_cast<Eigen::Index>(patchVertices_.size());
     before_.resize(n, 3);
     normals_.resize(n, 3);
@@ -92,7 +95,12 @@ PreviewFrame PreviewSession::solve(double volumeCm3, const Vertices* warm, const
     }
     f.ok = true;
     f.closedX = solve.x;
-    Json vertices = Json::array(), values = Json::array();
+    sdk::ViewPreview event;
+    event.modelId = p.modelId;
+    event.volumeCm3 = volumeCm3;
+    event.mesh.V.resize(static_cast<Eigen::Index>(patchVertices_.size()), 3);
+    event.mesh.F = patchTriangles_;
+    event.values.reserve(patchVertices_.size());
     for (std::size_t i = 0; i < patchVertices_.size(); ++i) {
         const int l = closedOf_[i];
         const auto row = static_cast<Eigen::Index>(i);
@@ -101,25 +109,21 @@ PreviewFrame PreviewSession::solve(double volumeCm3, const Vertices* warm, const
         const Vec3 move = x - Vec3(before_.row(row).transpose());
         const double mm = units::dmToMm(move.norm());
         f.maxDisplacementMm = std::max(f.maxDisplacementMm, mm);
-        vertices.push_back({x.x(), x.y(), x.z()});
-        values.push_back(move.dot(Vec3(normals_.row(row).transpose())) < 0 ? -mm : mm);
+        event.mesh.V.row(row) = x.transpose();
+        event.values.push_back(move.dot(Vec3(normals_.row(row).transpose())) < 0 ? -mm : mm);
     }
-    f.event = Json{{"type", "view.preview"},
-                   {"model_id", p.modelId},
-                   {"volume_cm3", volumeCm3},
-                   {"mesh", {{"vertices", std::move(vertices)}, {"triangles", patchTriangles_}}},
-                   {"values", std::move(values)},
-                   {"name", "displacement_mm"},
-                   {"negative", "inward"},
-                   {"positive", "outward"},
-                   {"iterations", f.iterations},
-                   {"solve_ms", 1000.0 * f.solveSeconds},
-                   {"max_displacement_mm", f.maxDisplacementMm}};
+    event.iterations = f.iterations;
+    event.solveMs = 1000.0 * f.solveSeconds;
+    event.maxDisplacementMm = f.maxDisplacementMm;
+    f.event = sdk::toJson(event);
     return f;
 }
 
 Json previewClearEvent(const std::string& modelId) {
-    return Json{{"type", "view.preview"}, {"model_id", modelId}, {"clear", true}};
+    sdk::ViewPreview clear;
+    clear.modelId = modelId;
+    clear.clear = true;
+    return sdk::toJson(clear);
 }
 
 }  // namespace planner::fat_grafting

@@ -58,7 +58,7 @@ private:
     Parameters params_;
     InjectionSetup setup_;            // at params_.volumeCm3; a frame changes the target volume only
     std::vector<int> patchVertices_;  // region.surface vertices of the patch, in the patch's order
-    Json patchTriangles_;             // [[a, b, c], ...] into patchVertices_
+    Triangles patchTriangles_;        // #patch F x 3, rows into patchVertices_
     std::vector<int> closedOf_;       // per patch vertex: its local index in the closed region, or -1
     Vertices before_;                 // per patch vertex: the position the displacement is measured from (dm)
     Vertices normals_;                // per patch vertex: the surface normal before the run (unnormalised)

@@ -103,8 +103,8 @@ SimulationResult buildResult(const PreparedRegion& prepared, const InjectionSetu
         r.message = !solve.message.empty() ? solve.message
                                            : std::string("the simulation did not reach the volume (") +
                                                  physics::statusName(solve.status) + ")";
-        if (solve.status == physics::SolveStatus::Infeasible &&
-            r.message.find("nfeasible") == std::string::npos)
+        // By the status code, not the text: the solvers' own infeasible messages do not say the word.
+        if (solve.status == physics::SolveStatus::Infeasible)
             r.message = "Infeasible: " + (solve.message.empty() ? std::string("the region cannot take this volume")
                                                                 : solve.message);
         r.report["message"] = r.message;

@@ -421,8 +421,10 @@ TEST_F(Fixture, AbsurdVolumeIsInfeasibleNeverNaN) {
     const Json done = simulate(1000.0);
     ASSERT_TRUE(done.is_object());
     ASSERT_EQ(done["type"], "error") << done.dump();
-    const std::string message = done["message"];
-    EXPECT_NE(message.find("nfeasible"), std::string::npos) << message;
+    // The failure's status code says why (its text is for the surgeon, not for code to search).
+    ASSERT_TRUE(done.contains("report")) << done.dump();
+    EXPECT_EQ(done["report"]["status"], "infeasible") << done.dump();
+    EXPECT_FALSE(done["message"].get<std::string>().empty());
     EXPECT_EQ(host.modelCount(), 1u);
     EXPECT_EQ(logic->state(), State::Ready);  // RESET -> READY: the region is kept
     const std::string dumped = done.dump();

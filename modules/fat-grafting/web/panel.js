@@ -19,7 +19,7 @@
   };
 
   function humanise(message) {
-    return String(message).replace(/cm\^3/g, 'cm³').replace(/cm\^2/g, 'cm²').replace(/\b([a-z]+(?:_[a-z0-9]+)+)\b/g, function (key) {
+    return String(message).replace(/\b([a-z]+(?:_[a-z0-9]+)+)\b/g, function (key) {
       return FIELD_NAMES.hasOwnProperty(key) ? FIELD_NAMES[key] : key;
     });
   }
@@ -329,16 +329,18 @@
     $('report-pdf').addEventListener('click', function () { call('host.report', {}).then(null, shown); });
   }
 
-  function onEvent(e) {
-    if (!e || !e.type) return;
-    if (e.type === 'state') refresh();
-    else if (e.type === 'progress') renderProgress(e);
-    else if (e.type === 'preview') renderPreview(e);
-    else if (e.type === 'error') showError(e.message);
-    else if (e.type === 'completed' || e.type === 'region.ready' || e.type === 'cancelled') refresh();
+  // A "state" event is the whole state (the `state` command's answer): drawn as it comes.
+  var onEvent = kit.events({
+    state: function (s) { render(s); },
+    progress: renderProgress,
+    preview: renderPreview,
+    error: function (e) { showError(e.message); },
+    completed: function () { refresh(); },
+    'region.ready': function () { refresh(); },
+    cancelled: function () { refresh(); },
     // A model opened (or removed, renamed) in the host after the panel drew its list.
-    else if (e.type === 'host.models_changed' && current && current.step === 1) refreshModels();
-  }
+    'host.models_changed': function () { if (current && current.step === 1) refreshModels(); }
+  });
 
   document.addEventListener('DOMContentLoaded', function () {
     wire();
