@@ -64,7 +64,7 @@ TEST_F(CompareModuleLogic, StepsToAResultModelWithItsDistances) {
     ASSERT_FALSE(show.is_null());
     EXPECT_EQ(show["scalars"]["model_id"], id);
     EXPECT_EQ(show["scalars"]["values"].size(), static_cast<size_t>(scene->after.V.rows()));
-    EXPECT_EQ(show["scalars"]["colormap"], "diverging");
+    EXPECT_EQ(show["scalars"]["diverging"], true);
     EXPECT_EQ(show["scalars"]["range"].size(), 2u);
     EXPECT_EQ(logic.call("state", {})["step"], 4);
     EXPECT_EQ(logic.call("result", {})["result_model_id"], id);
