@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 
 #include <QApplication>
 #include <QImage>
@@ -255,6 +256,21 @@ TEST_F(View, ThePreviewPatchIsDrawnOverTheSkinAndGoesWithTheResult) {
         << bump.name().toStdString();
     view.handleViewEvent(frame(4.0));  // the next frame replaces it
     EXPECT_EQ(static_cast<long>(3 * scene.triangles.size()), view.previewVertexCount());
+    // A malformed frame from the (untrusted) module is refused whole, told, and the last frame stays.
+    std::vector<std::string> told;
+    const auto listening =
+        QObject::connect(&view, &app::ModelView::statusMessage, [&](const QString& text) { told.push_back(text.toStdString()); });
+    Json bad = frame(5.0);
+    bad["mesh"]["triangles"][0][1] = 1 << 20;  // out of its vertices
+    view.handleViewEvent(bad);
+    bad = frame(5.0);
+    bad["mesh"]["vertices"][2][0] = std::numeric_limits<double>::quiet_NaN();
+    view.handleViewEvent(bad);
+    EXPECT_EQ(static_cast<long>(3 * scene.triangles.size()), view.previewVertexCount());
+    QObject::disconnect(listening);
+    ASSERT_EQ(told.size(), 2u);
+    EXPECT_NE(told[0].find("mesh.triangles[0]"), std::string::npos) << told[0];
+    EXPECT_NE(told[1].find("mesh.vertices[2]"), std::string::npos) << told[1];
 
     const std::string result = scene.addResult();
     view.handleViewEvent({{"type", "view.show"}, {"model_ids", {scene.id, result}}, {"compare", true}});
