@@ -731,8 +731,7 @@ void ModelView::applyShow(const sdk::ViewShow& event) {
     compare_ = event.compare && shownIds_.size() > 1;
     const auto previous = scalars_;
     scalars_.clear();
-    if (event.scalars) {
-        const sdk::VertexScalars& sc = *event.scalars;
+    for (const sdk::VertexScalars& sc : event.scalars) {
         Scalars s;
         s.name = sc.name;
         s.diverging = sc.diverging;

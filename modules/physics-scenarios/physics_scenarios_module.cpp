@@ -91,7 +91,7 @@ private:
                 ids.push_back(host().addModel(base + " particles", scenarios::particlesAsMesh(report.particles, report.particleRadius),
                                               Json{{"scenario", base}}));
             last_["model_ids"] = ids;
-            host().postEvent(sdk::toJson(sdk::ViewShow{ids.get<std::vector<std::string>>(), false, std::nullopt}));
+            host().postEvent(sdk::toJson(sdk::ViewShow{ids.get<std::vector<std::string>>(), false, {}}));
         }
         host().postEvent(sdk::stateEvent(state("READY")));
         host().postEvent(Json{{"type", report.cancelled ? "cancelled" : "completed"}, {"report", last_}});

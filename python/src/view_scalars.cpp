@@ -12,7 +12,8 @@ std::vector<double> shownScalars(const std::vector<Json>& events, const std::str
         std::string error;
         if (!host::parseViewEvent(e, parsed, error)) continue;  // the module's own tests refuse it (host_core_tests)
         const auto& show = std::get<sdk::ViewShow>(parsed);
-        if (show.scalars && show.scalars->modelId == modelId) out = show.scalars->values;
+        for (const sdk::VertexScalars& s : show.scalars)
+            if (s.modelId == modelId) out = s.values;
     }
     return out;
 }

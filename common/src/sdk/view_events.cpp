@@ -41,7 +41,12 @@ Json toJson(const VertexScalars& scalars) {
 
 Json toJson(const ViewShow& event) {
     Json out{{"type", "view.show"}, {"model_ids", event.modelIds}, {"compare", event.compare}};
-    if (event.scalars) out["scalars"] = toJson(*event.scalars);
+    if (event.scalars.size() == 1) out["scalars"] = toJson(event.scalars[0]);
+    if (event.scalars.size() > 1) {
+        Json all = Json::array();
+        for (const VertexScalars& s : event.scalars) all.push_back(toJson(s));
+        out["scalars"] = std::move(all);
+    }
     return out;
 }
 

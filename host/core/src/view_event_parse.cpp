@@ -130,8 +130,8 @@ sdk::ViewOverlay readOverlay(const Json& e) {
     return out;
 }
 
-sdk::VertexScalars readScalars(const Json& s) {
-    if (!s.is_object()) refuseField("scalars", "an object {model_id, name, values, ...}");
+sdk::VertexScalars readScalars(const Json& s, const std::string& field) {
+    if (!s.is_object()) refuseField(field, "an object {model_id, name, values, ...}");
     sdk::VertexScalars out;
     try {
         out.modelId = stringField(s, "model_id", "", true);
@@ -147,7 +147,7 @@ sdk::VertexScalars readScalars(const Json& s) {
             if (low < high) out.range = std::make_pair(low, high);  // an empty range: from the values
         }
     } catch (const MalformedViewEvent& bad) {
-        throw MalformedViewEvent(std::string("scalars.") + bad.what());
+        throw MalformedViewEvent(field + "." + bad.what());
     }
     return out;
 }
@@ -160,7 +160,13 @@ sdk::ViewShow readShow(const Json& e) {
         out.modelIds.push_back(e["model_ids"][i].get<std::string>());
     }
     out.compare = boolField(e, "compare");
-    if (!absentOrNull(e, "scalars")) out.scalars = readScalars(e["scalars"]);
+    if (!absentOrNull(e, "scalars")) {
+        const Json& s = e["scalars"];
+        if (s.is_array())
+            for (size_t i = 0; i < s.size(); ++i) out.scalars.push_back(readScalars(s[i], "scalars[" + std::to_string(i) + "]"));
+        else
+            out.scalars.push_back(readScalars(s, "scalars"));
+    }
     return out;
 }
 

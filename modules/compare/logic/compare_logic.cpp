@@ -390,7 +390,7 @@ void CompareLogic::postResultView() {
     scalars.diverging = true;
     if (range.is_array() && range.size() == 2 && range[0].is_number() && range[1].is_number())
         scalars.range = std::make_pair(range[0].get<double>(), range[1].get<double>());
-    host_.postEvent(sdk::toJson(sdk::ViewShow{{a_->id, resultModelId_}, true, std::move(scalars)}));
+    host_.postEvent(sdk::toJson(sdk::ViewShow{{a_->id, resultModelId_}, true, {std::move(scalars)}}));
 }
 
 Json CompareLogic::saveSession() const {

@@ -78,7 +78,7 @@ Json resultViewEvent(const std::string& beforeId, const std::string& resultId, c
     scalars.diverging = true;
     scalars.negative = "inward";
     scalars.positive = "outward";
-    return sdk::toJson(sdk::ViewShow{{beforeId, resultId}, true, std::move(scalars)});
+    return sdk::toJson(sdk::ViewShow{{beforeId, resultId}, true, {std::move(scalars)}});
 }
 
 }  // namespace

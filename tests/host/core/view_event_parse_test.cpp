@@ -96,22 +96,32 @@ TEST(ViewEvents, ShowRoundTripsItsScalarsAndRange) {
     s.negative = "inward";
     s.positive = "outward";
     s.range = std::make_pair(-3.0, 3.0);
-    const auto back = parsedAs<sdk::ViewShow>(sdk::toJson(sdk::ViewShow{{"a", "r1"}, true, s}));
+    const auto back = parsedAs<sdk::ViewShow>(sdk::toJson(sdk::ViewShow{{"a", "r1"}, true, {s}}));
     EXPECT_EQ(back.modelIds, (std::vector<std::string>{"a", "r1"}));
     EXPECT_TRUE(back.compare);
-    ASSERT_TRUE(back.scalars);
-    EXPECT_EQ(back.scalars->modelId, "r1");
-    EXPECT_EQ(back.scalars->name, "signed_distance_mm");
-    EXPECT_EQ(back.scalars->values, s.values);
-    EXPECT_TRUE(back.scalars->diverging);
-    EXPECT_EQ(back.scalars->negative, "inward");
-    EXPECT_EQ(back.scalars->positive, "outward");
-    ASSERT_TRUE(back.scalars->range);
-    EXPECT_EQ(*back.scalars->range, std::make_pair(-3.0, 3.0));
+    ASSERT_EQ(back.scalars.size(), 1u);
+    const sdk::VertexScalars& one = back.scalars[0];
+    EXPECT_EQ(one.modelId, "r1");
+    EXPECT_EQ(one.name, "signed_distance_mm");
+    EXPECT_EQ(one.values, s.values);
+    EXPECT_TRUE(one.diverging);
+    EXPECT_EQ(one.negative, "inward");
+    EXPECT_EQ(one.positive, "outward");
+    ASSERT_TRUE(one.range);
+    EXPECT_EQ(*one.range, std::make_pair(-3.0, 3.0));
+    EXPECT_TRUE(sdk::toJson(sdk::ViewShow{{"r1"}, false, {s}})["scalars"].is_object());  // one: an object
+    // Several models coloured (runs side by side): an array, each read back.
+    sdk::VertexScalars other = s;
+    other.modelId = "r2";
+    const Json two = sdk::toJson(sdk::ViewShow{{"r1", "r2"}, true, {s, other}});
+    EXPECT_TRUE(two["scalars"].is_array());
+    const auto both = parsedAs<sdk::ViewShow>(two);
+    ASSERT_EQ(both.scalars.size(), 2u);
+    EXPECT_EQ(both.scalars[1].modelId, "r2");
     // Without scalars, and an empty range ([0, 0]: nothing differs) read as none: from the values.
-    EXPECT_FALSE(parsedAs<sdk::ViewShow>(sdk::toJson(sdk::ViewShow{{"a"}, false, std::nullopt})).scalars);
+    EXPECT_TRUE(parsedAs<sdk::ViewShow>(sdk::toJson(sdk::ViewShow{{"a"}, false, {}})).scalars.empty());
     s.range = std::make_pair(0.0, 0.0);
-    EXPECT_FALSE(parsedAs<sdk::ViewShow>(sdk::toJson(sdk::ViewShow{{"r1"}, false, s})).scalars->range);
+    EXPECT_FALSE(parsedAs<sdk::ViewShow>(sdk::toJson(sdk::ViewShow{{"r1"}, false, {s}})).scalars[0].range);
 }
 
 TEST(ViewEvents, PreviewRoundTripsItsFrameAndItsClear) {
@@ -138,7 +148,7 @@ TEST(ViewEvents, PreviewRoundTripsItsFrameAndItsClear) {
 }
 
 TEST(ViewEvents, AMissingFieldIsRefusedByName) {
-    Json show = sdk::toJson(sdk::ViewShow{{"a"}, false, std::nullopt});
+    Json show = sdk::toJson(sdk::ViewShow{{"a"}, false, {}});
     show.erase("model_ids");
     EXPECT_NE(refusal(show).find("model_ids"), std::string::npos);
     Json pick = sdk::toJson(sdk::ViewPick{"m1", "markers.add", ""});
@@ -159,15 +169,19 @@ TEST(ViewEvents, AWrongTypeIsRefusedByName) {
     Json pick = sdk::toJson(sdk::ViewPick{"m1", "markers.add", ""});
     pick["command"] = 7;
     EXPECT_NE(refusal(pick).find("command"), std::string::npos);
-    Json show = sdk::toJson(sdk::ViewShow{{"a"}, false, std::nullopt});
+    Json show = sdk::toJson(sdk::ViewShow{{"a"}, false, {}});
     show["compare"] = "yes";
     EXPECT_NE(refusal(show).find("compare"), std::string::npos);
-    show = sdk::toJson(sdk::ViewShow{{"a"}, false, std::nullopt});
+    show = sdk::toJson(sdk::ViewShow{{"a"}, false, {}});
     show["model_ids"] = Json::array({"a", 3});
     EXPECT_NE(refusal(show).find("model_ids[1]"), std::string::npos);
-    show = sdk::toJson(sdk::ViewShow{{"a"}, false, sdk::VertexScalars{"a", "z_mm", {1.0, 2.0}, false, "", "", std::nullopt}});
+    const sdk::VertexScalars depth{"a", "z_mm", {1.0, 2.0}, false, "", "", std::nullopt};
+    show = sdk::toJson(sdk::ViewShow{{"a"}, false, {depth}});
     show["scalars"]["values"][1] = "two";
     EXPECT_NE(refusal(show).find("scalars.values[1]"), std::string::npos);
+    show = sdk::toJson(sdk::ViewShow{{"a"}, false, {depth, depth}});
+    show["scalars"][1].erase("model_id");
+    EXPECT_NE(refusal(show).find("scalars[1].model_id"), std::string::npos);
     Json overlay = sdk::toJson(sdk::ViewOverlay{"m1", {Vec3(0, 0, 0)}, {}, {}, {}});
     overlay["points"] = "here";
     EXPECT_NE(refusal(overlay).find("points"), std::string::npos);

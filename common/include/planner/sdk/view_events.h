@@ -48,11 +48,12 @@ struct VertexScalars {
 };
 
 // {"type": "view.show", "model_ids": [...], "compare"?, "scalars"?}: which models the view shows
-// (side by side when compare and more than one), and the colours of one of them.
+// (side by side when compare and more than one), and the colours of some of them. "scalars" is
+// one object, or an array of them when several models are coloured (runs side by side).
 struct ViewShow {
-    std::vector<std::string> modelIds;    // "model_ids"
-    bool compare = false;                 // "compare"
-    std::optional<VertexScalars> scalars; // "scalars"
+    std::vector<std::string> modelIds;   // "model_ids"
+    bool compare = false;                // "compare"
+    std::vector<VertexScalars> scalars;  // "scalars": none, one (an object on the wire) or several (an array)
 };
 
 // {"type": "view.preview", "model_id", "mesh", "values", "name", "negative", "positive",
