@@ -11,6 +11,7 @@
 #include <vtkSmartPointer.h>
 
 #include "planner/host/model_store.h"
+#include "planner/host/view_event_parse.h"
 #include "planner/json.h"
 #include "planner/vtk/surface_picker.h"
 #include "scene_animation.h"
@@ -67,8 +68,10 @@ public:
     // one_camera, legend, legend_title, viewports: [{viewport [x0,y0,x1,y1], model_id, name, label,
     // range [low, high] of its colours or null}]}.
     Json viewState() const;
-    // A view.pick / view.overlay / view.show event; other events are ignored.
+    // A view.* event (planner/sdk/view_events.h), read by host::parseViewEvent: a malformed one
+    // changes nothing and is told on statusMessage.
     void handleViewEvent(const Json& event);
+    void handleViewEvent(const host::ViewEvent& event);
     // Back to one viewport with every visible model, no overlays; no pick mode unless
     // `keepPickMode` (the menu's "Single view": the module still waits for markers).
     void resetViewState(bool keepPickMode = false);
@@ -115,8 +118,10 @@ private:
     };
 
     void rebuildModel(const std::string& id);
-    void addScalars(const Json& sc);  // one model's "scalars" of a view.show
-    void showPreview(const Json& event);  // view.preview: the moved patch over its model, or "clear"
+    void applyPick(const sdk::ViewPick& event);
+    void applyOverlay(const sdk::ViewOverlay& event);
+    void applyShow(const sdk::ViewShow& event);
+    void showPreview(const sdk::ViewPreview& event);  // the moved patch over its model, or "clear"
     void clearPreview();
     void updateScaleBar();  // before every render: its length in mm at the camera's focal point
     void updateMarkerSize();  // before every render: the spheres a few pixels across

@@ -4,6 +4,8 @@
 
 #include "planner/parse_number.h"
 #include "planner/sdk/module.h"
+#include "planner/sdk/module_state.h"
+#include "planner/sdk/view_events.h"
 #include "scenario_models.h"
 #include "scenario_runner.h"
 #include "scene_player.h"
@@ -15,6 +17,7 @@ using planner::Json;
 using planner::sdk::CommandError;
 namespace physics = planner::physics;
 namespace scenarios = planner::scenarios;
+namespace sdk = planner::sdk;
 
 class PhysicsScenariosModule final : public planner::sdk::Module {
 public:
@@ -53,10 +56,7 @@ public:
     }
 
     Json call(const std::string& method, const Json& args) override {
-        if (method == "state")
-            return Json{{"state", runner_.running() ? "PROCESS" : "READY"},
-                        {"last", last_},
-                        {"scene", player_ ? scenarios::statusJson(player_->status()) : Json()}};
+        if (method == "state") return sdk::toJson(state(runner_.running() ? "PROCESS" : "READY"));
         if (method == "scenarios.list") return Json::array({"particle-box", "falling-ball", "cloths-and-balls"});
         if (method == "scenario.run") return run(args);
         if (method == "scenario.cancel") {
@@ -136,6 +136,9 @@ private:
         return scenarios::statusJson(player_->status());
     }
 
+    // The `state` command's answer and event (one shape: planner/sdk/module_state.h).
+    sdk::ModuleState state(const char* name) const { return {name, Json{{"last", last_}, {"scene", player_ ? scenarios::statusJson(player_->status()) : Json()}}}; }
+
     Json run(const Json& args) {
         physics::ScenarioKind kind{};
         const std::string name = args.value("scenario", "");
@@ -155,7 +158,7 @@ private:
                 // The store is main-thread only: hand the finished scene over.
                 runOnMainThread([this, addModels, report = std::move(report)] { finish(report, addModels); });
             });
-        host().postEvent({{"type", "state"}, {"state", "PROCESS"}});
+        host().postEvent(sdk::stateEvent(state("PROCESS")));
         return Json{{"started", name}, {"steps", steps}};
     }
 
@@ -174,9 +177,9 @@ private:
                 ids.push_back(host().addModel(base + " particles", scenarios::particlesAsMesh(report.particles, report.particleRadius),
                                               Json{{"scenario", base}}));
             last_["model_ids"] = ids;
-            host().postEvent({{"type", "view.show"}, {"model_ids", ids}});
+            host().postEvent(sdk::toJson(sdk::ViewShow{ids.get<std::vector<std::string>>(), false, {}}));
         }
-        host().postEvent({{"type", "state"}, {"state", "READY"}});
+        host().postEvent(sdk::stateEvent(state("READY")));
         host().postEvent(Json{{"type", report.cancelled ? "cancelled" : "completed"}, {"report", last_}});
     }
 
