@@ -46,7 +46,8 @@ else()
 endif()
 # The input's vertex colours and texture carried to result.ply/.vtp/.obj (a coloured PLY and a
 # textured OBJ made from the phantom at run time), the region files' unit, compare --out-format
-# (issue 15). ~6 s of CPU (three phantom runs and one compare); 57-75 s wall measured at load 14.
+# (issue 15), and a textured VTP in RAS as 3D Slicer saves one. ~8 s of CPU (four phantom runs and one
+# compare); 10 s wall on an idle machine, 57-75 s at load 14.
 if(Python3_Interpreter_FOUND)
   add_test(NAME Formats.ColoursAndTexturesCarried
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/wrappers/attributes_carried.py

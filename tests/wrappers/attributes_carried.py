@@ -6,7 +6,8 @@ the position, go through planner-cli run fat-grafting. Checked from the files al
 vertices that did not move keep their colours byte for byte; every other vertex's colour and
 texture coordinate is the linear function at its place before the run (so the blend is
 barycentric), within rounding; trimesh reads result.ply's and result.obj's colours, texture
-coordinates and image; the VTP carries Colors and TCoords beside displacement_mm; the region files
+coordinates and image; the VTP carries Colors and TCoords beside displacement_mm; a textured VTP
+in RAS (as 3D Slicer saves one) comes back as a VTP in RAS, at the LPS run's place; the region files
 are in result.*'s unit; compare --out-format vtp writes compared.vtp.
 
 usage: attributes_carried.py PLANNER_CLI SOURCE_DIR WORK_DIR
@@ -102,23 +103,24 @@ def run(model, out, *extra):
     return json.loads((out / "report.json").read_text())
 
 
-def before_positions(out, V):
+def before_positions(out, V, frame=np.ones(3)):
     """Each result vertex's place before the run: region-before.ply's where region-after.ply holds
-    the vertex (same numbering, same unit as the result), else where it is (it did not move)."""
-    rb = trimesh.load(out / "region-before.ply", process=False, force="mesh")
-    ra = trimesh.load(out / "region-after.ply", process=False, force="mesh")
-    at = {tuple(p): i for i, p in enumerate(np.asarray(ra.vertices).tolist())}
+    the vertex (same numbering, same unit and frame as the result), else where it is (it did not
+    move). `frame`: the sign flips that take the region files to V's frame (RAS to LPS)."""
+    rb = np.asarray(trimesh.load(out / "region-before.ply", process=False, force="mesh").vertices) * frame
+    ra = np.asarray(trimesh.load(out / "region-after.ply", process=False, force="mesh").vertices) * frame
+    at = {tuple(p): i for i, p in enumerate(ra.tolist())}
     P = V.copy()
     hits = 0
     for k, p in enumerate(V.tolist()):
         i = at.get(tuple(p))
         if i is not None:
-            P[k] = np.asarray(rb.vertices)[i]
+            P[k] = rb[i]
             hits += 1
     return P, hits
 
 
-def check_attributes(name, V, C, UV, out, colour_tol=1.6, uv_tol=1e-5):
+def check_attributes(name, V, C, UV, out, colour_tol=1.6, uv_tol=1e-5, frame=np.ones(3)):
     n0 = len(V0)
     kept = np.zeros(len(V), bool)
     kept[:n0] = np.abs(V[:n0] - V0).max(1) < 1e-9
@@ -126,7 +128,7 @@ def check_attributes(name, V, C, UV, out, colour_tol=1.6, uv_tol=1e-5):
     if C is not None:
         check(np.array_equal(C[:n0][kept[:n0]], C0[kept[:n0]]),
               f"{name}: colours of the vertices that did not move are the input's, byte for byte")
-    P, hits = before_positions(out, V)
+    P, hits = before_positions(out, V, frame)
     check(hits > 100, f"{name}: {hits} result vertices found in region-after.ply (same unit, same bits)")
     others = ~kept
     check(others.sum() > 100, f"{name}: {others.sum()} vertices added or moved")
@@ -136,6 +138,50 @@ def check_attributes(name, V, C, UV, out, colour_tol=1.6, uv_tol=1e-5):
     if UV is not None:
         err = np.abs(UV[others] - uv_of(P[others])).max()
         check(err <= uv_tol, f"{name}: their texture coordinates too (max error {err:.1e})")
+
+
+def read_vtp(path):
+    """planner-cli's VTP (binary, base64 inline): the XML root and {name: array}, "Points" for the points."""
+    root = ET.parse(path).getroot()
+    arrays = {}
+    for arr in root.iter("DataArray"):
+        raw = base64.b64decode("".join(arr.text.split()))
+        n = int(np.frombuffer(raw[:4], "<u4")[0])
+        kind = {"Float64": "<f8", "Float32": "<f4", "UInt8": "u1", "Int64": "<i8", "Int32": "<i4"}[arr.get("type")]
+        values = np.frombuffer(raw[4:4 + n], kind)
+        comps = int(arr.get("NumberOfComponents", "1"))
+        arrays[arr.get("Name") or "Points"] = values.reshape(-1, comps) if comps > 1 else values
+    return root, arrays
+
+
+def ascii_vtp(path, V, F, C, UV, space, texture):
+    """A VTP as 3D Slicer saves a model: the frame and the texture's file in field data strings."""
+    def numbers(a):
+        return " ".join(repr(x) for x in np.ravel(a).tolist())
+
+    def chars(text):  # VTK's ascii string array: the bytes, each value ended by a 0
+        return " ".join(str(b) for b in text.encode()) + " 0"
+    path.write_text(f"""<?xml version="1.0"?>
+<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" header_type="UInt64">
+<PolyData>
+<FieldData>
+<Array type="String" Name="SPACE" NumberOfTuples="1" format="ascii">{chars(space)}</Array>
+<Array type="String" Name="TextureFile" NumberOfTuples="1" format="ascii">{chars(texture)}</Array>
+</FieldData>
+<Piece NumberOfPoints="{len(V)}" NumberOfPolys="{len(F)}">
+<PointData Scalars="Colors" TCoords="TCoords">
+<DataArray type="UInt8" Name="Colors" NumberOfComponents="3" format="ascii">{numbers(C)}</DataArray>
+<DataArray type="Float32" Name="TCoords" NumberOfComponents="2" format="ascii">{numbers(UV.astype(float))}</DataArray>
+</PointData>
+<Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">{numbers(V.astype(float))}</DataArray></Points>
+<Polys>
+<DataArray type="Int64" Name="connectivity" format="ascii">{numbers(F)}</DataArray>
+<DataArray type="Int64" Name="offsets" format="ascii">{numbers(np.arange(1, len(F) + 1) * 3)}</DataArray>
+</Polys>
+</Piece>
+</PolyData>
+</VTKFile>
+""")
 
 
 # 1. PLY in, PLY out.
@@ -163,20 +209,39 @@ check(b"comment unit mm" in (out / "region-before.ply").read_bytes()[:300], "reg
 # 2. The same PLY, written as VTP: Colors (RGBA) and TCoords beside the active displacement_mm.
 out = work / "out-vtp"
 report = run(ply, out, "--out-format", "vtp")
-root = ET.parse(out / "result.vtp").getroot()
-arrays = {}
-for arr in root.iter("DataArray"):
-    raw = base64.b64decode("".join(arr.text.split()))
-    n = int(np.frombuffer(raw[:4], "<u4")[0])
-    kind = {"Float64": "<f8", "Float32": "<f4", "UInt8": "u1", "Int64": "<i8", "Int32": "<i4"}[arr.get("type")]
-    values = np.frombuffer(raw[4:4 + n], kind)
-    comps = int(arr.get("NumberOfComponents", "1"))
-    arrays[arr.get("Name") or "Points"] = values.reshape(-1, comps) if comps > 1 else values
+root, arrays = read_vtp(out / "result.vtp")
 point_data = root.find(".//PointData")
 check(point_data.get("Scalars") == "displacement_mm" and point_data.get("TCoords") == "TCoords",
       f"VTP point data: active scalars displacement_mm, TCoords ({point_data.attrib})")
 check("Colors" in arrays and arrays["Colors"].shape == (report["result_vertices"], 4), "VTP has Colors (RGBA)")
 check_attributes("result.vtp", arrays["Points"], arrays["Colors"][:, :3], arrays["TCoords"], out, uv_tol=1e-6)
+
+# 2b. A textured VTP in RAS (as 3D Slicer saves a model: x and y negated, SPACE=RAS), the markups
+# in LPS: it comes back as result.vtp, in RAS, with the displacement scalar, colours and texture;
+# brought back to LPS it is the PLY run's result (not to the bit: the frame's sign flips round the
+# markers differently, and the refinement may place a few vertices otherwise).
+RAS = np.array([-1.0, -1.0, 1.0])
+vtp = work / "slicer-ras.vtp"
+ascii_vtp(vtp, V0 * RAS, F0, C0, UV0, "RAS", "skin.png")
+out = work / "out-vtp-ras"
+report = run(vtp, out)
+check(report.get("mesh_files", {}).get("frame") == "RAS" and (out / "result.vtp").is_file(),
+      f"a RAS .vtp in gives result.vtp in RAS ({report.get('mesh_files')})")
+root, arrays = read_vtp(out / "result.vtp")
+point_data = root.find(".//PointData")
+check(point_data.get("Scalars") == "displacement_mm" and "TCoords" in arrays and "Colors" in arrays,
+      f"result.vtp of the RAS model: displacement_mm, Colors, TCoords ({point_data.attrib})")
+check(any(a.get("Name") == "SPACE" for a in root.iter("Array")), "result.vtp says its frame in field data SPACE")
+V_lps = arrays["Points"] * RAS
+lps_report = json.loads((work / "out-ply" / "report.json").read_text())
+lps_result = np.asarray(trimesh.load(work / "out-ply" / "result.ply", process=False, force="mesh").vertices)
+box = max(np.abs(V_lps.min(0) - lps_result.min(0)).max(), np.abs(V_lps.max(0) - lps_result.max(0)).max())
+check(abs(report["injected_cm3"] - lps_report["injected_cm3"]) < 1e-6 and
+      abs(report["max_displacement_mm"] - lps_report["max_displacement_mm"]) < 0.01 and box < 0.01,
+      f"result.vtp in RAS, brought to LPS, is the LPS run's result (injected {report['injected_cm3']:.9f} / "
+      f"{lps_report['injected_cm3']:.9f} cm³, largest move {report['max_displacement_mm']:.4f} / "
+      f"{lps_report['max_displacement_mm']:.4f} mm, bounding boxes {box:.1e} mm apart)")
+check_attributes("result.vtp (RAS)", V_lps, arrays["Colors"][:, :3], arrays["TCoords"], out, uv_tol=1e-6, frame=RAS)
 
 # 3. OBJ in, OBJ out: colours on the v lines, vt, result.mtl naming texture.png.
 out = work / "out-obj"

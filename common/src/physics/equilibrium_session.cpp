@@ -28,11 +28,7 @@ SolveResult EquilibriumSession::solve(double targetVolume, const SolveOptions& o
     }
     try {
         SolveResult r = structure_->solve(targetVolume, options, reuse == FactorReuse::LastSolve);
-        if (!r.x.allFinite()) {
-            r.x = structure_->problem().closed.V;
-            r.status = SolveStatus::Diverged;
-            r.message = "The simulation diverged (non-finite positions); the model was left unchanged.";
-        }
+        detail::keepFinite(r, structure_->problem().closed.V);
         return r;
     } catch (const std::invalid_argument& e) {
         bad.message = std::string("Cannot simulate: ") + e.what();

@@ -55,16 +55,23 @@ SolveResult solveInjection(const InjectionProblem& problem, SolverKind kind, con
     try {
         SolveResult r = kind == SolverKind::Equilibrium ? detail::solveEquilibrium(problem, options)
                                                         : detail::solvePbd(problem, kind == SolverKind::Xpbd, options);
-        if (!r.x.allFinite()) {  // last line of the never-NaN promise
-            r.x = problem.closed.V;
-            r.status = SolveStatus::Diverged;
-            r.message = "The simulation diverged (non-finite positions); the model was left unchanged.";
-        }
+        detail::keepFinite(r, problem.closed.V);
         return r;
     } catch (const std::invalid_argument& e) {
         bad.message = std::string("Cannot simulate: ") + e.what();
         return bad;
     }
 }
+
+namespace detail {
+
+void keepFinite(SolveResult& r, const Vertices& rest) {
+    if (r.x.allFinite()) return;
+    r.x = rest;
+    r.status = SolveStatus::Diverged;
+    r.message = "The simulation diverged (non-finite positions); the model was left unchanged.";
+}
+
+}  // namespace detail
 
 }  // namespace planner::physics

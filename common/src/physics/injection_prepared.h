@@ -91,6 +91,10 @@ double progressFraction(double residual0, double residual, double tolerance);
 
 std::string infeasibleMessage(const PreparedProblem& P, double strain);
 
+// The last line of the never-NaN promise: a solve that ended on a non-finite position gives back
+// `rest` (#V x 3, the closed region's positions before the run) with status Diverged.
+void keepFinite(SolveResult& r, const Vertices& rest);
+
 SolveResult solvePbd(const InjectionProblem& problem, bool xpbd, const SolveOptions& options);
 SolveResult solveEquilibrium(const InjectionProblem& problem, const SolveOptions& options);
 

@@ -708,7 +708,7 @@ Json FatGraftingLogic::endCompare() {
         if (result_ && prepared_ && modelInStore(resultModelId_))
             host_.postEvent(resultViewEvent(prepared_->modelId, resultModelId_, *result_));
         else if (!modelId_.empty())
-            host_.postEvent(Json{{"type", "view.show"}, {"model_ids", {modelId_}}});
+            host_.postEvent(sdk::toJson(sdk::ViewShow{{modelId_}, false, {}}));
     }
     postState();
     return Json{{"compared", Json::array()}};

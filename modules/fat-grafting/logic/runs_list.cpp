@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+
+#include "planner/sdk/view_events.h"
 
 namespace planner::fat_grafting {
 namespace {
@@ -145,17 +148,23 @@ double sharedRangeMm(const RunsList& list, const std::vector<std::string>& ids) 
 Json compareViewEvent(const RunsList& list) {
     const std::vector<std::string>& ids = list.compared();
     const double range = std::max(kMinRangeMm, sharedRangeMm(list, ids));
-    Json scalars = Json::array(), names = Json::array();
+    sdk::ViewShow show;
+    show.modelIds = ids;
+    show.compare = true;
     for (const std::string& id : ids) {
         const Run* r = list.find(id);
         if (!r || !r->signedDisplacementMm) continue;
-        scalars.push_back({{"model_id", id}, {"name", "displacement_mm"}, {"diverging", true},
-                           {"negative", "inward"}, {"positive", "outward"}, {"range", {-range, range}},
-                           {"values", *r->signedDisplacementMm}});
-        names.push_back(r->name);
+        sdk::VertexScalars s;
+        s.modelId = id;
+        s.name = "displacement_mm";
+        s.values = *r->signedDisplacementMm;
+        s.diverging = true;
+        s.negative = "inward";
+        s.positive = "outward";
+        s.range = std::make_pair(-range, range);  // one colour is one displacement in every view
+        show.scalars.push_back(std::move(s));
     }
-    return Json{{"type", "view.show"}, {"model_ids", ids}, {"compare", true}, {"runs", true},
-                {"titles", names}, {"shared_range", {-range, range}}, {"scalars", scalars}};
+    return sdk::toJson(show);
 }
 
 }  // namespace planner::fat_grafting

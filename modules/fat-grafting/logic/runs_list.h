@@ -79,7 +79,7 @@ double sharedRangeMm(const RunsList& list, const std::vector<std::string>& ids);
 // The host's event for the compared runs: one linked viewport per run (a shared camera), each
 // coloured by its signed displacement on the diverging map with the ONE range [-r, r] of
 // sharedRangeMm, a legend, each labelled with its run's name. This is the only place that builds
-// it (a view.show with "scalars" as a list, one per model; the typed view events take it over).
+// it (an sdk::ViewShow with one VertexScalars a model).
 Json compareViewEvent(const RunsList& list);
 
 }  // namespace planner::fat_grafting

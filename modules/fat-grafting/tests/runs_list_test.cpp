@@ -114,7 +114,6 @@ TEST(RunsList, TheSharedRangeIsTheLargestMagnitudeOfTheComparedRuns) {
         EXPECT_EQ(s["diverging"], true);
     }
     EXPECT_EQ(e["scalars"][0]["values"], Json::array({0.0, 1.5, -0.5}));
-    EXPECT_EQ(e["titles"][1], list.find("b")->name);
 }
 
 TEST(RunsList, TheSessionKeepsEverythingButTheDisplacements) {

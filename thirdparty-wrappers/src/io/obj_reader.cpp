@@ -161,7 +161,9 @@ ParsedMesh readObj(const std::string& name, const std::string& bytes) {
                     if (uvEc != std::errc() || uvEnd != uvText.data() + uvText.size()) uv = 0;
                 }
                 const auto uvCount = static_cast<std::int64_t>(uvs.size() / 2);
-                polygonUv.push_back(uv > 0 ? uv - 1 : (uv < 0 ? uvCount + uv : -1));
+                // An index past the texture coordinates read so far (or before the first) names none.
+                const std::int64_t uvAt = uv > 0 ? uv - 1 : (uv < 0 ? uvCount + uv : -1);
+                polygonUv.push_back(uvAt >= 0 && uvAt < uvCount ? uvAt : -1);
             }
             if (vertexUv.size() < coordinates.size() / 3) vertexUv.resize(coordinates.size() / 3, -1);
             for (std::size_t k = 0; k < polygon.size(); ++k) {

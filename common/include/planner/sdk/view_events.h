@@ -41,7 +41,7 @@ struct VertexScalars {
     std::string modelId;         // "model_id"
     std::string name = "value";  // "name": the quantity, its unit as the last word (displacement_mm)
     std::vector<double> values;  // "values": #V finite numbers, in name's unit
-    bool diverging = false;      // "diverging": signed map (blue < 0 < red, white at 0)
+    bool diverging = false;      // "diverging": signed map (blue < 0 < red, the model's colour at 0)
     std::string negative;        // "negative": what a value < 0 means (legend), e.g. "inward"
     std::string positive;        // "positive": what a value > 0 means, e.g. "outward"
     std::optional<std::pair<double, double>> range;  // "range": [low, high], low < high; else from the values
