@@ -73,6 +73,11 @@ endif()
 add_test(NAME SDK.OutOfTreeModuleBuildsAndLoads
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree/run.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(SDK.OutOfTreeModuleBuildsAndLoads PROPERTIES TIMEOUT 300)
+# scripts/new-module.sh's module (modules/_template/), made in a temporary folder, built against
+# the installed SDK, tested and run through planner-cli (~20 s: one compile of the template).
+add_test(NAME SDK.NewModuleTemplateBuildsAndAnswers
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree/new-module.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(SDK.NewModuleTemplateBuildsAndAnswers PROPERTIES TIMEOUT 300)
 
 add_test(NAME Tiers.ModulesIncludeNoThirdPartyHeaders
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_module_includes.sh ${PROJECT_SOURCE_DIR}/modules)
