@@ -74,7 +74,8 @@ add_test(NAME SDK.OutOfTreeModuleBuildsAndLoads
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree/run.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(SDK.OutOfTreeModuleBuildsAndLoads PROPERTIES TIMEOUT 300)
 # scripts/new-module.sh's module (modules/_template/), made in a temporary folder, built against
-# the installed SDK, tested and run through planner-cli (~20 s: one compile of the template).
+# the installed SDK, tested, run through planner-cli and (with the desktop) its panel in headless
+# Chromium: ~13 s with a warm ccache, ~28 s cold (one compile of the template), +7 s for the panel.
 add_test(NAME SDK.NewModuleTemplateBuildsAndAnswers
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/out-of-tree/new-module.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(SDK.NewModuleTemplateBuildsAndAnswers PROPERTIES TIMEOUT 300)

@@ -25,3 +25,11 @@ grep -q '"y": 4.5' "$work/out.txt"
 # A value out of the table's range is a usage error (2), refused before any work.
 set +e; "$build/bin/planner-cli" run scar-length --x 3 --scale 500 2>/dev/null; rc=$?; set -e
 [ "$rc" = 2 ] || { echo "--scale 500: exit $rc, not 2"; exit 1; }
+# The panel, when the desktop is built and the panel tests' playwright-core is installed
+# (Panel.HeadlessChromium installs it): a few seconds of headless Chromium.
+panel="$repo/tests/host/panel"
+if [ -x "$build/bin/planner" ] && command -v node >/dev/null && [ -d "$panel/node_modules/playwright-core" ]; then
+  node "$panel/template-panel.js" "$build" "$work/build/modules"
+else
+  echo "SKIP the panel: needs the desktop (bin/planner), node and $panel/node_modules/playwright-core"
+fi
