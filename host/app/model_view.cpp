@@ -55,7 +55,6 @@ vtkSmartPointer<vtkActor> actorFor(vtkPolyData* poly, const double rgb[3]) {
 
 Json positionJson(const Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
 
-// "displacement_mm" -> "displacement (mm)": a short last word after '_' is read as the unit.
 // Signed values: blue (negative) - the skin's own colour (0) - red (positive) over [low, high],
 // the skin at 0 whatever the range (each side scaled to its own end). A surgeon reads the result
 // as skin where nothing moved and a tint only where it did; a white zero painted the whole head.
@@ -76,6 +75,7 @@ void fillDiverging(vtkLookupTable* lut, double low, double high, const std::arra
     lut->SetTableRange(low, high);
 }
 
+// "displacement_mm" -> "displacement (mm)": a short last word after '_' is read as the unit.
 std::string scalarTitle(const std::string& name) {
     std::string title = name;
     const size_t cut = title.rfind('_');

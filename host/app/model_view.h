@@ -101,7 +101,7 @@ private:
     struct Scalars {
         std::string name;
         std::vector<double> values;
-        // Signed values: a diverging map (blue below 0, white at 0, red above), symmetric about 0
+        // Signed values: a diverging map (blue below 0, the model's colour at 0, red above), symmetric about 0
         // unless a range is given, with what each side means in the legend.
         bool diverging = false;
         std::string negative, positive;

@@ -71,7 +71,7 @@ Json markersJson(const std::vector<Marker>& markers) {
 }
 
 // Before and after side by side, the result coloured by how far each vertex moved, with its
-// sign (+ outward, - inward): a diverging map, white where nothing moved.
+// sign (+ outward, - inward): a diverging map, the skin's colour where nothing moved.
 Json resultViewEvent(const std::string& beforeId, const std::string& resultId, const SimulationResult& result) {
     sdk::VertexScalars scalars;
     scalars.modelId = resultId;
